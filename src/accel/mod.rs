@@ -1,0 +1,100 @@
+//! Ray-scene intersection behind one trait, with interchangeable backends.
+//!
+//! All backends are built from the same [`Geometry`] and report the same [`Hit`]: Embree (feature
+//! `embree`), the native [`Octree`] after the report the project follows, and [`BruteForce`], the
+//! reference the tests compare the others against.
+
+mod brute;
+#[cfg(feature = "embree")]
+pub mod embree;
+mod octree;
+
+pub use brute::BruteForce;
+pub use octree::Octree;
+
+use crate::geometry::{intersect, Geometry, Hit, Ray, Shape};
+use std::fmt;
+use std::str::FromStr;
+
+/// A ray-scene intersection structure, immutable once built and shared by all render threads.
+///
+/// Rays are tested on the open interval `(0, t_max)`; rays with a NaN or infinite origin or direction
+/// never hit and never crash.
+pub trait Accel: Send + Sync {
+    /// The closest hit before `t_max`.
+    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit>;
+    /// True when anything lies on the ray before `t_max` (shadow rays).
+    fn occluded(&self, ray: &Ray, t_max: f32) -> bool;
+    /// Short backend name for logs and summaries.
+    fn name(&self) -> &'static str;
+}
+
+/// Which accelerator to build.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Backend {
+    /// Debian's Embree (needs the `embree` feature).
+    #[default]
+    Embree,
+    /// The native octree.
+    Octree,
+    /// Test every primitive (for tests).
+    Brute,
+}
+
+impl FromStr for Backend {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "embree" => Ok(Backend::Embree),
+            "octree" => Ok(Backend::Octree),
+            "brute" => Ok(Backend::Brute),
+            _ => Err(format!("unknown backend '{s}' (expected embree, octree or brute)")),
+        }
+    }
+}
+
+impl fmt::Display for Backend {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Backend::Embree => "embree",
+            Backend::Octree => "octree",
+            Backend::Brute => "brute",
+        })
+    }
+}
+
+/// Errors raised while building an accelerator.
+#[derive(Debug, thiserror::Error)]
+pub enum AccelError {
+    /// The binary was built without Embree.
+    #[error("this build of caustic has no Embree backend (built without the `embree` feature); use --backend octree")]
+    EmbreeUnavailable,
+    /// Embree reported an error.
+    #[error("Embree: {0}")]
+    Embree(String),
+}
+
+/// Builds the accelerator `backend` over `geometry`.
+pub fn build(backend: Backend, geometry: &Geometry) -> Result<Box<dyn Accel>, AccelError> {
+    match backend {
+        #[cfg(feature = "embree")]
+        Backend::Embree => Ok(Box::new(embree::EmbreeAccel::new(geometry)?)),
+        #[cfg(not(feature = "embree"))]
+        Backend::Embree => Err(AccelError::EmbreeUnavailable),
+        Backend::Octree => Ok(Box::new(Octree::new(geometry))),
+        Backend::Brute => Ok(Box::new(BruteForce::new(geometry))),
+    }
+}
+
+/// Tests one primitive of `shape` with the shared analytic routines.
+#[inline]
+pub(crate) fn intersect_prim(shape: &Shape, prim: u32, ray: &Ray, t_max: f32) -> Option<intersect::PrimHit> {
+    match shape {
+        Shape::Mesh(m) => {
+            let [a, b, c] = m.triangle(prim);
+            intersect::ray_triangle(ray, a, b, c, t_max)
+        }
+        Shape::Sphere(s) => intersect::ray_sphere(ray, s, t_max),
+        Shape::Quad(q) => intersect::ray_quad(ray, q, t_max),
+    }
+}

@@ -1,0 +1,93 @@
+//! Scattering functions with lobe masks.
+//!
+//! Conventions (pbrt's): `wo` points to the viewer, `wi` to the light or the sampled direction, both in
+//! the local shading frame where `z` is the normal. [`Bsdf::eval`] returns `f` without the cosine;
+//! [`Bsdf::sample`] returns the weight `f |cos theta_i| / pdf`, so Dirac lobes are never evaluated.
+//! A [`Lobes`] mask restricts every query to some lobes: that is how the five terms of the report's
+//! equation 12 stay disjoint and sum to the whole.
+
+use crate::scene::desc::Rgb;
+use glam::{Vec2, Vec3};
+use std::ops::BitOr;
+
+/// A set of lobes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Hash)]
+pub struct Lobes(pub u8);
+
+impl Lobes {
+    /// No lobe.
+    pub const NONE: Lobes = Lobes(0);
+    /// Non-delta diffuse reflection (Lambertian, Oren-Nayar).
+    pub const DIFFUSE: Lobes = Lobes(1);
+    /// Perfect specular reflection.
+    pub const SPECULAR_REFLECTION: Lobes = Lobes(2);
+    /// Perfect specular transmission.
+    pub const SPECULAR_TRANSMISSION: Lobes = Lobes(4);
+    /// Both Dirac lobes.
+    pub const SPECULAR: Lobes = Lobes(6);
+    /// Every lobe.
+    pub const ALL: Lobes = Lobes(7);
+
+    /// True when the two sets share a lobe.
+    pub fn intersects(self, o: Lobes) -> bool {
+        self.0 & o.0 != 0
+    }
+
+    /// True when every lobe of `o` is in `self`.
+    pub fn contains(self, o: Lobes) -> bool {
+        self.0 & o.0 == o.0
+    }
+
+    /// Lobes in both sets.
+    pub fn and(self, o: Lobes) -> Lobes {
+        Lobes(self.0 & o.0)
+    }
+
+    /// True for the empty set.
+    pub fn is_empty(self) -> bool {
+        self.0 == 0
+    }
+}
+
+impl BitOr for Lobes {
+    type Output = Lobes;
+    fn bitor(self, o: Lobes) -> Lobes {
+        Lobes(self.0 | o.0)
+    }
+}
+
+/// What is carried along a path: radiance from the camera, importance (photons) from the lights.
+///
+/// Refraction scales radiance by `1 / eta^2` but leaves importance alone (Veach's thesis, section 5.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Transport {
+    /// Camera paths.
+    Radiance,
+    /// Light paths (photons).
+    Importance,
+}
+
+/// A sampled direction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BsdfSample {
+    /// Sampled direction, local frame.
+    pub wi: Vec3,
+    /// `f |cos theta_i| / pdf` for the masked BSDF, including the lobe selection probability.
+    pub weight: Rgb,
+    /// Solid-angle pdf of `wi` (for Dirac lobes: the discrete probability of choosing that lobe).
+    pub pdf: f32,
+    /// The single lobe that was sampled.
+    pub lobe: Lobes,
+}
+
+/// A BSDF: immutable, shared by all threads.
+pub trait Bsdf: Send + Sync + std::fmt::Debug {
+    /// The lobes this BSDF has.
+    fn lobes(&self) -> Lobes;
+    /// `f(wo, wi)` of the non-delta lobes in `mask`, without the cosine.
+    fn eval(&self, wo: Vec3, wi: Vec3, mask: Lobes) -> Rgb;
+    /// Solid-angle pdf with which [`Bsdf::sample`] with the same mask returns `wi` (non-delta lobes only).
+    fn pdf(&self, wo: Vec3, wi: Vec3, mask: Lobes) -> f32;
+    /// Samples `wi` from the lobes in `mask`; `u_lobe` picks a lobe, `u` the direction.
+    fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2, mask: Lobes, mode: Transport) -> Option<BsdfSample>;
+}

@@ -1,0 +1,129 @@
+//! The backend-neutral shape description that every accelerator is built from.
+
+use super::Aabb;
+use glam::Vec3;
+
+/// A triangle mesh in world space.
+#[derive(Clone, Debug, Default)]
+pub struct TriangleMesh {
+    /// Vertex positions.
+    pub positions: Vec<Vec3>,
+    /// Vertex indices, three per triangle.
+    pub indices: Vec<[u32; 3]>,
+    /// Optional per-vertex shading normals (same length as `positions`).
+    pub normals: Option<Vec<Vec3>>,
+}
+
+impl TriangleMesh {
+    /// The three corners of triangle `i`.
+    #[inline]
+    pub fn triangle(&self, i: u32) -> [Vec3; 3] {
+        let [a, b, c] = self.indices[i as usize];
+        [self.positions[a as usize], self.positions[b as usize], self.positions[c as usize]]
+    }
+
+    /// Bounds of triangle `i`.
+    pub fn triangle_bounds(&self, i: u32) -> Aabb {
+        Aabb::from_points(self.triangle(i))
+    }
+
+    /// Surface area of the whole mesh.
+    pub fn area(&self) -> f32 {
+        (0..self.indices.len() as u32)
+            .map(|i| {
+                let [a, b, c] = self.triangle(i);
+                0.5 * (b - a).cross(c - a).length()
+            })
+            .sum()
+    }
+}
+
+/// An analytic sphere.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sphere {
+    /// Centre.
+    pub center: Vec3,
+    /// Radius (positive).
+    pub radius: f32,
+}
+
+/// A parallelogram `origin + u edge_u + v edge_v`, `u, v` in `[0, 1]`, normal `edge_u x edge_v`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Quad {
+    /// Corner at `u = v = 0`.
+    pub origin: Vec3,
+    /// Edge along `u`.
+    pub edge_u: Vec3,
+    /// Edge along `v`.
+    pub edge_v: Vec3,
+}
+
+impl Quad {
+    /// The four corners in order (0,0), (1,0), (1,1), (0,1): the order Embree's quad geometry expects.
+    pub fn corners(&self) -> [Vec3; 4] {
+        let o = self.origin;
+        [o, o + self.edge_u, o + self.edge_u + self.edge_v, o + self.edge_v]
+    }
+
+    /// Unnormalised normal; its length is the area.
+    pub fn normal(&self) -> Vec3 {
+        self.edge_u.cross(self.edge_v)
+    }
+}
+
+/// One shape of the scene.
+#[derive(Clone, Debug)]
+pub enum Shape {
+    /// A triangle mesh.
+    Mesh(TriangleMesh),
+    /// An analytic sphere.
+    Sphere(Sphere),
+    /// An analytic parallelogram.
+    Quad(Quad),
+}
+
+impl Shape {
+    /// Number of primitives the accelerators see.
+    pub fn prim_count(&self) -> u32 {
+        match self {
+            Shape::Mesh(m) => m.indices.len() as u32,
+            Shape::Sphere(_) | Shape::Quad(_) => 1,
+        }
+    }
+
+    /// Bounds of primitive `prim`.
+    pub fn prim_bounds(&self, prim: u32) -> Aabb {
+        match self {
+            Shape::Mesh(m) => m.triangle_bounds(prim),
+            Shape::Sphere(s) => Aabb::new(s.center - Vec3::splat(s.radius), s.center + Vec3::splat(s.radius)),
+            Shape::Quad(q) => Aabb::from_points(q.corners()),
+        }
+    }
+
+    /// Bounds of the whole shape.
+    pub fn bounds(&self) -> Aabb {
+        match self {
+            Shape::Mesh(m) => Aabb::from_points(m.positions.iter().copied()),
+            _ => self.prim_bounds(0),
+        }
+    }
+}
+
+/// Every shape of a scene; the index of a shape is its id in every backend's [`super::Hit`].
+#[derive(Clone, Debug, Default)]
+pub struct Geometry {
+    /// The shapes.
+    pub shapes: Vec<Shape>,
+}
+
+impl Geometry {
+    /// Bounds of all shapes.
+    pub fn bounds(&self) -> Aabb {
+        self.shapes.iter().fold(Aabb::EMPTY, |b, s| b.union(s.bounds()))
+    }
+
+    /// Total number of primitives.
+    pub fn prim_count(&self) -> usize {
+        self.shapes.iter().map(|s| s.prim_count() as usize).sum()
+    }
+}

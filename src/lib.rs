@@ -1,0 +1,14 @@
+//! `caustic`: a physically based offline renderer.
+//!
+//! The rendering equation is split into the five terms of the report it follows (emission and direct
+//! specular light, direct diffuse light, indirect diffuse light, indirect specular light, and caustics from
+//! a photon map), each estimated on its own and summed. Intersection runs on Debian's Embree or on a native
+//! octree behind one [`accel::Accel`] trait.
+#![warn(missing_docs)]
+#![deny(unsafe_op_in_unsafe_fn)]
+
+pub mod accel;
+pub mod bsdf;
+pub mod geometry;
+pub mod sampling;
+pub mod scene;

@@ -1,0 +1,242 @@
+//! The plain scene description a loader produces and no backend owns.
+//!
+//! Everything is already in world space and validated: the render-ready scene is built from it without
+//! further checks on user input. Each node keeps the place in the scene file it came from.
+
+use crate::geometry::Shape;
+use glam::{Affine3A, Vec3};
+use std::fmt;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// Linear RGB, one float per channel.
+pub type Rgb = Vec3;
+
+/// A place in a scene file.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct SourceLoc {
+    /// The file.
+    pub file: Arc<PathBuf>,
+    /// 1-based line.
+    pub line: u32,
+    /// 1-based column.
+    pub col: u32,
+}
+
+impl fmt::Display for SourceLoc {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}:{}:{}", self.file.display(), self.line, self.col)
+    }
+}
+
+/// A BSDF as the scene file states it (Mitsuba 3 plugin semantics).
+#[derive(Clone, Debug, PartialEq)]
+pub enum BsdfDesc {
+    /// `diffuse`: Lambertian.
+    Diffuse {
+        /// Albedo.
+        reflectance: Rgb,
+    },
+    /// `roughdiffuse`: Oren-Nayar, parameterised as Mitsuba 0.6 (`alpha`; 0 is Lambertian).
+    RoughDiffuse {
+        /// Albedo.
+        reflectance: Rgb,
+        /// Roughness.
+        alpha: f32,
+    },
+    /// `conductor` with `material="none"`: a perfect mirror.
+    Mirror {
+        /// Reflectance tint.
+        specular_reflectance: Rgb,
+    },
+    /// `dielectric`: smooth glass with Schlick's Fresnel.
+    Dielectric {
+        /// Interior index of refraction.
+        int_ior: f32,
+        /// Exterior index of refraction.
+        ext_ior: f32,
+        /// Tint of reflection.
+        specular_reflectance: Rgb,
+        /// Tint of transmission.
+        specular_transmittance: Rgb,
+    },
+    /// `blendbsdf`: `(1 - weight) first + weight second`.
+    Blend {
+        /// Weight of the second BSDF, in `[0, 1]`.
+        weight: f32,
+        /// The two BSDFs.
+        bsdfs: Box<[BsdfDesc; 2]>,
+    },
+    /// `twosided`: the same BSDF on both faces.
+    TwoSided(Box<BsdfDesc>),
+}
+
+/// What a shape emits.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AreaEmitterDesc {
+    /// Lambertian emitted radiance.
+    pub radiance: Rgb,
+}
+
+/// One shape with its material.
+#[derive(Clone, Debug)]
+pub struct ShapeDesc {
+    /// Geometry, in world space.
+    pub shape: Shape,
+    /// Index into [`SceneDesc::bsdfs`].
+    pub bsdf: usize,
+    /// Area emitter attached to this shape.
+    pub emitter: Option<AreaEmitterDesc>,
+    /// Where it was declared.
+    pub loc: SourceLoc,
+}
+
+/// An isotropic point light.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PointLightDesc {
+    /// Position.
+    pub position: Vec3,
+    /// Radiant intensity, W/sr.
+    pub intensity: Rgb,
+    /// Where it was declared.
+    pub loc: SourceLoc,
+}
+
+/// Which image axis `fov` spans (Mitsuba's `fov_axis`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum FovAxis {
+    /// Horizontal.
+    #[default]
+    X,
+    /// Vertical.
+    Y,
+    /// The smaller image axis.
+    Smaller,
+    /// The larger image axis.
+    Larger,
+    /// The image diagonal.
+    Diagonal,
+}
+
+/// Reconstruction filter of the film.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub enum FilterDesc {
+    /// One-pixel box.
+    #[default]
+    Box,
+    /// Mitsuba's tent of radius 1 pixel.
+    Tent,
+    /// Mitsuba's Gaussian (stddev 0.5 pixel, radius 2 pixels).
+    Gaussian,
+}
+
+/// A `perspective` sensor with its film and sampler.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CameraDesc {
+    /// Camera to world; the camera looks along local +z with +y up (Mitsuba's convention).
+    pub to_world: Affine3A,
+    /// Field of view in degrees along `fov_axis`.
+    pub fov: f32,
+    /// Axis that `fov` refers to.
+    pub fov_axis: FovAxis,
+    /// Near clip distance.
+    pub near_clip: f32,
+    /// Far clip distance.
+    pub far_clip: f32,
+    /// Image width in pixels.
+    pub width: u32,
+    /// Image height in pixels.
+    pub height: u32,
+    /// Reconstruction filter.
+    pub filter: FilterDesc,
+    /// Samples per pixel.
+    pub spp: u32,
+    /// Sampler seed.
+    pub seed: u64,
+}
+
+/// Pixel filter kernel for the photon radiance estimate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum PhotonFilter {
+    /// Constant kernel (the report's equation 16).
+    #[default]
+    Box,
+    /// Jensen's cone filter, k = 1.
+    Cone,
+    /// Epanechnikov kernel.
+    Epanechnikov,
+}
+
+/// Parameters of the five-term integrator (`<integrator type="fiveterm">`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FiveTermDesc {
+    /// Fixed number of diffuse bounces; `None` uses Russian roulette.
+    pub max_bounces: Option<u32>,
+    /// Russian roulette termination probability (the report's 0.2).
+    pub rr_termination: f32,
+    /// Which of the five terms to render (bit `i` is term `i + 1`).
+    pub terms: u8,
+    /// Shadow rays per diffuse hit.
+    pub shadow_rays: u32,
+    /// Caustic photons per pass.
+    pub caustic_photons: u32,
+    /// Initial gather radius; `None` picks one from the scene size.
+    pub radius: Option<f32>,
+    /// Photons per k-nearest query.
+    pub k_nearest: u32,
+    /// Progressive radius reduction alpha (Knaus and Zwicker).
+    pub alpha: f32,
+    /// Density-estimation kernel.
+    pub filter: PhotonFilter,
+}
+
+impl Default for FiveTermDesc {
+    fn default() -> Self {
+        Self {
+            max_bounces: None,
+            rr_termination: 0.2,
+            terms: 0b11111,
+            shadow_rays: 1,
+            caustic_photons: 200_000,
+            radius: None,
+            k_nearest: 64,
+            alpha: 2.0 / 3.0,
+            filter: PhotonFilter::Box,
+        }
+    }
+}
+
+/// The integrator the scene asks for.
+#[derive(Clone, Debug, PartialEq)]
+pub enum IntegratorDesc {
+    /// Mitsuba's `path`: unbiased path tracing with NEE and MIS.
+    Path {
+        /// Longest path in segments; -1 is unlimited (Mitsuba's meaning).
+        max_depth: i32,
+        /// Depth at which Russian roulette starts.
+        rr_depth: i32,
+    },
+    /// The report's five-term split.
+    FiveTerm(FiveTermDesc),
+}
+
+impl Default for IntegratorDesc {
+    fn default() -> Self {
+        IntegratorDesc::Path { max_depth: -1, rr_depth: 5 }
+    }
+}
+
+/// A whole scene as loaded.
+#[derive(Clone, Debug)]
+pub struct SceneDesc {
+    /// Shapes with their materials.
+    pub shapes: Vec<ShapeDesc>,
+    /// BSDFs referenced by the shapes.
+    pub bsdfs: Vec<BsdfDesc>,
+    /// Point lights.
+    pub point_lights: Vec<PointLightDesc>,
+    /// The sensor.
+    pub camera: CameraDesc,
+    /// The integrator.
+    pub integrator: IntegratorDesc,
+}

@@ -1,0 +1,3 @@
+//! Scene description, loading and the render-ready scene.
+
+pub mod desc;
