@@ -9,6 +9,13 @@
 
 pub mod accel;
 pub mod bsdf;
+pub mod camera;
+pub mod cli;
+pub mod film;
 pub mod geometry;
+pub mod integrator;
+pub mod light;
+pub mod render;
+pub mod sampler;
 pub mod sampling;
 pub mod scene;

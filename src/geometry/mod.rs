@@ -3,13 +3,15 @@
 //! Every accelerator (Embree, the octree, brute force) is built from the same [`Geometry`], and every one
 //! of them answers with the same [`Hit`], so shading never depends on which backend found the hit.
 
-mod aabb;
+pub(crate) mod aabb;
 mod frame;
+mod interaction;
 pub mod intersect;
 mod shape;
 
 pub use aabb::Aabb;
 pub use frame::Frame;
+pub use interaction::{offset_origin, SurfacePoint, SHADOW_EPSILON};
 pub use shape::{Geometry, Quad, Shape, Sphere, TriangleMesh};
 
 use glam::Vec3;

@@ -87,6 +87,9 @@ pub struct ShapeDesc {
     pub bsdf: usize,
     /// Area emitter attached to this shape.
     pub emitter: Option<AreaEmitterDesc>,
+    /// Normals point inwards (Mitsuba's `flip_normals`). Meshes and quads already have their winding
+    /// reversed by the loader; for spheres this flag is the only record of it.
+    pub flip_normals: bool,
     /// Where it was declared.
     pub loc: SourceLoc,
 }

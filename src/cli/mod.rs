@@ -1,0 +1,32 @@
+//! The command line: `caustic render` and `caustic bench-accel`.
+
+mod render_cmd;
+mod summary;
+
+pub use render_cmd::{run_render, RenderArgs};
+pub use summary::Summary;
+
+/// Errors the command line reports (one line each, exit code 1).
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// The scene could not be loaded.
+    #[error("{0}")]
+    Scene(#[from] crate::scene::SceneError),
+    /// The accelerator could not be built.
+    #[error("{0}")]
+    Accel(#[from] crate::accel::AccelError),
+    /// The image could not be written.
+    #[error("{0}")]
+    Output(#[from] crate::film::OutputError),
+    /// A flag has a bad value.
+    #[error("{0}")]
+    Usage(String),
+    /// The statistics file could not be written.
+    #[error("{path}: cannot write statistics: {msg}")]
+    Stats {
+        /// The file.
+        path: std::path::PathBuf,
+        /// Why.
+        msg: String,
+    },
+}

@@ -1,0 +1,360 @@
+//! `caustic render`: load, build, render, write, summarise.
+
+use super::summary::{LightSummary, Summary};
+use super::CliError;
+use crate::accel::Backend;
+use crate::film::{write_image, Film};
+use crate::integrator::{FiveTerm, Integrator, PathTracer};
+use crate::light::Light;
+use crate::render::{render, RenderOptions};
+use crate::scene::desc::{FiveTermDesc, IntegratorDesc, PhotonFilter, SceneDesc};
+use crate::scene::render_scene::RenderScene;
+use clap::Args;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+/// Largest film the renderer agrees to allocate.
+const MAX_FILM_BYTES: u128 = 8 << 30;
+
+/// Arguments of `caustic render`.
+#[derive(Args, Debug, Clone)]
+pub struct RenderArgs {
+    /// The scene file (Mitsuba 3 XML).
+    pub scene: PathBuf,
+    /// Output image, `.exr` (float, with one layer per term) or `.png` (sRGB). Default: the scene's name with `.exr`.
+    #[arg(short = 'o', long = "output")]
+    pub output: Option<PathBuf>,
+    /// Samples per pixel (overrides the file). With --time, the most to take.
+    #[arg(long)]
+    pub spp: Option<u32>,
+    /// Render passes until this many seconds are spent, then report the spp reached.
+    #[arg(long, value_name = "SECONDS")]
+    pub time: Option<f64>,
+    /// Sampler seed (overrides the file).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Intersection backend.
+    #[arg(long, default_value = "embree", value_parser = ["embree", "octree"])]
+    pub backend: String,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Integrator (overrides the file): the report's five-term split, or the reference path tracer.
+    #[arg(long, value_parser = ["fiveterm", "path"])]
+    pub integrator: Option<String>,
+    /// Five-term integrator: the terms to render, e.g. `1,2` (1 emission+direct specular, 2 direct diffuse,
+    /// 3 indirect diffuse, 4 indirect specular, 5 caustics).
+    #[arg(long, value_delimiter = ',')]
+    pub terms: Option<Vec<u8>>,
+    /// Fixed number of diffuse bounces (five-term) or max path depth (path), instead of Russian roulette.
+    #[arg(long, conflicts_with = "rr")]
+    pub depth: Option<u32>,
+    /// Russian roulette termination probability (five-term; the report uses 0.2).
+    #[arg(long)]
+    pub rr: Option<f32>,
+    /// Sample pixel centres only (no anti-aliasing).
+    #[arg(long)]
+    pub no_aa: bool,
+    /// Caustic photons per pass (five-term).
+    #[arg(long)]
+    pub photons: Option<u32>,
+    /// Initial photon gather radius (five-term).
+    #[arg(long)]
+    pub radius: Option<f32>,
+    /// Photons per k-nearest gather (five-term).
+    #[arg(long)]
+    pub k_nearest: Option<u32>,
+    /// Progressive radius reduction alpha (five-term).
+    #[arg(long)]
+    pub alpha: Option<f32>,
+    /// Photon density kernel.
+    #[arg(long, value_parser = ["box", "cone", "epanechnikov"])]
+    pub photon_filter: Option<String>,
+    /// Override a `<default>` of the scene file (as `mitsuba -D`).
+    #[arg(short = 'D', value_name = "NAME=VALUE")]
+    pub define: Vec<String>,
+    /// Write the summary as JSON to this file.
+    #[arg(long, value_name = "FILE")]
+    pub stats_json: Option<PathBuf>,
+    /// No progress bar and no summary.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+fn usage(msg: impl Into<String>) -> CliError {
+    CliError::Usage(msg.into())
+}
+
+fn parse_defines(defs: &[String]) -> Result<Vec<(String, String)>, CliError> {
+    defs.iter()
+        .map(|d| match d.split_once('=') {
+            Some((k, v)) if !k.is_empty() => Ok((k.to_string(), v.to_string())),
+            _ => Err(usage(format!("-D {d}: expected NAME=VALUE"))),
+        })
+        .collect()
+}
+
+/// Applies the command-line overrides to the loaded scene.
+fn apply_overrides(desc: &mut SceneDesc, a: &RenderArgs) -> Result<(), CliError> {
+    if let Some(spp) = a.spp {
+        if spp == 0 && a.time.is_none() {
+            return Err(usage("--spp must be at least 1 (or give --time)"));
+        }
+        desc.camera.spp = spp;
+    }
+    if let Some(seed) = a.seed {
+        desc.camera.seed = seed;
+    }
+    match (a.integrator.as_deref(), &desc.integrator) {
+        (Some("path"), IntegratorDesc::FiveTerm(_)) => desc.integrator = IntegratorDesc::default(),
+        (Some("fiveterm"), IntegratorDesc::Path { .. }) => {
+            desc.integrator = IntegratorDesc::FiveTerm(FiveTermDesc::default())
+        }
+        _ => {}
+    }
+    match &mut desc.integrator {
+        IntegratorDesc::Path { max_depth, .. } => {
+            if let Some(d) = a.depth {
+                *max_depth = d as i32;
+            }
+            if a.terms.is_some() || a.rr.is_some() || a.photons.is_some() {
+                return Err(usage("--terms, --rr and --photons apply to the fiveterm integrator only"));
+            }
+        }
+        IntegratorDesc::FiveTerm(p) => {
+            if let Some(terms) = &a.terms {
+                let mut mask = 0u8;
+                for &t in terms {
+                    if !(1..=5).contains(&t) {
+                        return Err(usage(format!("--terms: {t} is not a term (1 to 5)")));
+                    }
+                    mask |= 1 << (t - 1);
+                }
+                p.terms = mask;
+            }
+            if let Some(d) = a.depth {
+                if d == 0 {
+                    return Err(usage("--depth must be at least 1"));
+                }
+                p.max_bounces = Some(d);
+            }
+            if let Some(rr) = a.rr {
+                if !(rr > 0.0 && rr < 1.0) {
+                    return Err(usage(format!("--rr {rr}: the termination probability must lie in (0, 1)")));
+                }
+                p.rr_termination = rr;
+                p.max_bounces = None;
+            }
+            if let Some(n) = a.photons {
+                p.caustic_photons = n;
+            }
+            if let Some(r) = a.radius {
+                if !(r > 0.0 && r.is_finite()) {
+                    return Err(usage(format!("--radius {r}: must be positive")));
+                }
+                p.radius = Some(r);
+            }
+            if let Some(k) = a.k_nearest {
+                if k == 0 {
+                    return Err(usage("--k-nearest must be at least 1"));
+                }
+                p.k_nearest = k;
+            }
+            if let Some(al) = a.alpha {
+                if !(al > 0.0 && al <= 1.0) {
+                    return Err(usage(format!("--alpha {al}: must lie in (0, 1]")));
+                }
+                p.alpha = al;
+            }
+            if let Some(f) = a.photon_filter.as_deref() {
+                p.filter = match f {
+                    "cone" => PhotonFilter::Cone,
+                    "epanechnikov" => PhotonFilter::Epanechnikov,
+                    _ => PhotonFilter::Box,
+                };
+            }
+        }
+    }
+    Ok(())
+}
+
+fn light_summary(scene: &RenderScene) -> Vec<LightSummary> {
+    scene
+        .lights
+        .lights
+        .iter()
+        .map(|l| {
+            let p = l.power();
+            LightSummary {
+                kind: if matches!(l, Light::Point { .. }) { "point" } else { "area" },
+                flux_rgb: p.to_array(),
+                flux: (p.x + p.y + p.z) / 3.0,
+            }
+        })
+        .collect()
+}
+
+fn progress_bar(total: u64, quiet: bool) -> Option<indicatif::ProgressBar> {
+    use std::io::IsTerminal;
+    if quiet || !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let bar = if total > 0 { indicatif::ProgressBar::new(total) } else { indicatif::ProgressBar::new_spinner() };
+    if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {percent:>3}% {elapsed_precise} ETA {eta}") {
+        bar.set_style(style);
+    }
+    Some(bar)
+}
+
+/// Runs `caustic render`; returns the summary (already printed unless quiet).
+pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
+    let wall = Instant::now();
+    let backend: Backend = a.backend.parse().map_err(usage)?;
+    if let Some(t) = a.time {
+        if !(t > 0.0 && t.is_finite()) {
+            return Err(usage(format!("--time {t}: must be a positive number of seconds")));
+        }
+    }
+    let output = a.output.clone().unwrap_or_else(|| {
+        PathBuf::from(a.scene.file_stem().unwrap_or_default()).with_extension("exr")
+    });
+    check_output(&output)?;
+    let defines = parse_defines(&a.define)?;
+    let mut desc = crate::scene::load_scene(&a.scene, &defines)?;
+    apply_overrides(&mut desc, a)?;
+    let load_seconds = wall.elapsed().as_secs_f64();
+    let groups = if matches!(desc.integrator, IntegratorDesc::FiveTerm(_)) { 5 } else { 1 };
+    let bytes = Film::bytes_needed(desc.camera.width, desc.camera.height, groups);
+    if bytes > MAX_FILM_BYTES {
+        return Err(usage(format!(
+            "{}x{} image would need {:.1} GiB of film memory (limit {} GiB)",
+            desc.camera.width,
+            desc.camera.height,
+            bytes as f64 / (1u64 << 30) as f64,
+            MAX_FILM_BYTES >> 30
+        )));
+    }
+    let pool = {
+        let mut b = rayon::ThreadPoolBuilder::new();
+        if let Some(n) = a.threads {
+            if n == 0 {
+                return Err(usage("--threads must be at least 1"));
+            }
+            b = b.num_threads(n);
+        }
+        b.build().map_err(|e| usage(format!("cannot start threads: {e}")))?
+    };
+    pool.install(|| render_loaded(a, &desc, backend, &output, wall, load_seconds, pool.current_num_threads()))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn render_loaded(
+    a: &RenderArgs,
+    desc: &SceneDesc,
+    backend: Backend,
+    output: &Path,
+    wall: Instant,
+    load_seconds: f64,
+    threads: usize,
+) -> Result<Summary, CliError> {
+    let scene = RenderScene::build(desc, backend)?;
+    let photon_time = Duration::ZERO;
+    let photons_note: String;
+    let mut make: Box<dyn FnMut(u32) -> Arc<dyn Integrator>> = match &desc.integrator {
+        IntegratorDesc::Path { max_depth, rr_depth } => {
+            photons_note = "not used by the path integrator".into();
+            let it: Arc<dyn Integrator> = Arc::new(PathTracer { max_depth: *max_depth, rr_depth: *rr_depth });
+            Box::new(move |_| it.clone())
+        }
+        IntegratorDesc::FiveTerm(p) => {
+            photons_note = if p.terms & (1 << 4) == 0 {
+                "skipped: term 5 not rendered".into()
+            } else if !scene.has_specular() {
+                "skipped: no specular or refractive surface".into()
+            } else {
+                "not implemented yet: term 5 is zero".into()
+            };
+            let it: Arc<dyn Integrator> = Arc::new(FiveTerm { params: p.clone(), caustics: None });
+            Box::new(move |_| it.clone())
+        }
+    };
+    let spp = desc.camera.spp;
+    let time_limit = a.time.map(Duration::from_secs_f64);
+    let total = if time_limit.is_some() && a.spp.is_none() {
+        0
+    } else {
+        spp as u64 * desc.camera.width as u64 * desc.camera.height as u64
+    };
+    let bar = progress_bar(total, a.quiet);
+    let done = AtomicU64::new(0);
+    let tick = |n: u64| {
+        let d = done.fetch_add(n, Ordering::Relaxed) + n;
+        if let Some(b) = &bar {
+            b.set_position(d);
+        }
+    };
+    let opts = RenderOptions {
+        spp: if time_limit.is_some() && a.spp.is_none() { 0 } else { spp },
+        first_sample: 0,
+        time_limit,
+        seed: desc.camera.seed,
+        antialias: !a.no_aa,
+        filter: desc.camera.filter,
+    };
+    let (film, stats) = render(&scene, &mut make, &opts, Some(&tick));
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    write_image(&film, output, match &desc.integrator {
+        IntegratorDesc::FiveTerm(p) => p.terms,
+        _ => 0,
+    })?;
+    let render_seconds = stats.render_time.as_secs_f64();
+    let summary = Summary {
+        scene: a.scene.display().to_string(),
+        output: output.display().to_string(),
+        integrator: match desc.integrator {
+            IntegratorDesc::Path { .. } => "path".into(),
+            IntegratorDesc::FiveTerm(_) => "fiveterm".into(),
+        },
+        backend: scene.accel.name().into(),
+        width: film.width,
+        height: film.height,
+        wall_seconds: wall.elapsed().as_secs_f64(),
+        load_seconds,
+        accel_seconds: scene.accel_build_time.as_secs_f64(),
+        photon_seconds: photon_time.as_secs_f64(),
+        render_seconds,
+        spp: film.spp,
+        rays: stats.rays,
+        mrays_per_second: stats.rays as f64 / render_seconds.max(1e-9) / 1e6,
+        nan_samples: stats.nan_samples,
+        saturated_samples: film.saturated,
+        threads,
+        lights: light_summary(&scene),
+        photons: photons_note,
+    };
+    if let Some(path) = &a.stats_json {
+        let json = serde_json::to_string_pretty(&summary).map_err(|e| CliError::Stats { path: path.clone(), msg: e.to_string() })?;
+        std::fs::write(path, json + "\n").map_err(|e| CliError::Stats { path: path.clone(), msg: e.to_string() })?;
+    }
+    if !a.quiet {
+        print!("{}", summary.to_text());
+    }
+    Ok(summary)
+}
+
+/// Refuses an output path that cannot be written, before any work is done.
+fn check_output(path: &Path) -> Result<(), CliError> {
+    let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    if !matches!(ext.as_deref(), Some("png") | Some("exr")) {
+        return Err(crate::film::OutputError::Format(path.to_path_buf()).into());
+    }
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    if !dir.is_dir() {
+        return Err(usage(format!("{}: the output directory does not exist", path.display())));
+    }
+    Ok(())
+}

@@ -1,0 +1,109 @@
+//! Writing the film as PNG (sRGB, 8 bit) or as a float OpenEXR with one layer per term.
+//!
+//! The EXR's plain `R`, `G`, `B` channels hold the beauty image, so every viewer shows it; each rendered
+//! term and the per-pixel sample variance are layers named `emission.R`, `direct.R`, ... `variance.R`.
+//! Files are written to a temporary name and renamed, so a failed write leaves no partial output.
+
+use super::{Film, TERMS};
+use crate::scene::desc::Rgb;
+use std::path::{Path, PathBuf};
+
+/// Layer names of the five terms, in order.
+pub const TERM_LAYERS: [&str; TERMS] = ["emission", "direct", "indirect", "specular", "caustic"];
+
+/// Errors writing an image.
+#[derive(Debug, thiserror::Error)]
+pub enum OutputError {
+    /// The extension is neither `.png` nor `.exr`.
+    #[error("{0}: unknown image format (use a .png or .exr file name)")]
+    Format(PathBuf),
+    /// The file could not be written.
+    #[error("{path}: {msg}")]
+    Write {
+        /// Target file.
+        path: PathBuf,
+        /// What went wrong.
+        msg: String,
+    },
+}
+
+/// The sRGB transfer function (IEC 61966-2-1).
+pub fn linear_to_srgb(v: f32) -> f32 {
+    if !(v > 0.0) {
+        0.0
+    } else if v <= 0.003_130_8 {
+        12.92 * v
+    } else {
+        (1.055 * v.powf(1.0 / 2.4) - 0.055).min(1.0)
+    }
+}
+
+/// Writes `film` to `path`; the format follows the extension. `terms` (bit `i` for term `i + 1`) says
+/// which term layers hold data.
+pub fn write_image(film: &Film, path: &Path, terms: u8) -> Result<(), OutputError> {
+    let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    let tmp = temp_path(path);
+    let result = match ext.as_deref() {
+        Some("png") => write_png(film, &tmp),
+        Some("exr") => write_exr(film, &tmp, terms),
+        _ => return Err(OutputError::Format(path.to_path_buf())),
+    }
+    .and_then(|()| std::fs::rename(&tmp, path).map_err(|e| e.to_string()));
+    result.map_err(|msg| {
+        let _ = std::fs::remove_file(&tmp);
+        OutputError::Write { path: path.to_path_buf(), msg }
+    })
+}
+
+fn temp_path(path: &Path) -> PathBuf {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let ext = path.extension().map(|e| e.to_string_lossy().into_owned()).unwrap_or_default();
+    path.with_file_name(format!(".{name}.{}.tmp.{ext}", std::process::id()))
+}
+
+fn write_png(film: &Film, path: &Path) -> Result<(), String> {
+    let mut buf = Vec::with_capacity(film.width as usize * film.height as usize * 3);
+    for c in film.beauty() {
+        for v in c.to_array() {
+            buf.push((linear_to_srgb(v) * 255.0 + 0.5) as u8);
+        }
+    }
+    image::save_buffer_with_format(path, &buf, film.width, film.height, image::ColorType::Rgb8, image::ImageFormat::Png)
+        .map_err(|e| e.to_string())
+}
+
+fn write_exr(film: &Film, path: &Path, terms: u8) -> Result<(), String> {
+    use exr::prelude::*;
+    let (w, h) = (film.width, film.height);
+    let pixels = |f: &dyn Fn(u32, u32) -> Rgb| -> [Vec<f32>; 3] {
+        let mut ch = [Vec::new(), Vec::new(), Vec::new()];
+        for y in 0..h {
+            for x in 0..w {
+                let c = f(x, y);
+                for (k, v) in c.to_array().into_iter().enumerate() {
+                    ch[k].push(v);
+                }
+            }
+        }
+        ch
+    };
+    let mut list: Vec<AnyChannel<FlatSamples>> = Vec::new();
+    let mut push = |prefix: &str, data: [Vec<f32>; 3]| {
+        for (name, samples) in ["R", "G", "B"].into_iter().zip(data) {
+            let full = if prefix.is_empty() { name.to_string() } else { format!("{prefix}.{name}") };
+            list.push(AnyChannel::new(full.as_str(), FlatSamples::F32(samples)));
+        }
+    };
+    push("", pixels(&|x, y| film.mean(x, y)));
+    if film.groups == TERMS {
+        for (g, name) in TERM_LAYERS.iter().enumerate() {
+            if terms & (1 << g) != 0 {
+                push(name, pixels(&|x, y| film.group_mean(x, y, g)));
+            }
+        }
+    }
+    push("variance", pixels(&|x, y| film.variance(x, y)));
+    let channels = AnyChannels::sort(list.into());
+    let layer = Layer::new((w as usize, h as usize), LayerAttributes::default(), Encoding::FAST_LOSSLESS, channels);
+    Image::from_layer(layer).write().to_file(path).map_err(|e| e.to_string())
+}

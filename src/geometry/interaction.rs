@@ -1,0 +1,136 @@
+//! Surface points rebuilt from a [`Hit`], with floating-point error bounds, and robust ray spawning.
+//!
+//! Hit points are recomputed from the primitive (barycentrics for triangles, edge coordinates for quads,
+//! re-projection onto spheres) instead of `o + t d`, and carry a conservative bound on their rounding
+//! error. New rays leave along the geometric normal by that bound and are rounded away from the surface
+//! (pbrt-v4, section 6.8.6), so no fixed epsilon is needed at any scene scale. Every backend uses this code.
+
+use super::aabb::gamma;
+use super::{Frame, Geometry, Hit, Ray, Shape};
+use glam::Vec3;
+
+/// A point on a surface.
+#[derive(Clone, Copy, Debug)]
+pub struct SurfacePoint {
+    /// Position.
+    pub p: Vec3,
+    /// Per-component bound on the rounding error of `p`.
+    pub p_err: Vec3,
+    /// Unit geometric normal (from the winding for meshes and quads, outwards for spheres).
+    pub ng: Vec3,
+    /// Unit shading normal, on the same side as `ng`.
+    pub ns: Vec3,
+    /// Shape index.
+    pub shape: u32,
+    /// Primitive index.
+    pub prim: u32,
+}
+
+impl SurfacePoint {
+    /// The shading frame.
+    pub fn frame(&self) -> Frame {
+        Frame::from_normal(self.ns)
+    }
+
+    /// A ray leaving the surface in direction `d`, with an origin offset to the side `d` points to.
+    pub fn spawn(&self, d: Vec3) -> Ray {
+        Ray::new(offset_origin(self.p, self.p_err, self.ng, d), d)
+    }
+
+    /// A ray from this point towards `target` (itself a surface point with error `target_err` and normal
+    /// `target_n`, or an exact point when those are zero). Returns the ray and the `t_max` that stops short
+    /// of the target.
+    pub fn spawn_to(&self, target: Vec3, target_err: Vec3, target_n: Vec3) -> (Ray, f32) {
+        let o = offset_origin(self.p, self.p_err, self.ng, target - self.p);
+        let t = if target_n == Vec3::ZERO { target } else { offset_origin(target, target_err, target_n, o - target) };
+        (Ray::new(o, t - o), 1.0 - SHADOW_EPSILON)
+    }
+}
+
+/// Fraction of a shadow ray left out before its end point (pbrt-v4's `ShadowEpsilon`).
+pub const SHADOW_EPSILON: f32 = 1e-4;
+
+/// Offsets `p` along `n` by the error bound, to the side of `w`, then rounds away (pbrt-v4 `OffsetRayOrigin`).
+pub fn offset_origin(p: Vec3, p_err: Vec3, n: Vec3, w: Vec3) -> Vec3 {
+    let d = n.abs().dot(p_err);
+    let mut offset = d * n;
+    if w.dot(n) < 0.0 {
+        offset = -offset;
+    }
+    let mut po = p + offset;
+    for i in 0..3 {
+        if offset[i] > 0.0 {
+            po[i] = next_float_up(po[i]);
+        } else if offset[i] < 0.0 {
+            po[i] = next_float_down(po[i]);
+        }
+    }
+    po
+}
+
+/// The smallest float greater than `v`.
+pub fn next_float_up(v: f32) -> f32 {
+    if v.is_infinite() && v > 0.0 {
+        return v;
+    }
+    let v = if v == -0.0 { 0.0 } else { v };
+    let bits = v.to_bits();
+    f32::from_bits(if v >= 0.0 { bits + 1 } else { bits - 1 })
+}
+
+/// The largest float smaller than `v`.
+pub fn next_float_down(v: f32) -> f32 {
+    if v.is_infinite() && v < 0.0 {
+        return v;
+    }
+    let v = if v == 0.0 { -0.0 } else { v };
+    let bits = v.to_bits();
+    f32::from_bits(if v > 0.0 { bits - 1 } else { bits + 1 })
+}
+
+impl Geometry {
+    /// Rebuilds the surface point of `hit`. `ray` is used only as a fallback for degenerate primitives.
+    pub fn surface_point(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
+        let (p, p_err, ng, ns) = match &self.shapes[hit.shape as usize] {
+            Shape::Mesh(m) => {
+                let [a, b, c] = m.triangle(hit.prim);
+                let (b1, b2) = (hit.u, hit.v);
+                let b0 = 1.0 - b1 - b2;
+                let p = b0 * a + b1 * b + b2 * c;
+                // pbrt-v4 equation 6.23.
+                let p_err = gamma(7) * ((b0 * a).abs() + (b1 * b).abs() + (b2 * c).abs());
+                let ng = (b - a).cross(c - a).normalize_or_zero();
+                let ns = m
+                    .normals
+                    .as_ref()
+                    .map(|n| {
+                        let [ia, ib, ic] = m.indices[hit.prim as usize];
+                        (b0 * n[ia as usize] + b1 * n[ib as usize] + b2 * n[ic as usize]).normalize_or_zero()
+                    })
+                    .filter(|n| *n != Vec3::ZERO)
+                    .unwrap_or(ng);
+                (p, p_err, ng, ns)
+            }
+            Shape::Sphere(s) => {
+                let hit_p = ray.at(hit.t);
+                let rel = hit_p - s.center;
+                let n = rel.normalize_or_zero();
+                let n = if n == Vec3::ZERO { Vec3::Z } else { n };
+                let p = s.center + s.radius * n;
+                // Re-projection error (pbrt-v4 equation 6.24) plus the rounding of the centre offset.
+                let p_err = gamma(5) * (s.radius * n).abs() + gamma(1) * p.abs();
+                (p, p_err, n, n)
+            }
+            Shape::Quad(q) => {
+                let (u, v) = (hit.u, hit.v);
+                let p = q.origin + u * q.edge_u + v * q.edge_v;
+                let p_err = gamma(4) * (q.origin.abs() + (u * q.edge_u).abs() + (v * q.edge_v).abs());
+                let ng = q.normal().normalize_or_zero();
+                (p, p_err, ng, ng)
+            }
+        };
+        let ng = if ng == Vec3::ZERO { -ray.d.normalize_or_zero() } else { ng };
+        let ns = if ns.dot(ng) < 0.0 { -ns } else { ns };
+        SurfacePoint { p, p_err, ng, ns, shape: hit.shape, prim: hit.prim }
+    }
+}

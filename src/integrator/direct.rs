@@ -1,0 +1,68 @@
+//! Next-event estimation: shadow rays to points chosen on the lights.
+
+use super::Tracer;
+use crate::light::Light;
+use crate::sampler::SampleStream;
+use crate::scene::desc::Rgb;
+use crate::scene::render_scene::Intersection;
+use glam::Vec3;
+
+/// Light arriving at a point from one sampled point on a light.
+#[derive(Clone, Copy, Debug)]
+pub struct LightSample {
+    /// Unit direction to the light, world space.
+    pub wi: Vec3,
+    /// Incident radiance divided by the solid-angle pdf (for point lights: intensity / (d^2 pmf)).
+    pub weight: Rgb,
+    /// Solid-angle pdf of `wi` (the pick probability for point lights).
+    pub pdf: f32,
+    /// True for point lights.
+    pub delta: bool,
+}
+
+/// Picks a light in proportion to its power and a point uniformly on it, and traces the shadow ray.
+///
+/// The solid angle of the area element is `dA cos(alpha) / d^2` (the report's equation 14), so
+/// `weight = L / pdf = L A cos(alpha) / (d^2 p_light)` as in its equation 15.
+pub fn sample_light(tracer: &mut Tracer, its: &Intersection, rng: &mut SampleStream) -> Option<LightSample> {
+    let scene = tracer.scene;
+    let (index, pmf, u_pick) = scene.lights.pick(rng.next_1d())?;
+    let light = &scene.lights.lights[index];
+    let lp = light.sample_point(&scene.geometry, u_pick, rng.next_2d());
+    let d = lp.p - its.sp.p;
+    let dist2 = d.length_squared();
+    if !(dist2 > 0.0) || !dist2.is_finite() {
+        return None;
+    }
+    let wi = d / dist2.sqrt();
+    let (weight, pdf, delta) = match light {
+        Light::Area { .. } => {
+            let cos_l = -wi.dot(lp.n);
+            if !(cos_l > 0.0) {
+                return None;
+            }
+            let pdf = pmf * lp.pdf_area * dist2 / cos_l;
+            (lp.emission / pdf, pdf, false)
+        }
+        Light::Point { .. } => (lp.emission / (dist2 * pmf), pmf, true),
+    };
+    if !(pdf > 0.0) || !pdf.is_finite() || weight == Rgb::ZERO {
+        return None;
+    }
+    tracer.unoccluded(&its.sp, lp.p, lp.p_err, lp.n).then_some(LightSample { wi, weight, pdf, delta })
+}
+
+/// Solid-angle pdf with which [`sample_light`] would choose the point `its` on an area light, seen from
+/// `from` (for multiple importance sampling).
+pub fn light_pdf(tracer: &Tracer, its: &Intersection, from: Vec3) -> f32 {
+    let scene = tracer.scene;
+    let Some(li) = its.info.light else { return 0.0 };
+    let Light::Area { sampler, .. } = &scene.lights.lights[li as usize] else { return 0.0 };
+    let d = its.sp.p - from;
+    let dist2 = d.length_squared();
+    let cos_l = (d.normalize_or_zero().dot(its.sp.ng)).abs();
+    if !(cos_l > 0.0) {
+        return 0.0;
+    }
+    scene.lights.pmf(li as usize) / sampler.area() * dist2 / cos_l
+}

@@ -1,0 +1,206 @@
+//! The report's five-term split of the rendering equation (its equation 12), one estimator per term:
+//!
+//! 1. emission seen directly or through chains of specular vertices: paths `E S* L`;
+//! 2. direct diffuse light by shadow rays at the first vertex: `E D L`;
+//! 3. indirect diffuse light by cosine-weighted sampling ended by Russian roulette: `E D (S* D)+ ... L`;
+//! 4. indirect specular and transmitted light, everything seen through specular vertices that reaches a
+//!    diffuse one: `E S+ D ... L`;
+//! 5. caustics at the first vertex from the photon map: `E D S+ L`.
+//!
+//! Each vertex is classified by the lobe that scatters there (a blend of diffuse and specular splits into
+//! both), so every light path is counted by exactly one term and the five sum to the full solution.
+//! Emission found after a diffuse vertex is never added: direct light is counted by the shadow rays,
+//! light through specular chains by the photon map. Each sub-estimator draws from its own random stream,
+//! so a term rendered alone is bit-identical to that term of a full render.
+
+use super::direct::sample_light;
+use super::{Integrator, Tracer};
+use crate::bsdf::{Bsdf, Lobes, Transport};
+use crate::geometry::{Frame, Ray};
+use crate::sampler::SampleStream;
+use crate::scene::desc::{FiveTermDesc, Rgb};
+use crate::scene::render_scene::Intersection;
+use glam::Vec3;
+use std::sync::Arc;
+
+/// Specular vertices after which Russian roulette may end a specular chain.
+const SPECULAR_RR_DEPTH: u32 = 8;
+
+/// Caustic radiance at a diffuse point (term 5), from a photon map.
+pub trait CausticLookup: Send + Sync {
+    /// Outgoing caustic radiance towards `wo` (local) at `its`, through the diffuse lobes of `bsdf`.
+    fn radiance(&self, its: &Intersection, frame: &Frame, wo: Vec3, bsdf: &dyn Bsdf) -> Rgb;
+}
+
+/// The five-term integrator.
+#[derive(Clone)]
+pub struct FiveTerm {
+    /// Parameters from the scene file and the command line.
+    pub params: FiveTermDesc,
+    /// The caustic photon map, when the scene has one.
+    pub caustics: Option<Arc<dyn CausticLookup>>,
+}
+
+impl FiveTerm {
+    fn on(&self, term: u8) -> bool {
+        self.params.terms & (1 << (term - 1)) != 0
+    }
+
+    /// Term 2 at one vertex: `shadow_rays` light samples through the diffuse lobes.
+    fn direct(&self, tr: &mut Tracer, its: &Intersection, frame: &Frame, wo: Vec3, bsdf: &dyn Bsdf, rng: &mut SampleStream) -> Rgb {
+        let n = self.params.shadow_rays.max(1);
+        let mut sum = Rgb::ZERO;
+        for _ in 0..n {
+            if let Some(ls) = sample_light(tr, its, rng) {
+                let wi = frame.to_local(ls.wi);
+                sum += bsdf.eval(wo, wi, Lobes::DIFFUSE) * wi.z.abs() * ls.weight;
+            }
+        }
+        sum / n as f32
+    }
+
+    fn caustic(&self, its: &Intersection, frame: &Frame, wo: Vec3, bsdf: &dyn Bsdf) -> Rgb {
+        self.caustics.as_ref().map_or(Rgb::ZERO, |c| c.radiance(its, frame, wo, bsdf))
+    }
+
+    /// Everything reflected by the diffuse lobes at a vertex: direct, caustic and indirect light.
+    #[allow(clippy::too_many_arguments)]
+    fn diffuse_reflected(
+        &self,
+        tr: &mut Tracer,
+        its: &Intersection,
+        frame: &Frame,
+        wo: Vec3,
+        bsdf: &dyn Bsdf,
+        rng: &mut SampleStream,
+        depth: u32,
+    ) -> Rgb {
+        self.direct(tr, its, frame, wo, bsdf, rng)
+            + self.caustic(its, frame, wo, bsdf)
+            + self.indirect(tr, its, frame, wo, bsdf, rng, depth)
+    }
+
+    /// Term 3 at one vertex: light that has been diffusely reflected at least once more, by a
+    /// cosine-weighted direction (the diffuse BSDF's own sampling) and the specular chain behind it.
+    /// `depth` counts the diffuse vertices on the path so far.
+    #[allow(clippy::too_many_arguments)]
+    fn indirect(
+        &self,
+        tr: &mut Tracer,
+        its: &Intersection,
+        frame: &Frame,
+        wo: Vec3,
+        bsdf: &dyn Bsdf,
+        rng: &mut SampleStream,
+        depth: u32,
+    ) -> Rgb {
+        // Termination: a fixed number of diffuse bounces, or unbiased Russian roulette.
+        let mut scale = 1.0;
+        match self.params.max_bounces {
+            Some(n) if depth >= n => return Rgb::ZERO,
+            Some(_) => {}
+            None => {
+                let p = self.params.rr_termination;
+                if rng.next_1d() < p {
+                    return Rgb::ZERO;
+                }
+                scale = 1.0 / (1.0 - p);
+            }
+        }
+        let Some(bs) = bsdf.sample(wo, rng.next_1d(), rng.next_2d(), Lobes::DIFFUSE, Transport::Radiance) else {
+            return Rgb::ZERO;
+        };
+        let mut throughput = bs.weight * scale;
+        let mut ray = its.sp.spawn(frame.to_world(bs.wi));
+        let mut result = Rgb::ZERO;
+        let mut specular = 0;
+        while let Some(y) = tr.intersect(&ray, f32::INFINITY) {
+            let b = tr.scene.bsdf(&y);
+            let fy = y.sp.frame();
+            let wo_y = fy.to_local(-ray.d);
+            if b.lobes().intersects(Lobes::DIFFUSE) {
+                result += throughput * self.diffuse_reflected(tr, &y, &fy, wo_y, b, rng, depth + 1);
+            }
+            match self.specular_step(&y, &fy, wo_y, b, rng, &mut throughput, &mut specular) {
+                Some(r) => ray = r,
+                None => break,
+            }
+        }
+        result
+    }
+
+    /// Continues a path through the specular lobes of a vertex, with Russian roulette on long chains.
+    #[allow(clippy::too_many_arguments)]
+    fn specular_step(
+        &self,
+        its: &Intersection,
+        frame: &Frame,
+        wo: Vec3,
+        bsdf: &dyn Bsdf,
+        rng: &mut SampleStream,
+        throughput: &mut Rgb,
+        count: &mut u32,
+    ) -> Option<Ray> {
+        if !bsdf.lobes().intersects(Lobes::SPECULAR) {
+            return None;
+        }
+        let bs = bsdf.sample(wo, rng.next_1d(), rng.next_2d(), Lobes::SPECULAR, Transport::Radiance)?;
+        *throughput *= bs.weight;
+        *count += 1;
+        if *count > SPECULAR_RR_DEPTH {
+            let q = throughput.max_element().min(0.95);
+            if !(rng.next_1d() < q) {
+                return None;
+            }
+            *throughput /= q;
+        }
+        (*throughput != Rgb::ZERO).then(|| its.sp.spawn(frame.to_world(bs.wi)))
+    }
+}
+
+impl Integrator for FiveTerm {
+    fn groups(&self) -> usize {
+        5
+    }
+
+    fn sample(&self, tr: &mut Tracer, ray: Ray, t_max: f32, rng: &mut SampleStream, out: &mut [Rgb]) {
+        let (mut ray, mut t_max) = (ray, t_max);
+        let mut throughput = Rgb::ONE;
+        let mut specular = 0u32;
+        let need_chain = self.on(1) || self.on(4);
+        for vertex in 0u64.. {
+            let Some(its) = tr.intersect(&ray, t_max) else { break };
+            t_max = f32::INFINITY;
+            let wo_world = -ray.d;
+            if self.on(1) {
+                out[0] += throughput * tr.scene.emitted(&its, wo_world);
+            }
+            let bsdf = tr.scene.bsdf(&its);
+            let frame = its.sp.frame();
+            let wo = frame.to_local(wo_world);
+            let vr = rng.child(vertex);
+            if bsdf.lobes().intersects(Lobes::DIFFUSE) {
+                if specular == 0 {
+                    if self.on(2) {
+                        out[1] += throughput * self.direct(tr, &its, &frame, wo, bsdf, &mut vr.child(2));
+                    }
+                    if self.on(5) {
+                        out[4] += throughput * self.caustic(&its, &frame, wo, bsdf);
+                    }
+                    if self.on(3) {
+                        out[2] += throughput * self.indirect(tr, &its, &frame, wo, bsdf, &mut vr.child(3), 1);
+                    }
+                } else if self.on(4) {
+                    out[3] += throughput * self.diffuse_reflected(tr, &its, &frame, wo, bsdf, &mut vr.child(4), 1);
+                }
+            }
+            if !need_chain && specular == 0 {
+                break;
+            }
+            match self.specular_step(&its, &frame, wo, bsdf, &mut vr.child(1), &mut throughput, &mut specular) {
+                Some(r) => ray = r,
+                None => break,
+            }
+        }
+    }
+}

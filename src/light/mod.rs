@@ -1,0 +1,148 @@
+//! Light sources: Lambertian area lights on shapes and isotropic point lights, chosen in proportion to
+//! their power.
+
+mod area;
+
+pub use area::AreaSampler;
+
+use crate::geometry::{Geometry, Shape};
+use crate::scene::desc::Rgb;
+use glam::{Vec2, Vec3};
+use std::f32::consts::PI;
+
+/// A light.
+#[derive(Clone, Debug)]
+pub enum Light {
+    /// A one-sided Lambertian emitter covering a shape; emits on the side its normal points to.
+    Area {
+        /// The shape it covers.
+        shape: u32,
+        /// Emitted radiance.
+        radiance: Rgb,
+        /// Uniform area sampling of the shape.
+        sampler: AreaSampler,
+        /// True when the shape's normals are flipped (emission on the other side).
+        flip: bool,
+    },
+    /// An isotropic point light.
+    Point {
+        /// Position.
+        position: Vec3,
+        /// Radiant intensity, W/sr.
+        intensity: Rgb,
+    },
+}
+
+/// A point chosen on a light.
+#[derive(Clone, Copy, Debug)]
+pub struct LightPoint {
+    /// Position.
+    pub p: Vec3,
+    /// Rounding-error bound of `p`.
+    pub p_err: Vec3,
+    /// Unit normal of the emitting side; zero for point lights.
+    pub n: Vec3,
+    /// Radiance leaving an area light on its front side, or the intensity of a point light.
+    pub emission: Rgb,
+    /// Area-measure density of `p` (1 for point lights, which are Dirac).
+    pub pdf_area: f32,
+}
+
+impl Light {
+    /// Emitted flux in watts: `pi L A` for a one-sided Lambertian emitter (the report's equation 13
+    /// integrated over the hemisphere), `4 pi I` for a point light.
+    pub fn power(&self) -> Rgb {
+        match self {
+            Light::Area { radiance, sampler, .. } => PI * sampler.area() * *radiance,
+            Light::Point { intensity, .. } => 4.0 * PI * *intensity,
+        }
+    }
+
+    /// True for lights that cannot be hit by a ray.
+    pub fn is_delta(&self) -> bool {
+        matches!(self, Light::Point { .. })
+    }
+
+    /// A point on the light, uniform in area.
+    pub fn sample_point(&self, geometry: &Geometry, u_pick: f32, u: Vec2) -> LightPoint {
+        match self {
+            Light::Area { shape, radiance, sampler, flip } => {
+                let s = sampler.sample(&geometry.shapes[*shape as usize], u_pick, u);
+                let n = if *flip { -s.n } else { s.n };
+                LightPoint { p: s.p, p_err: s.p_err, n, emission: *radiance, pdf_area: 1.0 / sampler.area() }
+            }
+            Light::Point { position, intensity } => {
+                LightPoint { p: *position, p_err: Vec3::ZERO, n: Vec3::ZERO, emission: *intensity, pdf_area: 1.0 }
+            }
+        }
+    }
+}
+
+/// All lights of a scene with the power-proportional selection distribution.
+#[derive(Clone, Debug, Default)]
+pub struct LightSet {
+    /// The lights.
+    pub lights: Vec<Light>,
+    cdf: Vec<f32>,
+    pmf: Vec<f32>,
+}
+
+/// Scalar power used for light selection: the mean over the RGB channels.
+fn scalar(c: Rgb) -> f32 {
+    (c.x + c.y + c.z) / 3.0
+}
+
+impl LightSet {
+    /// Builds the selection distribution; lights of zero power are never chosen.
+    pub fn new(lights: Vec<Light>) -> Self {
+        let powers: Vec<f32> = lights.iter().map(|l| scalar(l.power()).max(0.0)).collect();
+        let total: f32 = powers.iter().sum();
+        let pmf: Vec<f32> = if total > 0.0 && total.is_finite() {
+            powers.iter().map(|p| p / total).collect()
+        } else {
+            vec![0.0; lights.len()]
+        };
+        let mut acc = 0.0;
+        let cdf = pmf
+            .iter()
+            .map(|p| {
+                acc += p;
+                acc
+            })
+            .collect();
+        Self { lights, cdf, pmf }
+    }
+
+    /// True when no light can contribute.
+    pub fn is_empty(&self) -> bool {
+        self.pmf.iter().all(|&p| p == 0.0)
+    }
+
+    /// Picks a light with probability proportional to its power; returns its index, probability and the
+    /// remapped uniform number.
+    pub fn pick(&self, u: f32) -> Option<(usize, f32, f32)> {
+        if self.is_empty() {
+            return None;
+        }
+        let i = self.cdf.partition_point(|&c| c <= u).min(self.cdf.len() - 1);
+        let i = (i..self.pmf.len()).chain((0..i).rev()).find(|&j| self.pmf[j] > 0.0)?;
+        let lo = if i == 0 { 0.0 } else { self.cdf[i - 1] };
+        let remapped = ((u - lo) / self.pmf[i]).clamp(0.0, 1.0 - f32::EPSILON);
+        Some((i, self.pmf[i], remapped))
+    }
+
+    /// Probability that [`LightSet::pick`] chooses light `i`.
+    pub fn pmf(&self, i: usize) -> f32 {
+        self.pmf.get(i).copied().unwrap_or(0.0)
+    }
+
+    /// Total emitted flux.
+    pub fn total_power(&self) -> Rgb {
+        self.lights.iter().map(Light::power).sum()
+    }
+}
+
+/// True when `shape` can carry an area light.
+pub fn can_emit(shape: &Shape) -> bool {
+    AreaSampler::new(shape).area() > 0.0
+}

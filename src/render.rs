@@ -1,0 +1,165 @@
+//! The render loop: passes of samples over small tiles in parallel, merged exactly into the film.
+
+use crate::film::Film;
+use crate::integrator::{Integrator, Tracer};
+use crate::sampler::SampleStream;
+use crate::scene::desc::{FilterDesc, Rgb};
+use crate::scene::render_scene::RenderScene;
+use glam::Vec2;
+use rayon::prelude::*;
+use std::time::{Duration, Instant};
+
+/// Tile edge in pixels (the report found row-parallel loads unbalanced).
+pub const TILE: u32 = 16;
+
+/// How to render.
+#[derive(Clone, Debug)]
+pub struct RenderOptions {
+    /// Samples per pixel (the target when `time_limit` is set: rendering stops at whichever comes first,
+    /// unless `spp` is 0, meaning no sample limit).
+    pub spp: u32,
+    /// First sample index (to render a sample range).
+    pub first_sample: u32,
+    /// Time budget; passes run until it is spent.
+    pub time_limit: Option<Duration>,
+    /// Sampler seed.
+    pub seed: u64,
+    /// Random positions inside the pixel (off: pixel centres).
+    pub antialias: bool,
+    /// Pixel filter.
+    pub filter: FilterDesc,
+}
+
+/// Reports progress in pixel-samples done (called from worker threads after each tile).
+pub type Progress<'a> = &'a (dyn Fn(u64) + Sync);
+
+/// What the render loop counted.
+#[derive(Clone, Debug, Default)]
+pub struct RenderStats {
+    /// Rays traced.
+    pub rays: u64,
+    /// Samples whose value was NaN or infinite and was dropped.
+    pub nan_samples: u64,
+    /// Wall time of the sample loop.
+    pub render_time: Duration,
+    /// Passes run.
+    pub passes: u32,
+}
+
+/// A pixel-filter offset from the pixel centre, importance-sampled from the filter.
+fn filter_offset(filter: FilterDesc, rng: &mut SampleStream) -> Vec2 {
+    match filter {
+        FilterDesc::Box => rng.next_2d() - Vec2::splat(0.5),
+        // Tent of radius 1: the sum of two uniforms on [-0.5, 0.5] per axis.
+        FilterDesc::Tent => rng.next_2d() + rng.next_2d() - Vec2::ONE,
+        // Mitsuba's Gaussian: stddev 0.5, truncated at 4 stddev; Box-Muller with rejection.
+        FilterDesc::Gaussian => loop {
+            let u = rng.next_2d();
+            let r = 0.5 * (-2.0 * (1.0 - u.x).ln()).sqrt();
+            let phi = std::f32::consts::TAU * u.y;
+            let o = Vec2::new(r * phi.cos(), r * phi.sin());
+            if o.x.abs() <= 2.0 && o.y.abs() <= 2.0 {
+                break o;
+            }
+        },
+    }
+}
+
+/// Renders samples `[s0, s1)` of every pixel into `film`; returns rays traced and NaN samples.
+fn render_pass(
+    scene: &RenderScene,
+    integrator: &dyn Integrator,
+    film: &mut Film,
+    opts: &RenderOptions,
+    s0: u32,
+    s1: u32,
+    progress: Option<Progress>,
+) -> (u64, u64) {
+    let (w, h) = (film.width, film.height);
+    let tiles: Vec<(u32, u32)> = (0..h.div_ceil(TILE)).flat_map(|ty| (0..w.div_ceil(TILE)).map(move |tx| (tx, ty))).collect();
+    let groups = integrator.groups();
+    let results: Vec<_> = tiles
+        .par_iter()
+        .map(|&(tx, ty)| {
+            let (x0, y0) = (tx * TILE, ty * TILE);
+            let (tw, th) = (TILE.min(w - x0), TILE.min(h - y0));
+            let mut tile = film.tile(x0, y0, tw, th);
+            let mut tracer = Tracer::new(scene);
+            let mut nan = 0u64;
+            let mut values = vec![Rgb::ZERO; groups];
+            for py in 0..th {
+                for px in 0..tw {
+                    let (x, y) = (x0 + px, y0 + py);
+                    let pixel = y as u64 * w as u64 + x as u64;
+                    for s in s0..s1 {
+                        let mut rng = SampleStream::new(opts.seed, pixel, s as u64);
+                        let centre = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+                        let pos = if opts.antialias { centre + filter_offset(opts.filter, &mut rng) } else { centre };
+                        let (ray, t_max) = scene.camera.ray(pos);
+                        values.iter_mut().for_each(|v| *v = Rgb::ZERO);
+                        integrator.sample(&mut tracer, ray, t_max, &mut rng.child(u64::MAX), &mut values);
+                        if values.iter().all(|v| v.is_finite()) {
+                            tile.add(px, py, &values);
+                        } else {
+                            nan += 1;
+                        }
+                    }
+                }
+            }
+            if let Some(p) = progress {
+                p((tw * th) as u64 * (s1 - s0) as u64);
+            }
+            (tile, tracer.rays, nan)
+        })
+        .collect();
+    let (mut rays, mut nan) = (0, 0);
+    for (tile, r, n) in &results {
+        film.merge_tile(tile);
+        rays += r;
+        nan += n;
+    }
+    film.spp += (s1 - s0) as u64;
+    (rays, nan)
+}
+
+/// Renders the scene; with a time limit, passes of growing size run until the budget is spent.
+///
+/// `integrator_for_pass(i)` gives the integrator of pass `i` (progressive photon mapping builds a new
+/// photon map with a smaller radius for every pass).
+pub fn render(
+    scene: &RenderScene,
+    integrator_for_pass: &mut dyn FnMut(u32) -> std::sync::Arc<dyn Integrator>,
+    opts: &RenderOptions,
+    progress: Option<Progress>,
+) -> (Film, RenderStats) {
+    let first = integrator_for_pass(0);
+    let mut film = Film::new(scene.camera.width, scene.camera.height, first.groups(), scene.radiance_scale());
+    let mut integrator = Some(first);
+    let mut stats = RenderStats::default();
+    let start = Instant::now();
+    let target = if opts.spp == 0 { u32::MAX } else { opts.spp };
+    let mut done = 0u32;
+    let mut pass_spp = if opts.time_limit.is_some() { 1 } else { target.min(16) };
+    while done < target {
+        let n = pass_spp.min(target - done);
+        let s0 = opts.first_sample + done;
+        let current = integrator.take().unwrap_or_else(|| integrator_for_pass(stats.passes));
+        let (rays, nan) = render_pass(scene, current.as_ref(), &mut film, opts, s0, s0 + n, progress);
+        done += n;
+        stats.rays += rays;
+        stats.nan_samples += nan;
+        stats.passes += 1;
+        if let Some(limit) = opts.time_limit {
+            let elapsed = start.elapsed();
+            if elapsed >= limit {
+                break;
+            }
+            // Size the next pass to fit the remaining budget at the observed speed.
+            let per_sample = elapsed.as_secs_f64() / done as f64;
+            let left = (limit - elapsed).as_secs_f64();
+            pass_spp = ((left / per_sample * 0.9) as u32).clamp(1, pass_spp.saturating_mul(2));
+        }
+    }
+    stats.render_time = start.elapsed();
+    (film, stats)
+}

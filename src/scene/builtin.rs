@@ -1,0 +1,75 @@
+//! Small scenes built in code, for tests that need a scene without a file.
+
+use super::desc::*;
+use crate::geometry::{Quad, Shape, Sphere};
+use glam::{Affine3A, Vec3};
+
+fn quad(origin: Vec3, eu: Vec3, ev: Vec3) -> Shape {
+    Shape::Quad(Quad { origin, edge_u: eu, edge_v: ev })
+}
+
+fn shape(shape: Shape, bsdf: usize, emitter: Option<Rgb>) -> ShapeDesc {
+    ShapeDesc {
+        shape,
+        bsdf,
+        emitter: emitter.map(|radiance| AreaEmitterDesc { radiance }),
+        flip_normals: false,
+        loc: SourceLoc::default(),
+    }
+}
+
+/// A camera at `origin` looking at `target` (Mitsuba's `lookat` with up +y).
+pub fn camera(origin: Vec3, target: Vec3, fov: f32, width: u32, height: u32, spp: u32) -> CameraDesc {
+    let dir = (target - origin).normalize();
+    let left = Vec3::Y.cross(dir).normalize();
+    let up = dir.cross(left);
+    CameraDesc {
+        to_world: Affine3A::from_cols(left.into(), up.into(), dir.into(), origin.into()),
+        fov,
+        fov_axis: FovAxis::X,
+        near_clip: 1e-2,
+        far_clip: 1e4,
+        width,
+        height,
+        filter: FilterDesc::Box,
+        spp,
+        seed: 0,
+    }
+}
+
+/// A Cornell box spanning `[-1, 1]^3` (open at +z) with a ceiling light, red left and green right walls,
+/// and two diffuse spheres; `extra` adds shapes (with BSDF indices from 4 on, appended to `bsdfs`).
+pub fn cornell_box(width: u32, height: u32, spp: u32) -> SceneDesc {
+    let white = 0;
+    let red = 1;
+    let green = 2;
+    let light = 3;
+    let bsdfs = vec![
+        BsdfDesc::Diffuse { reflectance: Rgb::new(0.73, 0.73, 0.73) },
+        BsdfDesc::Diffuse { reflectance: Rgb::new(0.63, 0.065, 0.05) },
+        BsdfDesc::Diffuse { reflectance: Rgb::new(0.14, 0.45, 0.091) },
+        BsdfDesc::Diffuse { reflectance: Rgb::ZERO },
+    ];
+    let shapes = vec![
+        // Floor, ceiling, back wall (normals pointing into the box).
+        shape(quad(Vec3::new(-1.0, -1.0, 1.0), Vec3::new(2.0, 0.0, 0.0), Vec3::new(0.0, 0.0, -2.0)), white, None),
+        shape(quad(Vec3::new(-1.0, 1.0, -1.0), Vec3::new(2.0, 0.0, 0.0), Vec3::new(0.0, 0.0, 2.0)), white, None),
+        shape(quad(Vec3::new(-1.0, -1.0, -1.0), Vec3::new(2.0, 0.0, 0.0), Vec3::new(0.0, 2.0, 0.0)), white, None),
+        shape(quad(Vec3::new(-1.0, -1.0, 1.0), Vec3::new(0.0, 0.0, -2.0), Vec3::new(0.0, 2.0, 0.0)), red, None),
+        shape(quad(Vec3::new(1.0, -1.0, -1.0), Vec3::new(0.0, 0.0, 2.0), Vec3::new(0.0, 2.0, 0.0)), green, None),
+        shape(
+            quad(Vec3::new(-0.25, 0.99, -0.25), Vec3::new(0.5, 0.0, 0.0), Vec3::new(0.0, 0.0, 0.5)),
+            light,
+            Some(Rgb::new(17.0, 12.0, 4.0)),
+        ),
+        shape(Shape::Sphere(Sphere { center: Vec3::new(-0.45, -0.6, -0.3), radius: 0.4 }), white, None),
+        shape(Shape::Sphere(Sphere { center: Vec3::new(0.45, -0.6, 0.3), radius: 0.4 }), white, None),
+    ];
+    SceneDesc {
+        shapes,
+        bsdfs,
+        point_lights: Vec::new(),
+        camera: camera(Vec3::new(0.0, 0.0, 3.9), Vec3::ZERO, 39.3, width, height, spp),
+        integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+    }
+}

@@ -1,0 +1,133 @@
+//! The render-ready scene: built once from a [`SceneDesc`], immutable, shared by all threads.
+
+use super::desc::{Rgb, SceneDesc};
+use crate::accel::{self, Accel, AccelError, Backend};
+use crate::bsdf::{build_bsdf, Bsdf, Lobes};
+use crate::camera::Camera;
+use crate::geometry::{Aabb, Geometry, Hit, Ray, SurfacePoint};
+use crate::light::{Light, LightSet};
+use std::time::{Duration, Instant};
+
+/// Per-shape render data.
+#[derive(Clone, Copy, Debug)]
+pub struct ShapeInfo {
+    /// Index into [`RenderScene::bsdfs`].
+    pub bsdf: u32,
+    /// Index into the light set when the shape emits.
+    pub light: Option<u32>,
+    /// Normals point inwards.
+    pub flip: bool,
+}
+
+/// A scene ready for rendering.
+pub struct RenderScene {
+    /// The shapes, in world space.
+    pub geometry: Geometry,
+    /// The intersection backend.
+    pub accel: Box<dyn Accel>,
+    /// All BSDFs.
+    pub bsdfs: Vec<Box<dyn Bsdf>>,
+    /// Per-shape data, indexed like `geometry.shapes`.
+    pub shapes: Vec<ShapeInfo>,
+    /// The lights.
+    pub lights: LightSet,
+    /// The camera.
+    pub camera: Camera,
+    /// Bounds of all shapes.
+    pub bounds: Aabb,
+    /// Time spent building the accelerator.
+    pub accel_build_time: Duration,
+}
+
+/// An intersection with everything the integrators need.
+#[derive(Clone, Copy, Debug)]
+pub struct Intersection {
+    /// The raw hit.
+    pub hit: Hit,
+    /// The rebuilt surface point, with normals flipped for shapes with inward normals.
+    pub sp: SurfacePoint,
+    /// Per-shape data.
+    pub info: ShapeInfo,
+}
+
+impl RenderScene {
+    /// Builds the scene with the chosen intersection backend.
+    pub fn build(desc: &SceneDesc, backend: Backend) -> Result<Self, AccelError> {
+        let geometry = Geometry { shapes: desc.shapes.iter().map(|s| s.shape.clone()).collect() };
+        let start = Instant::now();
+        let accel = accel::build(backend, &geometry)?;
+        let accel_build_time = start.elapsed();
+        let bsdfs = desc.bsdfs.iter().map(build_bsdf).collect();
+        let mut lights = Vec::new();
+        let mut shapes = Vec::with_capacity(desc.shapes.len());
+        for (i, s) in desc.shapes.iter().enumerate() {
+            let light = s.emitter.as_ref().map(|e| {
+                lights.push(Light::Area {
+                    shape: i as u32,
+                    radiance: e.radiance,
+                    sampler: crate::light::AreaSampler::new(&s.shape),
+                    flip: s.flip_normals,
+                });
+                (lights.len() - 1) as u32
+            });
+            shapes.push(ShapeInfo { bsdf: s.bsdf as u32, light, flip: s.flip_normals });
+        }
+        lights.extend(desc.point_lights.iter().map(|p| Light::Point { position: p.position, intensity: p.intensity }));
+        let bounds = geometry.bounds();
+        Ok(Self {
+            geometry,
+            accel,
+            bsdfs,
+            shapes,
+            lights: LightSet::new(lights),
+            camera: Camera::new(&desc.camera),
+            bounds,
+            accel_build_time,
+        })
+    }
+
+    /// The closest intersection along `ray` before `t_max`.
+    pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Intersection> {
+        let hit = self.accel.intersect(ray, t_max)?;
+        let mut sp = self.geometry.surface_point(ray, &hit);
+        let info = self.shapes[hit.shape as usize];
+        if info.flip {
+            sp.ng = -sp.ng;
+            sp.ns = -sp.ns;
+        }
+        Some(Intersection { hit, sp, info })
+    }
+
+    /// The BSDF of an intersection.
+    pub fn bsdf(&self, its: &Intersection) -> &dyn Bsdf {
+        self.bsdfs[its.info.bsdf as usize].as_ref()
+    }
+
+    /// Radiance emitted by the intersected surface towards `w` (a unit vector pointing away from it).
+    pub fn emitted(&self, its: &Intersection, w: glam::Vec3) -> Rgb {
+        match its.info.light.map(|l| &self.lights.lights[l as usize]) {
+            Some(Light::Area { radiance, .. }) if its.sp.ng.dot(w) > 0.0 => *radiance,
+            _ => Rgb::ZERO,
+        }
+    }
+
+    /// True when some shape has a specular lobe (a potential caustic caster).
+    pub fn has_specular(&self) -> bool {
+        self.shapes.iter().any(|s| self.bsdfs[s.bsdf as usize].lobes().intersects(Lobes::SPECULAR))
+    }
+
+    /// The brightest emitted radiance or point intensity over the scene's size squared: the film's
+    /// fixed-point reference.
+    pub fn radiance_scale(&self) -> f32 {
+        let diag = self.bounds.extent().length().max(f32::MIN_POSITIVE);
+        self.lights
+            .lights
+            .iter()
+            .map(|l| match l {
+                Light::Area { radiance, .. } => radiance.max_element(),
+                Light::Point { intensity, .. } => intensity.max_element() / (0.01 * diag).powi(2),
+            })
+            .filter(|v| v.is_finite())
+            .fold(0.0f32, f32::max)
+    }
+}
