@@ -73,3 +73,17 @@ pub fn cornell_box(width: u32, height: u32, spp: u32) -> SceneDesc {
         integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
     }
 }
+
+/// The furnace: a closed sphere of radius 1, inward normals, diffuse albedo `albedo`, emitting `emission`,
+/// with the camera at its centre. The radiance is `emission / (1 - albedo)` everywhere.
+pub fn furnace(albedo: f32, emission: f32, width: u32, height: u32) -> SceneDesc {
+    let mut s = shape(Shape::Sphere(Sphere { center: Vec3::ZERO, radius: 1.0 }), 0, Some(Rgb::splat(emission)));
+    s.flip_normals = true;
+    SceneDesc {
+        shapes: vec![s],
+        bsdfs: vec![BsdfDesc::Diffuse { reflectance: Rgb::splat(albedo) }],
+        point_lights: Vec::new(),
+        camera: camera(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0), 90.0, width, height, 16),
+        integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+    }
+}

@@ -1,0 +1,114 @@
+//! Helpers shared by the integration tests: rendering a description in memory and comparing images
+//! statistically.
+#![allow(dead_code)]
+
+use caustic::accel::Backend;
+use caustic::film::Film;
+use caustic::integrator::{FiveTerm, Integrator, PathTracer};
+use caustic::render::{render, RenderOptions};
+use caustic::scene::desc::{IntegratorDesc, SceneDesc};
+use caustic::scene::render_scene::RenderScene;
+use std::sync::Arc;
+
+/// The integrator a description asks for (term 5 without a photon map).
+pub fn integrator(desc: &SceneDesc) -> Arc<dyn Integrator> {
+    match &desc.integrator {
+        IntegratorDesc::Path { max_depth, rr_depth } => {
+            Arc::new(PathTracer { max_depth: *max_depth, rr_depth: *rr_depth })
+        }
+        IntegratorDesc::FiveTerm(p) => Arc::new(FiveTerm { params: p.clone(), caustics: None }),
+    }
+}
+
+/// Renders samples `[first, first + spp)` with `threads` worker threads.
+pub fn render_range(desc: &SceneDesc, backend: Backend, first: u32, spp: u32, seed: u64, threads: usize) -> Film {
+    let scene = RenderScene::build(desc, backend).expect("scene builds");
+    let it = integrator(desc);
+    let opts = RenderOptions {
+        spp,
+        first_sample: first,
+        time_limit: None,
+        seed,
+        antialias: true,
+        filter: desc.camera.filter,
+    };
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool");
+    pool.install(|| render(&scene, &mut |_| it.clone(), &opts, None).0)
+}
+
+/// Renders `spp` samples with the default thread count.
+pub fn render_desc(desc: &SceneDesc, backend: Backend, spp: u32, seed: u64) -> Film {
+    render_range(desc, backend, 0, spp, seed, rayon::current_num_threads())
+}
+
+/// Complementary error function (Numerical Recipes' erfcc, relative error < 1.2e-7).
+pub fn erfc(x: f64) -> f64 {
+    let z = x.abs();
+    let t = 1.0 / (1.0 + 0.5 * z);
+    let r = t * (-z * z - 1.26551223
+        + t * (1.00002368
+            + t * (0.37409196
+                + t * (0.09678418
+                    + t * (-0.18628806
+                        + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587 + t * (-0.82215223 + t * 0.17087277)))))))))
+        .exp();
+    if x >= 0.0 { r } else { 2.0 - r }
+}
+
+/// Result of a per-pixel Z-test between two independent renders.
+#[derive(Debug)]
+pub struct ZTest {
+    /// Smallest two-sided p-value over all pixel channels.
+    pub min_p: f64,
+    /// Number of pixel channels tested.
+    pub tests: usize,
+    /// Pixel channels rejected at the Sidak-corrected level.
+    pub rejected: usize,
+}
+
+/// Mitsuba's image regression: a per-pixel, per-channel two-sample Z-test of the means of `a` and `b`,
+/// using each film's own variance estimate, with a Sidak correction for the number of tests.
+pub fn z_test(a: &Film, b: &Film, alpha: f64) -> ZTest {
+    assert_eq!((a.width, a.height), (b.width, b.height));
+    let mut min_p = 1.0f64;
+    let mut tests = 0;
+    let mut ps = Vec::new();
+    for y in 0..a.height {
+        for x in 0..a.width {
+            let (ma, mb) = (a.mean(x, y), b.mean(x, y));
+            let (va, vb) = (a.variance(x, y), b.variance(x, y));
+            for c in 0..3 {
+                let var = va[c] as f64 / a.spp as f64 + vb[c] as f64 / b.spp as f64;
+                let diff = (ma[c] - mb[c]) as f64;
+                if var <= 0.0 {
+                    // Both estimates are noise-free here: they must agree to float precision.
+                    let p = if diff.abs() <= 1e-5 * (ma[c].abs() as f64 + 1e-6) { 1.0 } else { 0.0 };
+                    ps.push(p);
+                } else {
+                    ps.push(erfc(diff.abs() / (2.0 * var).sqrt()));
+                }
+                tests += 1;
+            }
+        }
+    }
+    let level = 1.0 - (1.0 - alpha).powf(1.0 / tests as f64);
+    let mut rejected = 0;
+    for p in ps {
+        min_p = min_p.min(p);
+        if p < level {
+            rejected += 1;
+        }
+    }
+    ZTest { min_p, tests, rejected }
+}
+
+/// Mean of the beauty image over all pixels.
+pub fn image_mean(f: &Film) -> glam::Vec3 {
+    let mut s = glam::DVec3::ZERO;
+    for y in 0..f.height {
+        for x in 0..f.width {
+            s += f.mean(x, y).as_dvec3();
+        }
+    }
+    (s / (f.width * f.height) as f64).as_vec3()
+}
