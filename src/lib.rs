@@ -10,5 +10,6 @@
 pub mod accel;
 pub mod bsdf;
 pub mod geometry;
+pub mod photon;
 pub mod sampling;
 pub mod scene;

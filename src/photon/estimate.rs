@@ -1,0 +1,127 @@
+//! The photon radiance estimate, the report's equation 16 (Jensen 1996): L = sum f(wi) dPhi / (pi r^2),
+//! with an optional normalised filter kernel and a leak guard.
+
+use super::{Photon, PhotonMap};
+use crate::scene::desc::{PhotonFilter, Rgb};
+use glam::Vec3;
+use std::f32::consts::FRAC_1_PI;
+
+/// How the gather radius is chosen.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Gather {
+    /// Every photon within this fixed radius.
+    Fixed(f32),
+    /// The `k` nearest photons, the radius being the distance to the k-th, at most `max_radius` (which may
+    /// be infinite).
+    Nearest {
+        /// Number of photons.
+        k: usize,
+        /// Largest radius searched.
+        max_radius: f32,
+    },
+}
+
+/// Parameters of [`PhotonMap::estimate`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EstimateParams {
+    /// How the radius is chosen.
+    pub gather: Gather,
+    /// Filter kernel.
+    pub filter: PhotonFilter,
+    /// Leak guard: photons whose stored normal has a cosine below this with the query normal are ignored
+    /// (default 0.5, i.e. 60 degrees: a wall next to the floor or a thin surface's back side is rejected
+    /// while a curved surface within the gather disk is kept).
+    pub normal_cos_min: f32,
+    /// Also ignore photons whose `wi` points below the query surface (default true).
+    pub reject_below: bool,
+}
+
+impl EstimateParams {
+    /// The `k` nearest photons within `max_radius`, with the default leak guard.
+    pub fn nearest(k: usize, max_radius: f32, filter: PhotonFilter) -> Self {
+        Self { gather: Gather::Nearest { k, max_radius }, filter, normal_cos_min: 0.5, reject_below: true }
+    }
+
+    /// A fixed radius `r`, with the default leak guard.
+    pub fn fixed(r: f32, filter: PhotonFilter) -> Self {
+        Self { gather: Gather::Fixed(r), filter, normal_cos_min: 0.5, reject_below: true }
+    }
+}
+
+/// The filter kernel K at `s2 = d^2 / r^2`, normalised so that its integral over the unit disk is 1; the
+/// estimate divides by r^2 to normalise over the disk of radius r.
+///
+/// - Box: K = 1 / pi (equation 16).
+/// - Cone (Jensen, k = 1): w = 1 - d / (k r); its disk integral is pi r^2 (1 - 2 / (3k)), so K = 3 (1 - s) / pi.
+/// - Epanechnikov: w = 2 (1 - s^2); the disk integral of 1 - s^2 is pi / 2, so K = 2 (1 - s^2) / pi.
+pub fn kernel(filter: PhotonFilter, s2: f32) -> f32 {
+    match filter {
+        PhotonFilter::Box => FRAC_1_PI,
+        PhotonFilter::Cone => 3.0 * FRAC_1_PI * (1.0 - s2.sqrt()).max(0.0),
+        PhotonFilter::Epanechnikov => 2.0 * FRAC_1_PI * (1.0 - s2).max(0.0),
+    }
+}
+
+impl PhotonMap {
+    /// Reflected radiance at `p` (surface normal `n`, facing the viewer) from the photons:
+    /// L = sum K(d / r) f_d(wi) dPhi / r^2 (equation 16 with a normalised kernel K, see [`kernel`]).
+    ///
+    /// `f_d(wi)` is the diffuse BSDF (without cosine) for a world-space `wi`; `f_d = 1` gives irradiance.
+    /// With [`Gather::Nearest`] and k photons found, the k-th photon only sets the radius and is left out of
+    /// the sum: the k - 1 photons inside are then uniform in the disk for locally uniform density, so
+    /// E[(k - 1) / (pi r_k^2)] is exactly the density (E[1 / Gamma(k)] = 1 / (k - 1)), whereas equation 16 as
+    /// written overestimates by k / (k - 1). With fewer than k found, r is `max_radius` and all are summed
+    /// (if `max_radius` is infinite, the farthest photon found sets r and is left out).
+    /// `scratch` holds the neighbours between calls (no allocation once grown).
+    pub fn estimate(
+        &self,
+        p: Vec3,
+        n: Vec3,
+        f_d: impl Fn(Vec3) -> Rgb,
+        params: &EstimateParams,
+        scratch: &mut Vec<(f32, u32)>,
+    ) -> Rgb {
+        let mut sum = Rgb::ZERO;
+        let r2;
+        match params.gather {
+            Gather::Fixed(r) => {
+                r2 = r * r;
+                self.within_radius(p, r, |ph, d2| sum += contribution(ph, d2 / r2, n, &f_d, params));
+            }
+            Gather::Nearest { k, max_radius } => {
+                self.k_nearest(p, k, max_radius, scratch);
+                let found = if scratch.len() < k && max_radius.is_finite() {
+                    r2 = max_radius * max_radius;
+                    &scratch[..]
+                } else {
+                    r2 = scratch.last().map_or(0.0, |&(d2, _)| d2);
+                    &scratch[..scratch.len().saturating_sub(1)]
+                };
+                for &(d2, i) in found {
+                    sum += contribution(&self.photons()[i as usize], d2 / r2, n, &f_d, params);
+                }
+            }
+        }
+        if r2 > 0.0 && r2.is_finite() {
+            sum / r2
+        } else {
+            Rgb::ZERO
+        }
+    }
+
+    /// Irradiance at `p`: [`PhotonMap::estimate`] with `f_d = 1`.
+    pub fn irradiance(&self, p: Vec3, n: Vec3, params: &EstimateParams, scratch: &mut Vec<(f32, u32)>) -> Rgb {
+        self.estimate(p, n, |_| Rgb::ONE, params, scratch)
+    }
+}
+
+fn contribution(ph: &Photon, s2: f32, n: Vec3, f_d: &impl Fn(Vec3) -> Rgb, params: &EstimateParams) -> Rgb {
+    if ph.normal().dot(n) < params.normal_cos_min {
+        return Rgb::ZERO;
+    }
+    let wi = ph.wi();
+    if params.reject_below && wi.dot(n) <= 0.0 {
+        return Rgb::ZERO;
+    }
+    kernel(params.filter, s2) * f_d(wi) * ph.flux()
+}
