@@ -12,7 +12,9 @@ fn photon_at(p: Vec3) -> Photon {
 
 /// Photons whose flux carries their input index, so radius queries can name them.
 fn map_of(points: &[Vec3]) -> PhotonMap {
-    PhotonMap::build(points.iter().enumerate().map(|(i, &p)| Photon::new(p, Vec3::Z, Vec3::Z, Vec3::splat(i as f32))).collect())
+    PhotonMap::build(
+        points.iter().enumerate().map(|(i, &p)| Photon::new(p, Vec3::Z, Vec3::Z, Vec3::splat(i as f32))).collect(),
+    )
 }
 
 fn id(ph: &Photon) -> u32 {
@@ -122,7 +124,8 @@ fn adversarial_sets_match_brute_force() {
     check_all(&plane, &mut rng, 20);
     let line: Vec<Vec3> = (0..1500).map(|_| Vec3::splat(rng.random::<f32>())).collect();
     check_all(&line, &mut rng, 20);
-    let grid: Vec<Vec3> = (0..1000).map(|i| Vec3::new((i % 10) as f32, (i / 10 % 10) as f32, (i / 100) as f32) * 0.1).collect();
+    let grid: Vec<Vec3> =
+        (0..1000).map(|i| Vec3::new((i % 10) as f32, (i / 10 % 10) as f32, (i / 100) as f32) * 0.1).collect();
     check_all(&grid, &mut rng, 20);
     let base = uniform(&mut rng, 200);
     let duplicated: Vec<Vec3> = base.iter().flat_map(|&p| [p; 5]).collect();

@@ -8,7 +8,7 @@
 use super::Photon;
 use crate::geometry::Aabb;
 use crate::scene::desc::Rgb;
-use glam::Vec3;
+use glam::{DVec3, Vec3};
 use std::mem::size_of;
 
 /// Subtrees at least this large are built on two threads.
@@ -43,7 +43,7 @@ impl PhotonMap {
         photons.truncate(u32::MAX as usize);
         photons.shrink_to_fit();
         balance(&mut photons);
-        let total_flux = photons.iter().map(Photon::flux).sum();
+        let total_flux = photons.iter().map(|p| p.flux().as_dvec3()).sum::<DVec3>().as_vec3();
         Self { photons, total_flux }
     }
 
@@ -83,7 +83,7 @@ impl PhotonMap {
     /// NaN radius give nothing; `max_radius` may be infinite.
     pub fn k_nearest(&self, p: Vec3, k: usize, max_radius: f32, out: &mut Vec<(f32, u32)>) {
         out.clear();
-        if !p.is_finite() || k == 0 || !(max_radius >= 0.0) {
+        if !p.is_finite() || k == 0 || max_radius.is_nan() || max_radius < 0.0 {
             return;
         }
         let mut bound2 = max_radius * max_radius;
@@ -94,7 +94,7 @@ impl PhotonMap {
     /// Calls `f(photon, distance^2)` for every photon within `r` of `p` (inclusive). A non-finite `p` or a
     /// negative or NaN `r` visit nothing.
     pub fn within_radius(&self, p: Vec3, r: f32, mut f: impl FnMut(&Photon, f32)) {
-        if !p.is_finite() || !(r >= 0.0) {
+        if !p.is_finite() || r.is_nan() || r < 0.0 {
             return;
         }
         self.radius(0, self.photons.len(), p, r * r, &mut f);
@@ -111,7 +111,8 @@ impl PhotonMap {
         }
         let axis = ph.axis();
         let delta = p[axis] - ph.position()[axis];
-        let ((nlo, nhi), (flo, fhi)) = if delta <= 0.0 { ((lo, mid), (mid + 1, hi)) } else { ((mid + 1, hi), (lo, mid)) };
+        let ((nlo, nhi), (flo, fhi)) =
+            if delta <= 0.0 { ((lo, mid), (mid + 1, hi)) } else { ((mid + 1, hi), (lo, mid)) };
         self.knn(nlo, nhi, p, k, bound2, heap);
         offer(heap, k, bound2, p.distance_squared(ph.position()), mid as u32);
         if delta * delta <= *bound2 {
@@ -145,7 +146,7 @@ impl PhotonMap {
 
 /// Offers a candidate to the bounded max-heap of the `k` nearest; `bound2` is the pruning distance.
 fn offer(heap: &mut Vec<(f32, u32)>, k: usize, bound2: &mut f32, d2: f32, index: u32) {
-    if !(d2 <= *bound2) {
+    if d2.is_nan() || d2 > *bound2 {
         return;
     }
     if heap.len() < k {

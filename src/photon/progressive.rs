@@ -49,12 +49,13 @@ impl ProgressiveRadius {
         r2 * (i + self.alpha) / (i + 1.0)
     }
 
-    /// r_1^2, r_2^2, ... by the recurrence.
+    /// r_1^2, r_2^2, ... by the recurrence (carried in f64, so long runs do not drift).
     pub fn radii2(self) -> impl Iterator<Item = f32> {
-        (1u32..).scan(self.r0 * self.r0, move |r2, i| {
+        let alpha = self.alpha as f64;
+        (1u32..).scan((self.r0 as f64).powi(2), move |r2, i| {
             let current = *r2;
-            *r2 = self.next_radius2(current, i);
-            Some(current)
+            *r2 = current * (i as f64 + alpha) / (i as f64 + 1.0);
+            Some(current as f32)
         })
     }
 }
