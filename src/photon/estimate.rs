@@ -12,7 +12,7 @@ pub enum Gather {
     /// Every photon within this fixed radius.
     Fixed(f32),
     /// The `k` nearest photons, the radius being the distance to the k-th, at most `max_radius` (which may
-    /// be infinite).
+    /// be infinite). The k-th photon only sets the radius, so use k >= 2.
     Nearest {
         /// Number of photons.
         k: usize,
