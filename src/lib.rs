@@ -15,6 +15,7 @@ pub mod film;
 pub mod geometry;
 pub mod integrator;
 pub mod light;
+pub mod photon;
 pub mod render;
 pub mod sampler;
 pub mod sampling;
