@@ -10,6 +10,23 @@ use crate::scene::desc::Rgb;
 use glam::{Vec2, Vec3};
 use std::ops::BitOr;
 
+mod blend;
+mod build;
+mod dielectric;
+pub mod fresnel;
+mod lambertian;
+mod mirror;
+mod oren_nayar;
+mod twosided;
+
+pub use blend::Blend;
+pub use build::build_bsdf;
+pub use dielectric::{refract, Dielectric};
+pub use lambertian::Lambertian;
+pub use mirror::{reflect, Mirror};
+pub use oren_nayar::OrenNayar;
+pub use twosided::TwoSided;
+
 /// A set of lobes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Hash)]
 pub struct Lobes(pub u8);

@@ -1,0 +1,97 @@
+//! Weighted mixture of two BSDFs, as Mitsuba's `blendbsdf`.
+
+use super::{Bsdf, BsdfSample, Lobes, Transport};
+use crate::scene::desc::Rgb;
+use glam::{Vec2, Vec3};
+
+/// `f = (1 - w) f0 + w f1`.
+///
+/// Sampling picks a component among those with a lobe in the mask, with probability proportional to its
+/// weight (not to its albedo: a component's albedo under a mask is not known in closed form for every BSDF).
+/// A non-delta sample gets the one-sample mixture pdf `sum_j p_j pdf_j` and the weight `f |cos| / pdf` of the
+/// whole masked blend; a Dirac sample keeps the discrete probability `p_i pdf_i` and the weight
+/// `w_i weight_i / p_i`, which is unbiased even when both components have a Dirac lobe in the same direction.
+#[derive(Debug)]
+pub struct Blend {
+    /// Weight of the second BSDF, in `[0, 1]`.
+    pub weight: f32,
+    /// The two components.
+    pub bsdfs: [Box<dyn Bsdf>; 2],
+}
+
+impl Blend {
+    /// `(1 - weight) first + weight second`.
+    pub fn new(weight: f32, first: Box<dyn Bsdf>, second: Box<dyn Bsdf>) -> Self {
+        debug_assert!((0.0..=1.0).contains(&weight), "blend weight {weight} outside [0, 1]");
+        Self { weight, bsdfs: [first, second] }
+    }
+
+    fn weights(&self) -> [f32; 2] {
+        [1.0 - self.weight, self.weight]
+    }
+
+    /// Probability of sampling each component under `mask`.
+    fn selection(&self, mask: Lobes) -> [f32; 2] {
+        let w = self.weights();
+        let a = |i: usize| if self.bsdfs[i].lobes().intersects(mask) { w[i] } else { 0.0 };
+        let (a0, a1) = (a(0), a(1));
+        let sum = a0 + a1;
+        if sum > 0.0 {
+            [a0 / sum, a1 / sum]
+        } else {
+            [0.0, 0.0]
+        }
+    }
+}
+
+impl Bsdf for Blend {
+    fn lobes(&self) -> Lobes {
+        let w = self.weights();
+        let l = |i: usize| if w[i] > 0.0 { self.bsdfs[i].lobes() } else { Lobes::NONE };
+        l(0) | l(1)
+    }
+
+    fn eval(&self, wo: Vec3, wi: Vec3, mask: Lobes) -> Rgb {
+        let w = self.weights();
+        let mut f = Rgb::ZERO;
+        for i in 0..2 {
+            if w[i] > 0.0 {
+                f += w[i] * self.bsdfs[i].eval(wo, wi, mask);
+            }
+        }
+        f
+    }
+
+    fn pdf(&self, wo: Vec3, wi: Vec3, mask: Lobes) -> f32 {
+        let p = self.selection(mask);
+        let mut pdf = 0.0;
+        for i in 0..2 {
+            if p[i] > 0.0 {
+                pdf += p[i] * self.bsdfs[i].pdf(wo, wi, mask);
+            }
+        }
+        pdf
+    }
+
+    fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2, mask: Lobes, mode: Transport) -> Option<BsdfSample> {
+        let p = self.selection(mask);
+        let (i, u_lobe) = if u_lobe < p[0] {
+            (0, u_lobe / p[0])
+        } else if p[1] > 0.0 {
+            (1, ((u_lobe - p[0]) / p[1]).clamp(0.0, 1.0 - f32::EPSILON / 2.0))
+        } else {
+            return None;
+        };
+        let s = self.bsdfs[i].sample(wo, u_lobe.min(1.0 - f32::EPSILON / 2.0), u, mask, mode)?;
+        let sample = if s.lobe.intersects(Lobes::SPECULAR) {
+            BsdfSample { weight: s.weight * (self.weights()[i] / p[i]), pdf: p[i] * s.pdf, ..s }
+        } else {
+            let pdf = self.pdf(wo, s.wi, mask);
+            if pdf <= 0.0 {
+                return None;
+            }
+            BsdfSample { weight: self.eval(wo, s.wi, mask) * (s.wi.z.abs() / pdf), pdf, ..s }
+        };
+        (sample.weight.is_finite() && sample.weight.min_element() >= 0.0).then_some(sample)
+    }
+}

@@ -1,0 +1,102 @@
+//! The Oren-Nayar rough diffuse BRDF, as Mitsuba 0.6's `roughdiffuse`.
+
+use super::{Bsdf, BsdfSample, Lobes, Transport};
+use crate::sampling::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
+use crate::scene::desc::Rgb;
+use glam::{Vec2, Vec3};
+use std::f32::consts::{FRAC_1_PI, FRAC_2_PI};
+
+/// Below this `sin theta` the azimuth of a direction is undefined (Mitsuba's `Epsilon`).
+const SIN_EPS: f32 = 1e-4;
+
+/// Rough diffuse reflection: the full Oren-Nayar model with the interreflection term (Oren and Nayar 1994,
+/// equations 27-30), one-sided, sampled cosine-weighted.
+///
+/// Mitsuba 0.6 maps its Beckmann RMS slope `alpha` to the Oren-Nayar standard deviation
+/// `sigma = alpha / sqrt 2`. `alpha = 0` gives exactly the Lambertian `f`. The model can dip below zero for
+/// very rough surfaces in forward scattering; `f` is clamped to zero there.
+#[derive(Clone, Debug)]
+pub struct OrenNayar {
+    /// Albedo.
+    pub reflectance: Rgb,
+    c1: f32,
+    /// `sigma^2 / (sigma^2 + 0.09)`, shared by C2 and C3.
+    t09: f32,
+    c4: f32,
+}
+
+/// `s / (s + k)`, which stays 1 for `s = inf` and 0 for `s = 0`.
+fn ratio(s: f32, k: f32) -> f32 {
+    1.0 / (1.0 + k / s)
+}
+
+impl OrenNayar {
+    /// An Oren-Nayar BRDF with Mitsuba 0.6's roughness `alpha >= 0` (may be infinite).
+    pub fn new(reflectance: Rgb, alpha: f32) -> Self {
+        debug_assert!(alpha >= 0.0, "alpha must be non-negative, got {alpha}");
+        let sigma = alpha * std::f32::consts::FRAC_1_SQRT_2;
+        let s2 = sigma * sigma;
+        Self { reflectance, c1: 1.0 - 0.5 * ratio(s2, 0.33), t09: ratio(s2, 0.09), c4: 0.17 * ratio(s2, 0.13) }
+    }
+
+    fn f(&self, wo: Vec3, wi: Vec3) -> Rgb {
+        let sin_o = (1.0 - wo.z * wo.z).max(0.0).sqrt();
+        let sin_i = (1.0 - wi.z * wi.z).max(0.0).sqrt();
+        let cos_phi = if sin_o > SIN_EPS && sin_i > SIN_EPS {
+            ((wo.x * wi.x + wo.y * wi.y) / (sin_o * sin_i)).clamp(-1.0, 1.0)
+        } else {
+            0.0
+        };
+        let theta_o = wo.z.min(1.0).acos();
+        let theta_i = wi.z.min(1.0).acos();
+        let alpha = theta_o.max(theta_i);
+        let beta = theta_o.min(theta_i);
+        // alpha belongs to the direction of smaller cosine, beta to the larger one.
+        let (sin_a, sin_b, tan_b) =
+            if wi.z > wo.z { (sin_o, sin_i, sin_i / wi.z) } else { (sin_i, sin_o, sin_o / wo.z) };
+        let t2 = (4.0 * FRAC_1_PI * FRAC_1_PI) * alpha * beta;
+        let t3 = FRAC_2_PI * beta;
+        let c2 = 0.45 * self.t09 * if cos_phi > 0.0 { sin_a } else { sin_a - t3 * t3 * t3 };
+        let c3 = 0.125 * self.t09 * t2 * t2;
+        // tan((alpha + beta) / 2) by the half-angle formula.
+        let tan_half =
+            (sin_a + sin_b) / ((1.0 - sin_a * sin_a).max(0.0).sqrt() + (1.0 - sin_b * sin_b).max(0.0).sqrt());
+        let single = self.c1 + cos_phi * c2 * tan_b + (1.0 - cos_phi.abs()) * c3 * tan_half;
+        let double = self.c4 * (1.0 - cos_phi * t3 * t3);
+        let rho = self.reflectance;
+        ((rho * single + rho * rho * double) * FRAC_1_PI).max(Rgb::ZERO)
+    }
+}
+
+impl Bsdf for OrenNayar {
+    fn lobes(&self) -> Lobes {
+        Lobes::DIFFUSE
+    }
+
+    fn eval(&self, wo: Vec3, wi: Vec3, mask: Lobes) -> Rgb {
+        if !mask.intersects(Lobes::DIFFUSE) || wo.z <= 0.0 || wi.z <= 0.0 {
+            return Rgb::ZERO;
+        }
+        self.f(wo, wi)
+    }
+
+    fn pdf(&self, wo: Vec3, wi: Vec3, mask: Lobes) -> f32 {
+        if !mask.intersects(Lobes::DIFFUSE) || wo.z <= 0.0 || wi.z <= 0.0 {
+            return 0.0;
+        }
+        cosine_hemisphere_pdf(wi.z)
+    }
+
+    fn sample(&self, wo: Vec3, _u_lobe: f32, u: Vec2, mask: Lobes, _mode: Transport) -> Option<BsdfSample> {
+        if !mask.intersects(Lobes::DIFFUSE) || wo.z <= 0.0 {
+            return None;
+        }
+        let wi = square_to_cosine_hemisphere(u);
+        if wi.z <= 0.0 {
+            return None;
+        }
+        let pdf = cosine_hemisphere_pdf(wi.z);
+        let weight = self.f(wo, wi) * wi.z / pdf;
+        weight.is_finite().then_some(BsdfSample { wi, weight, pdf, lobe: Lobes::DIFFUSE })
+    }
+}

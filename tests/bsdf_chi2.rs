@@ -1,0 +1,164 @@
+//! Chi-square goodness-of-fit of every non-delta BSDF's sampling against its own pdf.
+
+#[path = "common/chi2.rs"]
+mod chi2;
+
+use caustic::bsdf::{Blend, Bsdf, Dielectric, Lambertian, Lobes, Mirror, OrenNayar, Transport, TwoSided};
+use chi2::{chi2_sf, ln_gamma, run, sidak, Chi2Config};
+use glam::{Vec2, Vec3};
+
+/// Number of BSDF chi-square tests in this file, for the Sidak correction.
+const N_TESTS: usize = 34;
+/// Family-wise significance level.
+const ALPHA: f64 = 0.01;
+
+/// Polar angles of `wo` in degrees (from the normal); the azimuth is fixed off the axes.
+const ANGLES: [f32; 4] = [0.0, 30.0, 60.0, 85.0];
+
+fn wo_at(deg: f32, below: bool) -> Vec3 {
+    let (t, p) = (deg.to_radians(), 0.7f32);
+    let z = t.cos();
+    Vec3::new(t.sin() * p.cos(), t.sin() * p.sin(), if below { -z } else { z })
+}
+
+/// Runs one case, prints its p-value and asserts it passes; `keep_delta == false` drops Dirac samples from the
+/// histogram, which then must match the pdf of the non-delta part alone.
+fn check(name: &str, bsdf: &dyn Bsdf, wo: Vec3, mask: Lobes, keep_delta: bool) -> f64 {
+    // An independent stream per case (FNV-1a of the name and of wo's bits).
+    let seed = name
+        .bytes()
+        .chain(wo.to_array().iter().flat_map(|c| c.to_bits().to_le_bytes()))
+        .fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3));
+    let cfg = Chi2Config { seed, ..Chi2Config::default() };
+    let mut sample = |u_lobe: f32, u: Vec2| {
+        let s = bsdf.sample(wo, u_lobe, u, mask, Transport::Radiance)?;
+        (keep_delta || !s.lobe.intersects(Lobes::SPECULAR)).then_some(s.wi)
+    };
+    let pdf = |wi: Vec3| bsdf.pdf(wo, wi, mask);
+    let r = match run(&cfg, &mut sample, &pdf) {
+        Ok(r) => r,
+        Err(e) => panic!("{name} wo={wo}: rejected before the statistic: {e:?}"),
+    };
+    let level = sidak(ALPHA, N_TESTS);
+    println!(
+        "chi2 {name:<34} wo.z={:+.3} chi2={:8.2} dof={:3} p={:.4} integral={:.5} landed={:.5}",
+        wo.z, r.chi2, r.dof, r.p_value, r.pdf_integral, r.histogram_sum
+    );
+    assert!(r.p_value >= level, "{name} wo={wo}: p = {} < {level}", r.p_value);
+    assert!((r.pdf_integral - r.histogram_sum).abs() < 5e-3, "{name}: pdf integral vs landed fraction {r:?}");
+    r.p_value
+}
+
+#[test]
+fn lambertian() {
+    let b = Lambertian::new(Vec3::new(0.8, 0.5, 0.2));
+    for a in ANGLES {
+        let r = check("lambertian", &b, wo_at(a, false), Lobes::ALL, true);
+        assert!(r > 0.0);
+    }
+}
+
+#[test]
+fn lambertian_pdf_integrates_to_one() {
+    let b = Lambertian::new(Vec3::ONE);
+    let t = chi2::tabulate_pdf(&Chi2Config::default(), &|wi| b.pdf(Vec3::Z, wi, Lobes::ALL));
+    let sum: f64 = t.iter().sum();
+    assert!((sum - 1.0).abs() < 1e-4, "integral {sum}");
+}
+
+#[test]
+fn oren_nayar() {
+    for alpha in [0.0, 0.3, 1.0, 1e4] {
+        let b = OrenNayar::new(Vec3::splat(0.7), alpha);
+        for a in ANGLES {
+            check(&format!("oren-nayar alpha={alpha}"), &b, wo_at(a, false), Lobes::ALL, true);
+        }
+    }
+}
+
+#[test]
+fn blend_diffuse_mirror_masked_to_diffuse() {
+    let b = Blend::new(0.4, Box::new(Lambertian::new(Vec3::splat(0.5))), Box::new(Mirror::new(Vec3::ONE)));
+    for a in ANGLES {
+        check("blend lambertian+mirror, DIFFUSE", &b, wo_at(a, false), Lobes::DIFFUSE, true);
+    }
+}
+
+#[test]
+fn blend_rough_glass_masked_to_diffuse() {
+    let glass = Dielectric::new(1.5, 1.0, Vec3::ONE, Vec3::ONE);
+    let b = Blend::new(0.7, Box::new(OrenNayar::new(Vec3::splat(0.9), 0.5)), Box::new(glass));
+    for a in ANGLES {
+        check("blend oren-nayar+glass, DIFFUSE", &b, wo_at(a, false), Lobes::DIFFUSE, true);
+    }
+}
+
+/// With every lobe allowed, the non-delta samples alone follow the mixture pdf, which integrates to the
+/// probability of picking the diffuse component.
+#[test]
+fn blend_all_lobes_continuous_part() {
+    let b = Blend::new(0.25, Box::new(Mirror::new(Vec3::ONE)), Box::new(Lambertian::new(Vec3::splat(0.6))));
+    for a in ANGLES {
+        check("blend mirror+lambertian, ALL (cont.)", &b, wo_at(a, false), Lobes::ALL, false);
+    }
+}
+
+#[test]
+fn twosided_from_below() {
+    let b = TwoSided::new(Box::new(OrenNayar::new(Vec3::splat(0.5), 0.3)));
+    for a in [20.0, 70.0] {
+        check("twosided oren-nayar, back face", &b, wo_at(a, true), Lobes::ALL, true);
+    }
+}
+
+/// The harness must reject a sampler whose distribution is slightly off its pdf: cosine samples against a pdf
+/// with 10% of its mass moved to the uniform hemisphere.
+#[test]
+fn harness_rejects_wrong_pdf() {
+    let b = Lambertian::new(Vec3::ONE);
+    let mut sample = |u_lobe: f32, u: Vec2| b.sample(Vec3::Z, u_lobe, u, Lobes::ALL, Transport::Radiance).map(|s| s.wi);
+    let wrong =
+        |wi: Vec3| if wi.z > 0.0 { 0.9 * wi.z / std::f32::consts::PI + 0.1 / std::f32::consts::TAU } else { 0.0 };
+    let r = run(&Chi2Config::default(), &mut sample, &wrong).expect("statistic");
+    assert!(r.p_value < 1e-6, "p = {}", r.p_value);
+    // And a pdf with too much mass fails the pre-check.
+    let heavy = |wi: Vec3| 1.2 * b.pdf(Vec3::Z, wi, Lobes::ALL);
+    assert!(run(&Chi2Config::default(), &mut sample, &heavy).is_err());
+}
+
+#[test]
+fn ln_gamma_matches_factorials() {
+    let mut fact = 1.0f64;
+    for n in 1..30 {
+        assert!((ln_gamma(n as f64) - fact.ln()).abs() < 1e-10 * fact.ln().max(1.0), "n = {n}");
+        fact *= n as f64;
+    }
+    assert!((ln_gamma(0.5) - std::f64::consts::PI.sqrt().ln()).abs() < 1e-12);
+}
+
+/// The chi-square survival function against its closed forms for even dof and against quadrature of the
+/// density for odd and large dof.
+#[test]
+fn chi2_sf_known_values() {
+    for x in [0.1, 1.0, 3.0, 10.0, 40.0] {
+        let e = (-0.5 * x as f64).exp();
+        assert!((chi2_sf(x, 2) - e).abs() < 1e-12);
+        assert!((chi2_sf(x, 4) - e * (1.0 + x / 2.0)).abs() < 1e-12);
+        assert!((chi2_sf(x, 6) - e * (1.0 + x / 2.0 + x * x / 8.0)).abs() < 1e-12);
+    }
+    for dof in [1usize, 3, 9, 57, 99, 190] {
+        let k = dof as f64;
+        let density = |t: f64| ((k / 2.0 - 1.0) * t.ln() - t / 2.0 - (k / 2.0) * 2f64.ln() - ln_gamma(k / 2.0)).exp();
+        for x in [0.5 * k, k, k + 3.0 * (2.0 * k).sqrt()] {
+            // Simpson's rule on [x, x + 400].
+            let n = 200_000;
+            let h = 400.0 / n as f64;
+            let mut s = density(x) + density(x + 400.0);
+            for i in 1..n {
+                s += density(x + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
+            }
+            let q = s * h / 3.0;
+            assert!((chi2_sf(x, dof) - q).abs() < 1e-7, "dof {dof} x {x}: {} vs {q}", chi2_sf(x, dof));
+        }
+    }
+}
