@@ -8,13 +8,17 @@ use std::f32::consts::{FRAC_1_PI, FRAC_2_PI};
 
 /// Below this `sin theta` the azimuth of a direction is undefined (Mitsuba's `Epsilon`).
 const SIN_EPS: f32 = 1e-4;
+/// Floor of the cosines in the model's tangents, so `f` stays finite on the horizon where it diverges.
+const COS_EPS: f32 = 1e-7;
 
 /// Rough diffuse reflection: the full Oren-Nayar model with the interreflection term (Oren and Nayar 1994,
 /// equations 27-30), one-sided, sampled cosine-weighted.
 ///
 /// Mitsuba 0.6 maps its Beckmann RMS slope `alpha` to the Oren-Nayar standard deviation
 /// `sigma = alpha / sqrt 2`. `alpha = 0` gives exactly the Lambertian `f`. The model can dip below zero for
-/// very rough surfaces in forward scattering; `f` is clamped to zero there.
+/// very rough surfaces in forward scattering; `f` is clamped to zero there. Like Mitsuba's, the model is not
+/// energy-conserving at grazing view: with white albedo its directional albedo reaches about 1.05
+/// (alpha 0.5, `theta_o` near 90 degrees), from the interreflection term.
 #[derive(Clone, Debug)]
 pub struct OrenNayar {
     /// Albedo.
@@ -52,15 +56,15 @@ impl OrenNayar {
         let alpha = theta_o.max(theta_i);
         let beta = theta_o.min(theta_i);
         // alpha belongs to the direction of smaller cosine, beta to the larger one.
-        let (sin_a, sin_b, tan_b) =
-            if wi.z > wo.z { (sin_o, sin_i, sin_i / wi.z) } else { (sin_i, sin_o, sin_o / wo.z) };
+        let (sin_a, cos_a, sin_b, cos_b) =
+            if wi.z > wo.z { (sin_o, wo.z, sin_i, wi.z) } else { (sin_i, wi.z, sin_o, wo.z) };
+        let tan_b = sin_b / cos_b.max(COS_EPS);
         let t2 = (4.0 * FRAC_1_PI * FRAC_1_PI) * alpha * beta;
         let t3 = FRAC_2_PI * beta;
         let c2 = 0.45 * self.t09 * if cos_phi > 0.0 { sin_a } else { sin_a - t3 * t3 * t3 };
         let c3 = 0.125 * self.t09 * t2 * t2;
         // tan((alpha + beta) / 2) by the half-angle formula.
-        let tan_half =
-            (sin_a + sin_b) / ((1.0 - sin_a * sin_a).max(0.0).sqrt() + (1.0 - sin_b * sin_b).max(0.0).sqrt());
+        let tan_half = (sin_a + sin_b) / (cos_a + cos_b).max(COS_EPS);
         let single = self.c1 + cos_phi * c2 * tan_b + (1.0 - cos_phi.abs()) * c3 * tan_half;
         let double = self.c4 * (1.0 - cos_phi * t3 * t3);
         let rho = self.reflectance;

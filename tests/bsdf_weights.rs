@@ -1,0 +1,261 @@
+//! Per-sample consistency (`weight == f |cos| / pdf`), white furnaces, and Oren-Nayar's limits.
+
+use caustic::bsdf::{build_bsdf, Blend, Bsdf, Dielectric, Lambertian, Lobes, Mirror, OrenNayar, Transport, TwoSided};
+use caustic::scene::desc::BsdfDesc;
+use glam::{Vec2, Vec3};
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64;
+use std::f32::consts::PI;
+
+fn wo_at(deg: f32, phi: f32) -> Vec3 {
+    let t = deg.to_radians();
+    Vec3::new(t.sin() * phi.cos(), t.sin() * phi.sin(), t.cos())
+}
+
+const WO_DEGREES: [f32; 6] = [0.0, 25.0, 50.0, 60.0, 75.0, 89.0];
+
+/// Albedo-1 versions of every BSDF, with the mode their furnace is run in.
+fn white_bsdfs() -> Vec<(&'static str, Box<dyn Bsdf>, Transport)> {
+    let white = Vec3::ONE;
+    let r = Transport::Radiance;
+    vec![
+        ("lambertian", Box::new(Lambertian::new(white)), r),
+        ("oren-nayar 0.3", Box::new(OrenNayar::new(white, 0.3)), r),
+        ("oren-nayar 1", Box::new(OrenNayar::new(white, 1.0)), r),
+        ("oren-nayar 1e4", Box::new(OrenNayar::new(white, 1e4)), r),
+        ("oren-nayar inf", Box::new(OrenNayar::new(white, f32::INFINITY)), r),
+        ("mirror", Box::new(Mirror::new(white)), r),
+        // Flux is conserved across glass; radiance is not (it scales by eta^2), so glass runs on importance.
+        ("glass", Box::new(Dielectric::new(1.5, 1.0, white, white)), Transport::Importance),
+        ("blend", Box::new(Blend::new(0.3, Box::new(Lambertian::new(white)), Box::new(Mirror::new(white)))), r),
+        ("twosided lambertian", Box::new(TwoSided::new(Box::new(Lambertian::new(white)))), r),
+    ]
+}
+
+#[test]
+fn weight_is_f_cos_over_pdf() {
+    let mut rng = Pcg64::seed_from_u64(1);
+    let grey = Vec3::new(0.9, 0.5, 0.1);
+    let bsdfs: Vec<Box<dyn Bsdf>> = vec![
+        Box::new(Lambertian::new(grey)),
+        Box::new(OrenNayar::new(grey, 0.0)),
+        Box::new(OrenNayar::new(grey, 0.3)),
+        Box::new(OrenNayar::new(grey, 1.0)),
+        Box::new(OrenNayar::new(grey, 1e4)),
+        Box::new(Blend::new(0.6, Box::new(Lambertian::new(grey)), Box::new(OrenNayar::new(Vec3::ONE, 0.8)))),
+        Box::new(Blend::new(0.5, Box::new(Mirror::new(grey)), Box::new(OrenNayar::new(grey, 0.8)))),
+        Box::new(Blend::new(0.3, Box::new(OrenNayar::new(grey, 0.2)), Box::new(Dielectric::new(1.5, 1.0, grey, grey)))),
+        Box::new(TwoSided::new(Box::new(OrenNayar::new(grey, 0.5)))),
+    ];
+    let mut checked = 0;
+    for b in &bsdfs {
+        for deg in WO_DEGREES {
+            for below in [false, true] {
+                let mut wo = wo_at(deg, 0.3);
+                if below {
+                    wo.z = -wo.z;
+                }
+                for _ in 0..20_000 {
+                    let u = Vec2::new(rng.random(), rng.random());
+                    let Some(s) = b.sample(wo, rng.random(), u, Lobes::ALL, Transport::Radiance) else { continue };
+                    assert!(s.weight.is_finite() && s.weight.min_element() >= 0.0, "{b:?}: weight {}", s.weight);
+                    if s.lobe.intersects(Lobes::SPECULAR) {
+                        continue;
+                    }
+                    let pdf = b.pdf(wo, s.wi, Lobes::ALL);
+                    assert!((pdf - s.pdf).abs() <= 1e-5 * pdf, "{b:?}: pdf {pdf} vs sampled {}", s.pdf);
+                    let expect = b.eval(wo, s.wi, Lobes::ALL) * s.wi.z.abs() / pdf;
+                    let err = (expect - s.weight).abs().max_element();
+                    assert!(
+                        err <= 1e-4 * expect.max_element().max(1e-6),
+                        "{b:?} wo={wo} wi={}: {} vs {expect}",
+                        s.wi,
+                        s.weight
+                    );
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked > 500_000, "only {checked} non-delta samples");
+}
+
+#[test]
+fn white_furnace_mean_weight_below_one() {
+    let mut rng = Pcg64::seed_from_u64(2);
+    let n = 200_000;
+    for (name, b, mode) in white_bsdfs() {
+        for deg in WO_DEGREES {
+            let mut wo = wo_at(deg, 1.1);
+            if name.starts_with("twosided") {
+                wo.z = -wo.z;
+            }
+            let mut sum = 0.0f64;
+            for _ in 0..n {
+                let u = Vec2::new(rng.random(), rng.random());
+                if let Some(s) = b.sample(wo, rng.random(), u, Lobes::ALL, mode) {
+                    sum += s.weight.max_element() as f64;
+                }
+            }
+            let mean = sum / n as f64;
+            println!("furnace {name:<16} theta_o={deg:>4} mean weight {mean:.5}");
+            // The full Oren-Nayar model gains energy at grazing view (see its docs): there only a looser bound.
+            let bound = if name.contains("oren-nayar") && deg > 60.0 { 1.06 } else { 1.01 };
+            assert!(mean < bound, "{name} at {deg} deg: mean weight {mean}");
+        }
+    }
+}
+
+/// Directional albedo by quadrature of `f cos` over the hemisphere (midpoint rule in `(cos theta, phi)`).
+fn albedo_quadrature(b: &dyn Bsdf, wo: Vec3) -> f64 {
+    let (nz, np) = (400, 400);
+    let mut sum = 0.0f64;
+    for i in 0..nz {
+        let z = (i as f32 + 0.5) / nz as f32;
+        for j in 0..np {
+            let phi = 2.0 * PI * (j as f32 + 0.5) / np as f32;
+            let r = (1.0 - z * z).sqrt();
+            let wi = Vec3::new(r * phi.cos(), r * phi.sin(), z);
+            sum += (b.eval(wo, wi, Lobes::ALL).x * z) as f64;
+        }
+    }
+    sum * (2.0 * PI as f64) / (nz * np) as f64
+}
+
+/// The sampled mean weight is the directional albedo, which quadrature of `eval` computes independently.
+#[test]
+fn mean_weight_matches_quadrature_of_eval() {
+    let mut rng = Pcg64::seed_from_u64(3);
+    let n = 200_000;
+    for alpha in [0.0, 0.3, 1.0, 1e4] {
+        let b = OrenNayar::new(Vec3::splat(0.8), alpha);
+        for deg in [0.0, 45.0, 80.0] {
+            let wo = wo_at(deg, 0.4);
+            let (mut s1, mut s2) = (0.0f64, 0.0f64);
+            for _ in 0..n {
+                let u = Vec2::new(rng.random(), rng.random());
+                let w =
+                    b.sample(wo, rng.random(), u, Lobes::ALL, Transport::Radiance).map_or(0.0, |s| s.weight.x as f64);
+                s1 += w;
+                s2 += w * w;
+            }
+            let mean = s1 / n as f64;
+            let se = ((s2 / n as f64 - mean * mean).max(0.0) / n as f64).sqrt();
+            let q = albedo_quadrature(&b, wo);
+            assert!(
+                (mean - q).abs() < 4.0 * se + 2e-3 * q,
+                "alpha {alpha} at {deg}: MC {mean} +- {se}, quadrature {q}"
+            );
+        }
+    }
+}
+
+fn random_hemisphere(rng: &mut Pcg64) -> Vec3 {
+    let z: f32 = rng.random::<f32>().max(1e-4);
+    let phi = 2.0 * PI * rng.random::<f32>();
+    let r = (1.0 - z * z).max(0.0).sqrt();
+    Vec3::new(r * phi.cos(), r * phi.sin(), z)
+}
+
+#[test]
+fn oren_nayar_alpha_zero_is_lambertian_bit_for_bit() {
+    let mut rng = Pcg64::seed_from_u64(4);
+    for rho in [Vec3::ONE, Vec3::new(0.7, 0.31, 0.05), Vec3::ZERO] {
+        let (on, l) = (OrenNayar::new(rho, 0.0), Lambertian::new(rho));
+        for _ in 0..100_000 {
+            let (wo, wi) = (random_hemisphere(&mut rng), random_hemisphere(&mut rng));
+            let (a, b) = (on.eval(wo, wi, Lobes::ALL), l.eval(wo, wi, Lobes::ALL));
+            assert_eq!(a.to_array().map(f32::to_bits), b.to_array().map(f32::to_bits), "wo={wo} wi={wi}");
+        }
+    }
+}
+
+#[test]
+fn oren_nayar_huge_alpha_finite_and_non_negative() {
+    let mut rng = Pcg64::seed_from_u64(5);
+    for alpha in [1e4, 1e20, 1e30, f32::MAX, f32::INFINITY] {
+        let b = OrenNayar::new(Vec3::ONE, alpha);
+        for _ in 0..100_000 {
+            let (wo, wi) = (random_hemisphere(&mut rng), random_hemisphere(&mut rng));
+            let f = b.eval(wo, wi, Lobes::ALL);
+            assert!(f.is_finite() && f.min_element() >= 0.0, "alpha {alpha}: f({wo}, {wi}) = {f}");
+        }
+        // Directions on the horizon and at the pole.
+        for wo in [Vec3::Z, Vec3::new(1.0, 0.0, 1e-7).normalize(), Vec3::new(0.0, -1.0, 1e-30)] {
+            for wi in [Vec3::Z, Vec3::new(-1.0, 0.0, 1e-7).normalize(), Vec3::new(0.6, 0.8, 1e-30)] {
+                let f = b.eval(wo, wi, Lobes::ALL);
+                assert!(f.is_finite() && f.min_element() >= 0.0, "alpha {alpha}: f({wo}, {wi}) = {f}");
+            }
+        }
+    }
+}
+
+#[test]
+fn oren_nayar_is_reciprocal() {
+    let mut rng = Pcg64::seed_from_u64(6);
+    for alpha in [0.1, 0.5, 1.0, 1e4] {
+        let b = OrenNayar::new(Vec3::new(0.9, 0.4, 0.6), alpha);
+        for _ in 0..100_000 {
+            let (wo, wi) = (random_hemisphere(&mut rng), random_hemisphere(&mut rng));
+            let (a, c) = (b.eval(wo, wi, Lobes::ALL), b.eval(wi, wo, Lobes::ALL));
+            assert!((a - c).abs().max_element() <= 1e-6 * a.max_element(), "alpha {alpha}: {a} vs {c}");
+        }
+    }
+}
+
+/// Rough diffuse reflection differs from Lambertian in the way Oren and Nayar describe: brighter towards the
+/// light at grazing view (retro-reflection), flatter than Lambertian at normal incidence.
+#[test]
+fn oren_nayar_backscatters() {
+    let b = OrenNayar::new(Vec3::ONE, 1.0);
+    let l = Lambertian::new(Vec3::ONE);
+    let wo = wo_at(70.0, 0.0);
+    let back = b.eval(wo, wo, Lobes::ALL).x;
+    let forward = b.eval(wo, Vec3::new(-wo.x, -wo.y, wo.z), Lobes::ALL).x;
+    assert!(back > forward && back > l.eval(wo, wo, Lobes::ALL).x, "back {back} forward {forward}");
+}
+
+#[test]
+fn one_sided_bsdfs_are_black_from_below() {
+    let below = Vec3::new(0.3, 0.1, -0.9).normalize();
+    let above = Vec3::new(-0.2, 0.4, 0.8).normalize();
+    let bsdfs: Vec<Box<dyn Bsdf>> = vec![
+        Box::new(Lambertian::new(Vec3::ONE)),
+        Box::new(OrenNayar::new(Vec3::ONE, 0.5)),
+        Box::new(Mirror::new(Vec3::ONE)),
+    ];
+    for b in &bsdfs {
+        for (wo, wi) in [(below, above), (above, below), (below, below)] {
+            assert_eq!(b.eval(wo, wi, Lobes::ALL), Vec3::ZERO);
+            assert_eq!(b.pdf(wo, wi, Lobes::ALL), 0.0);
+        }
+        assert!(b.sample(below, 0.5, Vec2::splat(0.3), Lobes::ALL, Transport::Radiance).is_none());
+    }
+    let two = TwoSided::new(Box::new(Lambertian::new(Vec3::ONE)));
+    assert_eq!(two.eval(below, Vec3::new(0.0, 0.0, -1.0), Lobes::ALL), Vec3::splat(1.0 / PI));
+    assert_eq!(two.eval(below, above, Lobes::ALL), Vec3::ZERO);
+    let s = two.sample(below, 0.5, Vec2::splat(0.3), Lobes::ALL, Transport::Radiance).expect("back face sample");
+    assert!(s.wi.z < 0.0);
+}
+
+#[test]
+fn build_follows_the_description() {
+    let diffuse = BsdfDesc::Diffuse { reflectance: Vec3::splat(0.5) };
+    let glass = BsdfDesc::Dielectric {
+        int_ior: 1.5,
+        ext_ior: 1.0,
+        specular_reflectance: Vec3::ONE,
+        specular_transmittance: Vec3::ONE,
+    };
+    let blend = BsdfDesc::Blend { weight: 0.2, bsdfs: Box::new([diffuse.clone(), glass]) };
+    let b = build_bsdf(&blend);
+    assert_eq!(b.lobes(), Lobes::ALL);
+    let (wo, wi) = (Vec3::Z, Vec3::new(0.0, 0.6, 0.8));
+    assert!((b.eval(wo, wi, Lobes::ALL) - Vec3::splat(0.8 * 0.5 / PI)).abs().max_element() < 1e-7);
+    let rough = build_bsdf(&BsdfDesc::RoughDiffuse { reflectance: Vec3::splat(0.5), alpha: 0.0 });
+    assert_eq!(rough.eval(wo, wi, Lobes::ALL), build_bsdf(&diffuse).eval(wo, wi, Lobes::ALL));
+    let two = build_bsdf(&BsdfDesc::TwoSided(Box::new(diffuse)));
+    assert!(two.eval(-wo, -wi, Lobes::ALL).x > 0.0);
+    let mirror = build_bsdf(&BsdfDesc::Mirror { specular_reflectance: Vec3::ONE });
+    assert_eq!(mirror.lobes(), Lobes::SPECULAR_REFLECTION);
+}
