@@ -259,3 +259,22 @@ fn build_follows_the_description() {
     let mirror = build_bsdf(&BsdfDesc::Mirror { specular_reflectance: Vec3::ONE });
     assert_eq!(mirror.lobes(), Lobes::SPECULAR_REFLECTION);
 }
+
+/// At normal view every term with `theta_o` vanishes and Oren and Nayar's equations 27-30 leave
+/// `f = rho / pi (C1 + rho C4)`, `C1 = 1 - sigma^2 / (2 (sigma^2 + 0.33))`, `C4 = 0.17 sigma^2 / (sigma^2 + 0.13)`,
+/// with Mitsuba 0.6's `sigma = alpha / sqrt 2`.
+#[test]
+fn oren_nayar_at_normal_view_matches_the_paper() {
+    let mut rng = Pcg64::seed_from_u64(7);
+    for alpha in [0.2f64, 0.5, 1.0, 3.0] {
+        let rho = 0.6f64;
+        let b = OrenNayar::new(Vec3::splat(rho as f32), alpha as f32);
+        let s2 = alpha * alpha / 2.0;
+        let expect = rho / std::f64::consts::PI * (1.0 - 0.5 * s2 / (s2 + 0.33) + rho * 0.17 * s2 / (s2 + 0.13));
+        for _ in 0..100 {
+            let wi = random_hemisphere(&mut rng);
+            let f = b.eval(Vec3::Z, wi, Lobes::ALL).x as f64;
+            assert!((f - expect).abs() < 1e-6, "alpha {alpha}: {f} vs {expect}");
+        }
+    }
+}

@@ -10,6 +10,9 @@ use glam::{Vec2, Vec3};
 /// exterior one and `wo.z < 0` means `wo` lies inside. Returns `wi` and the index of `wi`'s side over `wo`'s,
 /// or `None` under total internal reflection.
 pub fn refract(wo: Vec3, eta: f32) -> Option<(Vec3, f32)> {
+    if eta == 1.0 {
+        return Some((-wo, 1.0));
+    }
     let etap = if wo.z >= 0.0 { eta } else { 1.0 / eta };
     let sin2_t = (1.0 - wo.z * wo.z).max(0.0) / (etap * etap);
     if sin2_t >= 1.0 {

@@ -12,10 +12,11 @@ pub fn schlick(cos_i: f32, eta: f32) -> f32 {
     if eta == 1.0 {
         return 0.0;
     }
-    let (cos_i, eta) = if cos_i < 0.0 { (-cos_i, 1.0 / eta) } else { (cos_i, eta) };
-    let cos_i = cos_i.min(1.0);
+    // R0 is the same from both sides.
     let r = (eta - 1.0) / (eta + 1.0);
     let r0 = r * r;
+    let (cos_i, eta) = if cos_i < 0.0 { (-cos_i, 1.0 / eta) } else { (cos_i, eta) };
+    let cos_i = cos_i.min(1.0);
     let cos = if eta < 1.0 {
         // Snell: sin_t = sin_i / eta.
         let sin2_t = (1.0 - cos_i * cos_i) / (eta * eta);

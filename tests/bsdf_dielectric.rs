@@ -1,0 +1,211 @@
+//! Schlick's Fresnel term and smooth glass: Snell's law, total internal reflection, lobe choice, transport modes.
+
+use caustic::bsdf::fresnel::schlick;
+use caustic::bsdf::{reflect, refract, Bsdf, Dielectric, Lobes, Transport};
+use glam::{Vec2, Vec3};
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64;
+
+fn dir(theta: f32, phi: f32, below: bool) -> Vec3 {
+    let z = theta.cos();
+    Vec3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), if below { -z } else { z })
+}
+
+fn glass(eta: f32) -> Dielectric {
+    Dielectric::new(eta, 1.0, Vec3::ONE, Vec3::ONE)
+}
+
+#[test]
+fn schlick_at_normal_incidence_is_r0() {
+    let r = (1.5f32 - 1.0) / 2.5;
+    assert_eq!(schlick(1.0, 1.5), r * r);
+    assert_eq!(schlick(-1.0, 1.5), r * r);
+    assert!((schlick(1.0, 1.5) - 0.04).abs() < 1e-7);
+}
+
+#[test]
+fn schlick_is_one_at_grazing() {
+    for eta in [1.33, 1.5, 2.4] {
+        assert!((schlick(0.0, eta) - 1.0).abs() < 1e-6);
+        assert!((schlick(1e-6, eta) - 1.0).abs() < 1e-5);
+    }
+}
+
+#[test]
+fn total_internal_reflection_beyond_critical_angle() {
+    for eta in [1.33f32, 1.5, 2.4] {
+        let critical = (1.0 / eta).asin();
+        let b = glass(eta);
+        for k in 1..50 {
+            let theta = critical + (std::f32::consts::FRAC_PI_2 - critical) * k as f32 / 50.0;
+            let wo = dir(theta, 0.4, true);
+            assert_eq!(schlick(wo.z, eta), 1.0, "eta {eta} theta {theta}");
+            assert!(refract(wo, eta).is_none());
+            for u in [0.0, 0.5, 0.999_999] {
+                let s = b.sample(wo, u, Vec2::ZERO, Lobes::ALL, Transport::Radiance).expect("reflection");
+                assert_eq!(s.lobe, Lobes::SPECULAR_REFLECTION);
+                assert_eq!(s.weight, Vec3::ONE);
+            }
+            assert!(b.sample(wo, 0.5, Vec2::ZERO, Lobes::SPECULAR_TRANSMISSION, Transport::Radiance).is_none());
+        }
+    }
+}
+
+/// Just inside the critical angle the cosine of refraction is `~ sqrt(2 eta cos theta_c delta)`, so `1 - F`
+/// falls like `5 (1 - R0) sqrt(2 eta cos theta_c delta)`: F tends to 1 continuously.
+#[test]
+fn schlick_is_continuous_at_the_critical_angle() {
+    for eta in [1.33f32, 1.5, 2.4] {
+        let critical = (1.0f64 / eta as f64).asin();
+        let mut last = 0.0;
+        for delta in [1e-2f64, 1e-3, 1e-4, 1e-5] {
+            let f = schlick(-((critical - delta).cos() as f32), eta);
+            let bound = 6.0 * (2.0 * eta as f64 * critical.cos() * delta).sqrt();
+            assert!(f > last && f < 1.0 && ((1.0 - f) as f64) < bound, "eta {eta} delta {delta}: F = {f}");
+            last = f;
+        }
+    }
+}
+
+#[test]
+fn refraction_obeys_snell_and_is_reversible() {
+    let mut rng = Pcg64::seed_from_u64(11);
+    for eta in [1.33f32, 1.5, 2.4, 1.0 / 1.5] {
+        for _ in 0..10_000 {
+            let wo = dir(rng.random::<f32>() * 1.5, rng.random::<f32>() * 6.28, rng.random::<bool>());
+            let Some((wi, etap)) = refract(wo, eta) else { continue };
+            let (n_o, n_i) = if wo.z > 0.0 { (1.0, eta) } else { (eta, 1.0) };
+            assert!((etap - n_i / n_o).abs() < 1e-6);
+            assert!((wi.length() - 1.0).abs() < 1e-5 && wi.z * wo.z < 0.0);
+            let (sin_o, sin_i) = (wo.truncate().length(), wi.truncate().length());
+            assert!((n_o * sin_o - n_i * sin_i).abs() < 1e-5, "Snell: {n_o} {sin_o} vs {n_i} {sin_i}");
+            // Refracted in the plane of incidence, on the other side of the normal.
+            assert!(wo.truncate().perp_dot(wi.truncate()).abs() < 1e-5 && wo.truncate().dot(wi.truncate()) <= 0.0);
+            let (back, _) = refract(wi, eta).expect("the reverse path cannot be totally reflected");
+            assert!((back - wo).length() < 1e-4, "{wo} -> {wi} -> {back}");
+            assert!((reflect(reflect(wo)) - wo).length() == 0.0);
+            let r = reflect(wo);
+            assert!((r.z - wo.z).abs() == 0.0 && (r.truncate() + wo.truncate()).length() == 0.0);
+        }
+    }
+}
+
+#[test]
+fn reflection_is_chosen_with_probability_f() {
+    let mut rng = Pcg64::seed_from_u64(12);
+    let b = glass(1.5);
+    let n = 200_000;
+    for (theta, below) in [(0.0, false), (0.7, false), (1.3, false), (1.55, false), (0.3, true), (0.65, true)] {
+        let wo = dir(theta, 1.0, below);
+        let f = schlick(wo.z, 1.5) as f64;
+        let mut refl = 0;
+        for _ in 0..n {
+            let s = b.sample(wo, rng.random(), Vec2::ZERO, Lobes::ALL, Transport::Importance).expect("sample");
+            let expect = if s.lobe == Lobes::SPECULAR_REFLECTION { reflect(wo) } else { refract(wo, 1.5).unwrap().0 };
+            assert!((s.wi - expect).length() < 1e-6);
+            if s.lobe == Lobes::SPECULAR_REFLECTION {
+                refl += 1;
+                assert!((s.pdf as f64 - f).abs() < 1e-6);
+            }
+        }
+        let p = refl as f64 / n as f64;
+        let sd = (f * (1.0 - f) / n as f64).sqrt();
+        assert!((p - f).abs() < 5.0 * sd + 1e-9, "theta {theta} below {below}: P(refl) = {p}, F = {f}");
+    }
+}
+
+#[test]
+fn index_matched_interface_transmits_straight() {
+    let tint = Vec3::new(0.9, 0.8, 0.7);
+    let b = Dielectric::new(1.33, 1.33, Vec3::ONE, tint);
+    for theta in [0.0, 0.5, 1.2, 1.56] {
+        for below in [false, true] {
+            let wo = dir(theta, 2.0, below);
+            assert_eq!(schlick(wo.z, 1.0), 0.0);
+            for mode in [Transport::Radiance, Transport::Importance] {
+                for u in [0.0, 0.3, 0.999] {
+                    let s = b.sample(wo, u, Vec2::ZERO, Lobes::ALL, mode).expect("transmission");
+                    assert_eq!(s.lobe, Lobes::SPECULAR_TRANSMISSION);
+                    assert!((s.wi + wo).length() < 1e-6);
+                    assert_eq!((s.weight, s.pdf), (tint, 1.0));
+                }
+            }
+            assert!(b.sample(wo, 0.5, Vec2::ZERO, Lobes::SPECULAR_REFLECTION, Transport::Radiance).is_none());
+        }
+    }
+}
+
+#[test]
+fn a_single_masked_lobe_carries_its_fresnel_factor() {
+    let (rt, tt) = (Vec3::new(0.9, 0.7, 0.5), Vec3::new(0.4, 0.6, 0.8));
+    let b = Dielectric::new(1.5, 1.0, rt, tt);
+    let wo = dir(0.9, 0.0, false);
+    let f = schlick(wo.z, 1.5);
+    let r = b.sample(wo, 0.99, Vec2::ZERO, Lobes::SPECULAR_REFLECTION, Transport::Importance).expect("r");
+    assert_eq!((r.lobe, r.pdf), (Lobes::SPECULAR_REFLECTION, 1.0));
+    assert!((r.weight - f * rt).abs().max_element() < 1e-7);
+    let t = b.sample(wo, 0.0, Vec2::ZERO, Lobes::SPECULAR_TRANSMISSION, Transport::Importance).expect("t");
+    assert_eq!((t.lobe, t.pdf), (Lobes::SPECULAR_TRANSMISSION, 1.0));
+    assert!((t.weight - (1.0 - f) * tt).abs().max_element() < 1e-7);
+    assert!(b.sample(wo, 0.5, Vec2::ZERO, Lobes::DIFFUSE, Transport::Radiance).is_none());
+    assert_eq!(b.eval(wo, reflect(wo), Lobes::ALL), Vec3::ZERO);
+    assert_eq!(b.pdf(wo, reflect(wo), Lobes::ALL), 0.0);
+}
+
+/// In thermal equilibrium the radiance in a medium of index n is `n^2` times that in vacuum (radiance over
+/// `n^2` is invariant). Glass must map that field onto itself in Radiance mode, from either side, while
+/// Importance mode conserves flux (mean weight 1).
+#[test]
+fn radiance_mode_preserves_the_equilibrium_field() {
+    let mut rng = Pcg64::seed_from_u64(13);
+    let eta = 1.5f32;
+    let b = glass(eta);
+    let field = |w: Vec3| if w.z > 0.0 { 1.0 } else { (eta * eta) as f64 };
+    let n = 100_000;
+    for (theta, below) in [(0.0, false), (0.8, false), (1.4, false), (0.2, true), (0.6, true), (1.0, true)] {
+        let wo = dir(theta, 0.5, below);
+        let (mut rad, mut imp) = (0.0, 0.0);
+        for _ in 0..n {
+            let u = rng.random();
+            let s = b.sample(wo, u, Vec2::ZERO, Lobes::ALL, Transport::Radiance).expect("radiance sample");
+            rad += s.weight.x as f64 * field(s.wi);
+            imp += b.sample(wo, u, Vec2::ZERO, Lobes::ALL, Transport::Importance).expect("importance").weight.x as f64;
+        }
+        let (rad, imp) = (rad / n as f64, imp / n as f64);
+        assert!((rad - field(wo)).abs() < 1e-4 * field(wo), "theta {theta} below {below}: {rad} vs {}", field(wo));
+        assert!((imp - 1.0).abs() < 1e-6);
+    }
+}
+
+/// Schlick's formula at 60 degrees from outside, and from inside at the angle that refracts to 60 degrees:
+/// `R0 + (1 - R0) (1 - 1/2)^5`.
+#[test]
+fn schlick_at_sixty_degrees() {
+    let r0 = 0.04f64;
+    let expect = r0 + (1.0 - r0) * 0.5f64.powi(5);
+    assert!((schlick(0.5, 1.5) as f64 - expect).abs() < 1e-6);
+    let sin_inside = (3.0f64.sqrt() / 2.0) / 1.5;
+    let cos_inside = (1.0 - sin_inside * sin_inside).sqrt();
+    assert!((schlick(-cos_inside as f32, 1.5) as f64 - expect).abs() < 1e-5);
+}
+
+/// Schlick stays within 0.025 of the exact unpolarised Fresnel reflectance of glass on both sides.
+#[test]
+fn schlick_is_close_to_exact_fresnel() {
+    let exact = |cos_i: f64, n_i: f64, n_t: f64| {
+        let sin_t = n_i / n_t * (1.0 - cos_i * cos_i).sqrt();
+        if sin_t >= 1.0 {
+            return 1.0;
+        }
+        let cos_t = (1.0 - sin_t * sin_t).sqrt();
+        let rs = (n_i * cos_i - n_t * cos_t) / (n_i * cos_i + n_t * cos_t);
+        let rp = (n_t * cos_i - n_i * cos_t) / (n_t * cos_i + n_i * cos_t);
+        0.5 * (rs * rs + rp * rp)
+    };
+    for k in 0..=1000 {
+        let c = k as f64 / 1000.0;
+        let out = (schlick(c as f32, 1.5) as f64 - exact(c, 1.0, 1.5)).abs();
+        let inside = (schlick(-c as f32, 1.5) as f64 - exact(c, 1.5, 1.0)).abs();
+        assert!(out < 0.025 && inside < 0.025, "cos {c}: errors {out} {inside}");
+    }
+}
