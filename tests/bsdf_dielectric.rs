@@ -189,7 +189,8 @@ fn schlick_at_sixty_degrees() {
     assert!((schlick(-cos_inside as f32, 1.5) as f64 - expect).abs() < 1e-5);
 }
 
-/// Schlick stays within 0.025 of the exact unpolarised Fresnel reflectance of glass on both sides.
+/// Schlick stays within 0.04 of the exact unpolarised Fresnel reflectance of glass on both sides (its worst
+/// error, about 0.0357, is at `cos theta = 0.088` from outside and at the matching angle inside).
 #[test]
 fn schlick_is_close_to_exact_fresnel() {
     let exact = |cos_i: f64, n_i: f64, n_t: f64| {
@@ -206,6 +207,6 @@ fn schlick_is_close_to_exact_fresnel() {
         let c = k as f64 / 1000.0;
         let out = (schlick(c as f32, 1.5) as f64 - exact(c, 1.0, 1.5)).abs();
         let inside = (schlick(-c as f32, 1.5) as f64 - exact(c, 1.5, 1.0)).abs();
-        assert!(out < 0.025 && inside < 0.025, "cos {c}: errors {out} {inside}");
+        assert!(out < 0.04 && inside < 0.04, "cos {c}: errors {out} {inside}");
     }
 }
