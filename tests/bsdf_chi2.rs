@@ -141,7 +141,7 @@ fn ln_gamma_matches_factorials() {
 #[test]
 fn chi2_sf_known_values() {
     for x in [0.1, 1.0, 3.0, 10.0, 40.0] {
-        let e = (-0.5 * x as f64).exp();
+        let e = (-0.5f64 * x).exp();
         assert!((chi2_sf(x, 2) - e).abs() < 1e-12);
         assert!((chi2_sf(x, 4) - e * (1.0 + x / 2.0)).abs() < 1e-12);
         assert!((chi2_sf(x, 6) - e * (1.0 + x / 2.0 + x * x / 8.0)).abs() < 1e-12);

@@ -72,7 +72,7 @@ fn refraction_obeys_snell_and_is_reversible() {
     let mut rng = Pcg64::seed_from_u64(11);
     for eta in [1.33f32, 1.5, 2.4, 1.0 / 1.5] {
         for _ in 0..10_000 {
-            let wo = dir(rng.random::<f32>() * 1.5, rng.random::<f32>() * 6.28, rng.random::<bool>());
+            let wo = dir(rng.random::<f32>() * 1.5, rng.random::<f32>() * std::f32::consts::TAU, rng.random::<bool>());
             let Some((wi, etap)) = refract(wo, eta) else { continue };
             let (n_o, n_i) = if wo.z > 0.0 { (1.0, eta) } else { (eta, 1.0) };
             assert!((etap - n_i / n_o).abs() < 1e-6);

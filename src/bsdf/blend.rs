@@ -53,24 +53,12 @@ impl Bsdf for Blend {
 
     fn eval(&self, wo: Vec3, wi: Vec3, mask: Lobes) -> Rgb {
         let w = self.weights();
-        let mut f = Rgb::ZERO;
-        for i in 0..2 {
-            if w[i] > 0.0 {
-                f += w[i] * self.bsdfs[i].eval(wo, wi, mask);
-            }
-        }
-        f
+        w.iter().zip(&self.bsdfs).filter(|(w, _)| **w > 0.0).map(|(w, b)| *w * b.eval(wo, wi, mask)).sum()
     }
 
     fn pdf(&self, wo: Vec3, wi: Vec3, mask: Lobes) -> f32 {
         let p = self.selection(mask);
-        let mut pdf = 0.0;
-        for i in 0..2 {
-            if p[i] > 0.0 {
-                pdf += p[i] * self.bsdfs[i].pdf(wo, wi, mask);
-            }
-        }
-        pdf
+        p.iter().zip(&self.bsdfs).filter(|(p, _)| **p > 0.0).map(|(p, b)| p * b.pdf(wo, wi, mask)).sum()
     }
 
     fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2, mask: Lobes, mode: Transport) -> Option<BsdfSample> {
@@ -78,11 +66,13 @@ impl Bsdf for Blend {
         let (i, u_lobe) = if u_lobe < p[0] {
             (0, u_lobe / p[0])
         } else if p[1] > 0.0 {
-            (1, ((u_lobe - p[0]) / p[1]).clamp(0.0, 1.0 - f32::EPSILON / 2.0))
+            (1, (u_lobe - p[0]) / p[1])
         } else {
             return None;
         };
-        let s = self.bsdfs[i].sample(wo, u_lobe.min(1.0 - f32::EPSILON / 2.0), u, mask, mode)?;
+        // Reuse the selection variable, kept inside [0, 1) against rounding.
+        let u_lobe = u_lobe.clamp(0.0, 1.0 - f32::EPSILON / 2.0);
+        let s = self.bsdfs[i].sample(wo, u_lobe, u, mask, mode)?;
         let sample = if s.lobe.intersects(Lobes::SPECULAR) {
             BsdfSample { weight: s.weight * (self.weights()[i] / p[i]), pdf: p[i] * s.pdf, ..s }
         } else {

@@ -5,6 +5,10 @@
 //! [`Bsdf::sample`] returns the weight `f |cos theta_i| / pdf`, so Dirac lobes are never evaluated.
 //! A [`Lobes`] mask restricts every query to some lobes: that is how the five terms of the report's
 //! equation 12 stay disjoint and sum to the whole.
+//!
+//! Reflective BSDFs are one-sided like Mitsuba's (black when `wo.z <= 0` or `wi.z <= 0`); [`TwoSided`] mirrors
+//! the back face onto the front. [`Dielectric`] is two-sided by nature, `wo.z < 0` being its interior side.
+//! [`Bsdf::pdf`] and [`BsdfSample::pdf`] include the probability of selecting the lobe or component.
 
 use crate::scene::desc::Rgb;
 use glam::{Vec2, Vec3};
