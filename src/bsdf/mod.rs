@@ -5,10 +5,31 @@
 //! [`Bsdf::sample`] returns the weight `f |cos theta_i| / pdf`, so Dirac lobes are never evaluated.
 //! A [`Lobes`] mask restricts every query to some lobes: that is how the five terms of the report's
 //! equation 12 stay disjoint and sum to the whole.
+//!
+//! Reflective BSDFs are one-sided like Mitsuba's (black when `wo.z <= 0` or `wi.z <= 0`); [`TwoSided`] mirrors
+//! the back face onto the front. [`Dielectric`] is two-sided by nature, `wo.z < 0` being its interior side.
+//! [`Bsdf::pdf`] and [`BsdfSample::pdf`] include the probability of selecting the lobe or component.
 
 use crate::scene::desc::Rgb;
 use glam::{Vec2, Vec3};
 use std::ops::BitOr;
+
+mod blend;
+mod build;
+mod dielectric;
+pub mod fresnel;
+mod lambertian;
+mod mirror;
+mod oren_nayar;
+mod twosided;
+
+pub use blend::Blend;
+pub use build::build_bsdf;
+pub use dielectric::{refract, Dielectric};
+pub use lambertian::Lambertian;
+pub use mirror::{reflect, Mirror};
+pub use oren_nayar::OrenNayar;
+pub use twosided::TwoSided;
 
 /// A set of lobes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Hash)]
