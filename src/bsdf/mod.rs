@@ -112,6 +112,3 @@ pub trait Bsdf: Send + Sync + std::fmt::Debug {
     /// Samples `wi` from the lobes in `mask`; `u_lobe` picks a lobe, `u` the direction.
     fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2, mask: Lobes, mode: Transport) -> Option<BsdfSample>;
 }
-
-mod stub;
-pub use stub::build_bsdf;
