@@ -87,6 +87,9 @@ pub struct ShapeDesc {
     pub bsdf: usize,
     /// Area emitter attached to this shape.
     pub emitter: Option<AreaEmitterDesc>,
+    /// For a sphere: normals point inwards (Mitsuba's `flip_normals`, or a mirroring `to_world`).
+    /// Always false for meshes and quads, whose orientation is in their winding.
+    pub flip_normals: bool,
     /// Where it was declared.
     pub loc: SourceLoc,
 }

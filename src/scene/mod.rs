@@ -1,3 +1,21 @@
 //! Scene description, loading and the render-ready scene.
+//!
+//! Scenes are written in Mitsuba 3's XML dialect (see [`load_scene`]); the loader turns them into a
+//! [`desc::SceneDesc`] that every backend is built from.
 
+mod bsdf;
 pub mod desc;
+mod error;
+mod integrator;
+mod loader;
+mod mesh;
+mod obj;
+mod props;
+mod sensor;
+mod shapes;
+mod transform;
+mod values;
+mod xml;
+
+pub use error::SceneError;
+pub use loader::{load_scene, load_scene_str};

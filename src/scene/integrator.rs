@@ -1,0 +1,95 @@
+//! Integrator plugins: Mitsuba's `path` and the project's own `fiveterm`.
+
+use super::desc::{FiveTermDesc, IntegratorDesc, PhotonFilter};
+use super::error::Result;
+use super::props::{Obj, Props};
+use super::xml::Ctx;
+
+/// Builds `<integrator type="path">` or `<integrator type="fiveterm">`.
+pub(crate) fn build_integrator(ctx: &Ctx, obj: Obj) -> Result<IntegratorDesc> {
+    let _guard = ctx.enter(obj.node, obj.at)?;
+    let p = Props::new(ctx, obj.node)?;
+    match p.ty.as_str() {
+        "path" => {
+            // Mitsuba 3 path.cpp: max_depth -1 (unlimited), rr_depth 5.
+            let max_depth = p.int_in("max_depth", -1, -1, i32::MAX as i64)? as i32;
+            let rr_depth = p.int_in("rr_depth", 5, 1, i32::MAX as i64)? as i32;
+            p.finish(&["max_depth", "rr_depth"])?;
+            Ok(IntegratorDesc::Path { max_depth, rr_depth })
+        }
+        "fiveterm" => {
+            let d = FiveTermDesc::default();
+            let max_bounces = p.int_in("max_bounces", -1, -1, u32::MAX as i64)?;
+            let rr_termination =
+                p.float_in("rr_termination", d.rr_termination, |v| v > 0.0 && v < 1.0, "in (0, 1)")?;
+            let terms = match p.string("terms")? {
+                None => d.terms,
+                Some((s, n)) => parse_terms(&s).map_err(|m| ctx.attr_err(n, "value", m))?,
+            };
+            let shadow_rays = p.int_in("shadow_rays", d.shadow_rays as i64, 1, u32::MAX as i64)? as u32;
+            let caustic_photons = p.int_in("caustic_photons", d.caustic_photons as i64, 0, u32::MAX as i64)? as u32;
+            let radius = match p.float("radius")? {
+                None => None,
+                Some((r, _)) if r > 0.0 => Some(r),
+                Some((r, n)) => return Err(ctx.attr_err(n, "value", format!("`radius` must be positive, found {r}"))),
+            };
+            let k_nearest = p.int_in("k_nearest", d.k_nearest as i64, 1, u32::MAX as i64)? as u32;
+            let alpha = p.float_in("alpha", d.alpha, |a| a > 0.0 && a <= 1.0, "in (0, 1]")?;
+            let filter = match p.string("photon_filter")? {
+                None => d.filter,
+                Some((s, n)) => match s.as_str() {
+                    "box" => PhotonFilter::Box,
+                    "cone" => PhotonFilter::Cone,
+                    "epanechnikov" => PhotonFilter::Epanechnikov,
+                    _ => {
+                        return Err(ctx.attr_err(n, "value", format!("unknown photon_filter \"{s}\"; expected box, cone or epanechnikov")))
+                    }
+                },
+            };
+            p.finish(&[
+                "max_bounces",
+                "rr_termination",
+                "terms",
+                "shadow_rays",
+                "caustic_photons",
+                "radius",
+                "k_nearest",
+                "alpha",
+                "photon_filter",
+            ])?;
+            let max_bounces = u32::try_from(max_bounces).ok();
+            Ok(IntegratorDesc::FiveTerm(FiveTermDesc {
+                max_bounces,
+                rr_termination,
+                terms,
+                shadow_rays,
+                caustic_photons,
+                radius,
+                k_nearest,
+                alpha,
+                filter,
+            }))
+        }
+        other => Err(ctx.attr_err(
+            obj.node,
+            "type",
+            format!("unsupported integrator type \"{other}\"; expected \"path\" or \"fiveterm\""),
+        )),
+    }
+}
+
+/// `"1,2,5"` to the bit mask of terms 1..=5.
+fn parse_terms(s: &str) -> std::result::Result<u8, String> {
+    let mut mask = 0u8;
+    for t in s.split(|c: char| c == ',' || c.is_whitespace()).filter(|t| !t.is_empty()) {
+        match t.parse::<u8>() {
+            Ok(k @ 1..=5) if mask & (1 << (k - 1)) == 0 => mask |= 1 << (k - 1),
+            Ok(k @ 1..=5) => return Err(format!("term {k} is listed twice in \"{s}\"")),
+            _ => return Err(format!("expected term numbers 1 to 5 such as \"1,2,3,4,5\", found \"{t}\"")),
+        }
+    }
+    if mask == 0 {
+        return Err("`terms` lists no term; expected e.g. \"1,2,3,4,5\"".to_string());
+    }
+    Ok(mask)
+}

@@ -1,0 +1,98 @@
+//! Triangle meshes made by the loader: Mitsuba's `cube` and `disk`, transforms, flips and smooth normals.
+
+use crate::geometry::TriangleMesh;
+use glam::{DMat3, DMat4, Vec3};
+
+/// Segments of the triangle fan that stands for Mitsuba's analytic `disk` (caustic has no disk shape).
+pub(crate) const DISK_SEGMENTS: u32 = 128;
+
+/// Mitsuba's `cube`: `[-1, 1]^3`, 12 triangles wound counter-clockwise seen from outside, flat shaded.
+pub(crate) fn cube() -> TriangleMesh {
+    let positions = (0..8)
+        .map(|i| Vec3::new(sign(i & 1), sign(i & 2), sign(i & 4)))
+        .collect::<Vec<_>>();
+    // (normal axis, sign, tangent 1, tangent 2) with t1 x t2 = normal
+    let faces = [(0, 1.0, 1, 2), (0, -1.0, 2, 1), (1, 1.0, 2, 0), (1, -1.0, 0, 2), (2, 1.0, 0, 1), (2, -1.0, 1, 0)];
+    let mut indices = Vec::with_capacity(12);
+    for (axis, s, t1, t2) in faces {
+        let corner = |a: f32, b: f32| {
+            let mut p = [0.0f32; 3];
+            p[axis] = s;
+            p[t1] = a;
+            p[t2] = b;
+            (p[0] > 0.0) as u32 | ((p[1] > 0.0) as u32) << 1 | ((p[2] > 0.0) as u32) << 2
+        };
+        let q = [corner(-1.0, -1.0), corner(1.0, -1.0), corner(1.0, 1.0), corner(-1.0, 1.0)];
+        indices.push([q[0], q[1], q[2]]);
+        indices.push([q[0], q[2], q[3]]);
+    }
+    TriangleMesh { positions, indices, normals: None }
+}
+
+fn sign(bit: u32) -> f32 {
+    if bit != 0 {
+        1.0
+    } else {
+        -1.0
+    }
+}
+
+/// Mitsuba's `disk` (unit radius in z = 0, normal +z) as a fan of [`DISK_SEGMENTS`] triangles.
+pub(crate) fn disk() -> TriangleMesh {
+    let mut positions = vec![Vec3::ZERO];
+    for i in 0..DISK_SEGMENTS {
+        let phi = std::f32::consts::TAU * i as f32 / DISK_SEGMENTS as f32;
+        positions.push(Vec3::new(phi.cos(), phi.sin(), 0.0));
+    }
+    let indices = (0..DISK_SEGMENTS).map(|i| [0, 1 + i, 1 + (i + 1) % DISK_SEGMENTS]).collect();
+    TriangleMesh { positions, indices, normals: None }
+}
+
+/// Applies `m` to positions and its inverse transpose to normals (renormalised).
+pub(crate) fn transform_mesh(mesh: &mut TriangleMesh, m: &DMat4) {
+    for p in &mut mesh.positions {
+        *p = m.transform_point3(p.as_dvec3()).as_vec3();
+    }
+    if let Some(normals) = &mut mesh.normals {
+        let inv_t = DMat3::from_mat4(*m).inverse().transpose();
+        for n in normals {
+            *n = (inv_t * n.as_dvec3()).normalize_or_zero().as_vec3();
+        }
+    }
+}
+
+/// Reverses the winding and the vertex normals (Mitsuba's `flip_normals`).
+pub(crate) fn flip(mesh: &mut TriangleMesh) {
+    for t in &mut mesh.indices {
+        t.swap(1, 2);
+    }
+    if let Some(normals) = &mut mesh.normals {
+        for n in normals {
+            *n = -*n;
+        }
+    }
+}
+
+/// Angle-weighted vertex normals, as Mitsuba 3's `Mesh::recompute_vertex_normals`
+/// (Thürmer and Wüthrich, "Computing Vertex Normals from Polygonal Facets", JGT 1998).
+pub(crate) fn vertex_normals(positions: &[Vec3], indices: &[[u32; 3]]) -> Vec<Vec3> {
+    let mut acc = vec![Vec3::ZERO; positions.len()];
+    for tri in indices {
+        let p = tri.map(|i| positions.get(i as usize).copied().unwrap_or(Vec3::ZERO));
+        let n = (p[1] - p[0]).cross(p[2] - p[0]);
+        if !(n.length_squared() > 0.0) {
+            continue;
+        }
+        let n = n.normalize();
+        for i in 0..3 {
+            let d0 = (p[(i + 1) % 3] - p[i]).normalize_or_zero();
+            let d1 = (p[(i + 2) % 3] - p[i]).normalize_or_zero();
+            let angle = d0.dot(d1).clamp(-1.0, 1.0).acos();
+            if let Some(a) = acc.get_mut(tri[i] as usize) {
+                *a += n * angle;
+            }
+        }
+    }
+    // A vertex of degenerate triangles only gets (1, 0, 0), as in Mitsuba.
+    acc.into_iter().map(|n| if n.length_squared() > 0.0 { n.normalize() } else { Vec3::X }).collect()
+}

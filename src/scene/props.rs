@@ -1,0 +1,239 @@
+//! The parameters and nested objects of one plugin element, with Mitsuba's "unused parameter" check.
+
+use super::desc::Rgb;
+use super::error::Result;
+use super::transform::parse_transform;
+use super::values::{parse_bool, parse_f32, parse_int, parse_vec3};
+use super::xml::Ctx;
+use glam::{DMat4, Vec3};
+use roxmltree::Node;
+use std::cell::Cell;
+
+const PROPERTY_TAGS: &[&str] = &["float", "integer", "boolean", "string", "rgb", "spectrum", "point", "vector", "transform"];
+const OBJECT_TAGS: &[&str] =
+    &["bsdf", "emitter", "shape", "sensor", "film", "sampler", "rfilter", "integrator", "texture", "medium", "phase"];
+
+/// A nested object: `node` is the object itself, `at` is where it appears (the object or a `<ref>`).
+#[derive(Clone, Copy)]
+pub(crate) struct Obj<'a, 'i> {
+    /// The object's element.
+    pub node: Node<'a, 'i>,
+    /// The element in this plugin that brought it in.
+    pub at: Node<'a, 'i>,
+}
+
+/// One plugin element (`<shape type="sphere">`, ...) with its children sorted out.
+pub(crate) struct Props<'c, 'a, 'i> {
+    /// The document.
+    pub ctx: &'c Ctx<'a, 'i>,
+    /// The plugin element.
+    pub node: Node<'a, 'i>,
+    /// Its `type`.
+    pub ty: String,
+    props: Vec<(String, Node<'a, 'i>, Cell<bool>)>,
+    objects: Vec<(Obj<'a, 'i>, Cell<bool>)>,
+}
+
+impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
+    /// Collects the children of `node`; rejects unknown tags, duplicate names and stray text.
+    pub fn new(ctx: &'c Ctx<'a, 'i>, node: Node<'a, 'i>) -> Result<Self> {
+        ctx.check_attrs(node, &["type", "id", "name"])?;
+        let ty = ctx.req_attr(node, "type")?;
+        let mut props: Vec<(String, Node, Cell<bool>)> = Vec::new();
+        let mut objects = Vec::new();
+        for c in node.children() {
+            if c.is_text() && c.text().is_some_and(|t| !t.trim().is_empty()) {
+                return Err(ctx.err(c, "unexpected text; expected only elements"));
+            }
+            if !c.is_element() {
+                continue;
+            }
+            let tag = c.tag_name().name();
+            if PROPERTY_TAGS.contains(&tag) {
+                let name = ctx.req_attr(c, "name")?;
+                if props.iter().any(|(n, _, _)| *n == name) {
+                    return Err(ctx.attr_err(c, "name", format!("parameter `{name}` is given twice")));
+                }
+                props.push((name, c, Cell::new(false)));
+            } else if OBJECT_TAGS.contains(&tag) {
+                objects.push((Obj { node: c, at: c }, Cell::new(false)));
+            } else if tag == "ref" {
+                ctx.check_attrs(c, &["id", "name"])?;
+                objects.push((Obj { node: ctx.lookup(c)?, at: c }, Cell::new(false)));
+            } else if tag == "default" {
+                return Err(ctx.err(c, "<default> is only allowed directly inside <scene>"));
+            } else {
+                return Err(ctx.err(
+                    c,
+                    format!(
+                        "unknown tag <{tag}>; expected a parameter ({}) or an object ({}, ref)",
+                        PROPERTY_TAGS.join(", "),
+                        OBJECT_TAGS.join(", ")
+                    ),
+                ));
+            }
+        }
+        Ok(Self { ctx, node, ty, props, objects })
+    }
+
+    /// `<bsdf type="diffuse">`, for messages.
+    pub fn what(&self) -> String {
+        format!("<{} type=\"{}\">", self.node.tag_name().name(), self.ty)
+    }
+
+    /// The property element called `name`, whatever its tag, marked as used.
+    pub fn child(&self, name: &str) -> Option<Node<'a, 'i>> {
+        let (_, node, used) = self.props.iter().find(|(n, _, _)| n == name)?;
+        used.set(true);
+        Some(*node)
+    }
+
+    /// The property element called `name`, if any, checked to be one of `tags`.
+    fn get(&self, name: &str, tags: &[&str]) -> Result<Option<Node<'a, 'i>>> {
+        let Some((_, node, used)) = self.props.iter().find(|(n, _, _)| n == name) else { return Ok(None) };
+        used.set(true);
+        let tag = node.tag_name().name();
+        if !tags.contains(&tag) {
+            let want: Vec<String> = tags.iter().map(|t| format!("<{t}>")).collect();
+            return Err(self.ctx.err(*node, format!("`{name}` must be {}, found <{tag}>", want.join(" or "))));
+        }
+        Ok(Some(*node))
+    }
+
+    /// The checked `value` attribute of a property element.
+    fn value<T>(&self, node: Node, f: impl Fn(&str) -> std::result::Result<T, String>) -> Result<T> {
+        self.ctx.check_attrs(node, &["name", "value"])?;
+        let v = self.ctx.req_attr(node, "value")?;
+        f(&v).map_err(|m| self.ctx.attr_err(node, "value", format!("`{}`: {m}", node.attribute("name").unwrap_or(""))))
+    }
+
+    /// A `<float>` (an `<integer>` is accepted too, as Mitsuba's `Properties::get<float>` does).
+    pub fn float(&self, name: &str) -> Result<Option<(f32, Node<'a, 'i>)>> {
+        match self.get(name, &["float", "integer"])? {
+            None => Ok(None),
+            Some(n) => Ok(Some((self.value(n, parse_f32)?, n))),
+        }
+    }
+
+    /// A `<float>` with a default, checked by `ok` (which describes the accepted range).
+    pub fn float_in(&self, name: &str, default: f32, ok: impl Fn(f32) -> bool, range: &str) -> Result<f32> {
+        match self.float(name)? {
+            None => Ok(default),
+            Some((v, _)) if ok(v) => Ok(v),
+            Some((v, n)) => Err(self.ctx.attr_err(n, "value", format!("`{name}` must be {range}, found {v}"))),
+        }
+    }
+
+    /// An `<integer>` with a default, checked to lie in `lo..=hi`.
+    pub fn int_in(&self, name: &str, default: i64, lo: i64, hi: i64) -> Result<i64> {
+        let Some(n) = self.get(name, &["integer"])? else { return Ok(default) };
+        let v = self.value(n, parse_int)?;
+        if v < lo || v > hi {
+            let msg = if hi == i64::MAX {
+                format!("`{name}` must be at least {lo}, found {v}")
+            } else {
+                format!("`{name}` must be in [{lo}, {hi}], found {v}")
+            };
+            return Err(self.ctx.attr_err(n, "value", msg));
+        }
+        Ok(v)
+    }
+
+    /// A `<boolean>` with a default.
+    pub fn bool_or(&self, name: &str, default: bool) -> Result<bool> {
+        match self.get(name, &["boolean"])? {
+            None => Ok(default),
+            Some(n) => self.value(n, parse_bool),
+        }
+    }
+
+    /// A `<string>`.
+    pub fn string(&self, name: &str) -> Result<Option<(String, Node<'a, 'i>)>> {
+        match self.get(name, &["string"])? {
+            None => Ok(None),
+            Some(n) => Ok(Some((self.value(n, |s| Ok(s.to_string()))?, n))),
+        }
+    }
+
+    /// A colour: `<rgb>` (linear), single-valued `<spectrum>` or `<float>` (both grey); each channel checked by `ok`.
+    pub fn color(&self, name: &str, default: Rgb, ok: impl Fn(f32) -> bool, range: &str) -> Result<Rgb> {
+        let Some(n) = self.get(name, &["rgb", "spectrum", "float"])? else { return Ok(default) };
+        let c = match n.tag_name().name() {
+            "rgb" => Vec3::from(self.value(n, parse_vec3)?),
+            "spectrum" => Vec3::splat(self.value(n, |s| {
+                parse_f32(s).map_err(|_| {
+                    format!("expected a single grey value (wavelength:value spectra are not supported), found \"{s}\"")
+                })
+            })?),
+            _ => Vec3::splat(self.value(n, parse_f32)?),
+        };
+        if !c.to_array().into_iter().all(&ok) {
+            return Err(self.ctx.attr_err(n, "value", format!("`{name}` must be {range} in every channel, found {c}")));
+        }
+        Ok(c)
+    }
+
+    /// A `<point>` or `<vector>` (`value="x, y, z"` or `x`, `y`, `z` attributes).
+    pub fn point(&self, name: &str) -> Result<Option<(Vec3, Node<'a, 'i>)>> {
+        let Some(n) = self.get(name, &["point", "vector"])? else { return Ok(None) };
+        self.ctx.check_attrs(n, &["name", "value", "x", "y", "z"])?;
+        if let Some(v) = self.ctx.attr(n, "value")? {
+            let p = parse_vec3(&v).map_err(|m| self.ctx.attr_err(n, "value", format!("`{name}`: {m}")))?;
+            return Ok(Some((Vec3::from(p), n)));
+        }
+        let mut p = [0.0; 3];
+        for (i, a) in ["x", "y", "z"].into_iter().enumerate() {
+            let v = self.ctx.attr(n, a)?.ok_or_else(|| self.ctx.err(n, format!("`{name}` needs `value` or x, y and z")))?;
+            p[i] = parse_f32(&v).map_err(|m| self.ctx.attr_err(n, a, format!("`{name}`: {m}")))?;
+        }
+        Ok(Some((Vec3::from(p), n)))
+    }
+
+    /// A `<transform>`, composed first to last.
+    pub fn transform(&self, name: &str) -> Result<Option<(DMat4, Node<'a, 'i>)>> {
+        match self.get(name, &["transform"])? {
+            None => Ok(None),
+            Some(n) => Ok(Some((parse_transform(self.ctx, n)?, n))),
+        }
+    }
+
+    /// The nested objects with tag `tag` (directly or through `<ref>`), marked as used.
+    pub fn objects(&self, tag: &str) -> Vec<Obj<'a, 'i>> {
+        self.objects
+            .iter()
+            .filter(|(o, _)| o.node.tag_name().name() == tag)
+            .map(|(o, used)| {
+                used.set(true);
+                *o
+            })
+            .collect()
+    }
+
+    /// At most one nested object with tag `tag`.
+    pub fn object(&self, tag: &str) -> Result<Option<Obj<'a, 'i>>> {
+        let objs = self.objects(tag);
+        match objs.as_slice() {
+            [] => Ok(None),
+            [o] => Ok(Some(*o)),
+            [_, second, ..] => Err(self.ctx.err(second.at, format!("{} takes at most one <{tag}>", self.what()))),
+        }
+    }
+
+    /// Fails on the first parameter or object nobody asked for (Mitsuba's "unreferenced property" error).
+    pub fn finish(&self, accepted: &[&str]) -> Result<()> {
+        if let Some((name, node, _)) = self.props.iter().find(|(_, _, u)| !u.get()) {
+            return Err(self.ctx.attr_err(
+                *node,
+                "name",
+                format!("`{name}` is not a parameter of {}; expected one of: {}", self.what(), accepted.join(", ")),
+            ));
+        }
+        if let Some((o, _)) = self.objects.iter().find(|(_, u)| !u.get()) {
+            return Err(self.ctx.err(
+                o.at,
+                format!("a <{}> is not allowed inside {}", o.node.tag_name().name(), self.what()),
+            ));
+        }
+        Ok(())
+    }
+}

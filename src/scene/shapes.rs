@@ -1,0 +1,130 @@
+//! Shape plugins: rectangle, cube, disk, sphere and obj, each with its optional BSDF and area emitter.
+
+use super::desc::{AreaEmitterDesc, ShapeDesc};
+use super::error::Result;
+use super::loader::Builder;
+use super::mesh::{cube, disk, flip, transform_mesh, vertex_normals};
+use super::obj::read_obj;
+use super::props::{Obj, Props};
+use crate::geometry::{Quad, Shape, Sphere};
+use glam::{DMat3, DMat4, DVec3, Vec3};
+
+/// Builds the `<shape>` element `obj` in world space.
+pub(crate) fn build_shape(b: &mut Builder, obj: Obj) -> Result<ShapeDesc> {
+    let ctx = b.ctx;
+    let _guard = ctx.enter(obj.node, obj.at)?;
+    let p = Props::new(ctx, obj.node)?;
+    let (m, m_node) = p.transform("to_world")?.unwrap_or((DMat4::IDENTITY, obj.node));
+    let det = DMat3::from_mat4(m).determinant();
+    if det == 0.0 {
+        return Err(ctx.err(m_node, "`to_world` is singular (it flattens the shape); expected an invertible transform"));
+    }
+    let flip_normals = p.bool_or("flip_normals", false)?;
+    let mut sphere_flip = false;
+    let (shape, accepted): (Shape, &[&str]) = match p.ty.as_str() {
+        "rectangle" => {
+            let o = m.transform_point3(DVec3::new(-1.0, -1.0, 0.0));
+            let eu = m.transform_point3(DVec3::new(1.0, -1.0, 0.0)) - o;
+            let ev = m.transform_point3(DVec3::new(-1.0, 1.0, 0.0)) - o;
+            // Mitsuba's normal is the inverse transpose of +z: a mirroring to_world swaps the edges.
+            let (eu, ev) = if (det < 0.0) != flip_normals { (ev, eu) } else { (eu, ev) };
+            let q = Quad { origin: o.as_vec3(), edge_u: eu.as_vec3(), edge_v: ev.as_vec3() };
+            (Shape::Quad(q), &["to_world", "flip_normals"])
+        }
+        "cube" => {
+            let mut mesh = cube();
+            transform_mesh(&mut mesh, &m);
+            if flip_normals {
+                flip(&mut mesh);
+            }
+            (Shape::Mesh(mesh), &["to_world", "flip_normals"])
+        }
+        "disk" => {
+            let mut mesh = disk();
+            transform_mesh(&mut mesh, &m);
+            if (det < 0.0) != flip_normals {
+                flip(&mut mesh);
+            }
+            (Shape::Mesh(mesh), &["to_world", "flip_normals"])
+        }
+        "sphere" => {
+            // Mitsuba 3 sphere.cpp: to_world * translate(center) * scale(radius), center 0 and radius 1 by default.
+            let center = p.point("center")?.map_or(Vec3::ZERO, |(c, _)| c);
+            let radius = p.float_in("radius", 1.0, |r| r > 0.0, "positive")?;
+            let full = m * DMat4::from_translation(center.as_dvec3()) * DMat4::from_scale(DVec3::splat(radius as f64));
+            let l = DMat3::from_mat4(full);
+            let r = l.x_axis.length();
+            let uniform = [l.y_axis.length(), l.z_axis.length()].iter().all(|s| (s - r).abs() <= 1e-4 * r)
+                && [l.x_axis.dot(l.y_axis), l.y_axis.dot(l.z_axis), l.z_axis.dot(l.x_axis)]
+                    .iter()
+                    .all(|d| d.abs() <= 1e-4 * r * r);
+            if !uniform {
+                return Err(ctx.err(m_node, "a sphere's `to_world` may only rotate, scale uniformly and translate; found a non-uniform scale or shear"));
+            }
+            // A mirroring to_world turns the sphere inside out, as in Mitsuba's update().
+            sphere_flip = flip_normals != (det < 0.0);
+            let s = Sphere { center: full.transform_point3(DVec3::ZERO).as_vec3(), radius: r as f32 };
+            (Shape::Sphere(s), &["center", "radius", "to_world", "flip_normals"])
+        }
+        "obj" => {
+            let Some((file, fnode)) = p.string("filename")? else {
+                return Err(ctx.err(obj.node, "an obj shape needs <string name=\"filename\">"));
+            };
+            let face_normals = p.bool_or("face_normals", false)?;
+            let _ = p.bool_or("flip_tex_coords", true)?;
+            let path = ctx.dir.join(&file);
+            let mut mesh = read_obj(&path).map_err(|msg| ctx.attr_err(fnode, "value", msg))?;
+            if face_normals {
+                mesh.normals = None;
+            }
+            transform_mesh(&mut mesh, &m);
+            if !mesh.positions.iter().all(|p| p.is_finite()) {
+                return Err(ctx.attr_err(fnode, "value", format!("mesh \"{file}\" has vertices that are not finite after `to_world`")));
+            }
+            if let Some(n) = &mesh.normals {
+                if n.iter().any(|n| *n == Vec3::ZERO || !n.is_finite()) {
+                    return Err(ctx.attr_err(fnode, "value", format!("mesh \"{file}\" has a zero or invalid vertex normal")));
+                }
+            }
+            if !face_normals && mesh.normals.is_none() {
+                mesh.normals = Some(vertex_normals(&mesh.positions, &mesh.indices));
+            }
+            if flip_normals {
+                flip(&mut mesh);
+            }
+            (Shape::Mesh(mesh), &["filename", "face_normals", "flip_normals", "flip_tex_coords", "to_world"])
+        }
+        "ply" => return Err(ctx.attr_err(obj.node, "type", "PLY meshes are not supported yet; convert the mesh to OBJ")),
+        other => {
+            return Err(ctx.attr_err(
+                obj.node,
+                "type",
+                format!("unsupported shape type \"{other}\"; expected rectangle, cube, disk, sphere or obj"),
+            ))
+        }
+    };
+    let bsdf = match p.object("bsdf")? {
+        Some(o) => b.bsdf_index(o)?,
+        None => b.default_bsdf(),
+    };
+    let emitter = match p.object("emitter")? {
+        None => None,
+        Some(e) => Some(area_emitter(&p, e)?),
+    };
+    p.finish(accepted)?;
+    Ok(ShapeDesc { shape, bsdf, emitter, flip_normals: sphere_flip, loc: ctx.loc(obj.at) })
+}
+
+/// An `<emitter type="area">` nested in a shape.
+fn area_emitter(shape: &Props, e: Obj) -> Result<AreaEmitterDesc> {
+    let ctx = shape.ctx;
+    let _guard = ctx.enter(e.node, e.at)?;
+    let p = Props::new(ctx, e.node)?;
+    if p.ty != "area" {
+        return Err(ctx.attr_err(e.node, "type", format!("a shape can only carry an \"area\" emitter, found \"{}\"", p.ty)));
+    }
+    // Mitsuba 3 area.cpp: radiance defaults to 1.
+    let radiance = p.color("radiance", Vec3::ONE, |c| c >= 0.0, "at least 0")?;
+    p.finish(&["radiance"])?;
+    Ok(AreaEmitterDesc { radiance })
+}

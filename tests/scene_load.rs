@@ -1,0 +1,82 @@
+//! Every scene in scenes/ loads, with the triangle counts of its meshes and its integrator.
+
+use caustic::geometry::Shape;
+use caustic::scene::desc::{IntegratorDesc, SceneDesc};
+use caustic::scene::load_scene;
+use std::path::{Path, PathBuf};
+
+fn scenes_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes")
+}
+
+fn load(name: &str) -> SceneDesc {
+    let path = scenes_dir().join(name);
+    load_scene(&path, &[]).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+fn triangles(s: &SceneDesc) -> usize {
+    s.shapes.iter().map(|sh| if let Shape::Mesh(m) = &sh.shape { m.indices.len() } else { 0 }).sum()
+}
+
+#[test]
+fn every_scene_file_loads() {
+    let mut n = 0;
+    for entry in std::fs::read_dir(scenes_dir()).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "xml") {
+            let s = load_scene(&path, &[]).unwrap_or_else(|e| panic!("{e}"));
+            assert!(!s.shapes.is_empty(), "{}", path.display());
+            for sh in &s.shapes {
+                assert!(sh.bsdf < s.bsdfs.len());
+                assert!(sh.shape.bounds().min.is_finite() && sh.shape.bounds().max.is_finite());
+            }
+            n += 1;
+        }
+    }
+    assert!(n >= 12, "only {n} scene files");
+}
+
+#[test]
+fn mesh_scenes_have_the_expected_triangle_counts() {
+    // Five rectangles and the light are quads, not triangles.
+    assert_eq!(triangles(&load("cornell_cubes.xml")), 24);
+    assert_eq!(triangles(&load("cornell_suzanne.xml")), 968);
+    assert_eq!(triangles(&load("cornell_bunny.xml")), 3674);
+    assert_eq!(triangles(&load("cornell_dragon.xml")), 202_520);
+    assert_eq!(triangles(&load("glass_bunny.xml")), 3674);
+    assert_eq!(triangles(&load("cornell.xml")), 12);
+}
+
+#[test]
+fn obj_meshes_get_unit_vertex_normals_as_in_mitsuba() {
+    let s = load("cornell_bunny.xml");
+    let m = s.shapes.iter().find_map(|sh| if let Shape::Mesh(m) = &sh.shape { Some(m) } else { None }).unwrap();
+    let n = m.normals.as_ref().expect("Mitsuba computes vertex normals when the OBJ has none");
+    assert_eq!(n.len(), m.positions.len());
+    assert!(n.iter().all(|n| (n.length() - 1.0).abs() < 1e-4));
+    // The bunny stands on the floor, inside the box.
+    let b = s.shapes.iter().find(|sh| matches!(sh.shape, Shape::Mesh(_))).unwrap().shape.bounds();
+    assert!((b.min.y + 1.0).abs() < 0.01 && b.max.y < 1.0 && b.min.x > -1.0 && b.max.x < 1.0);
+}
+
+#[test]
+fn defines_override_defaults() {
+    let path = scenes_dir().join("cornell.xml");
+    let d = |k: &str, v: &str| (k.to_string(), v.to_string());
+    let s = load_scene(&path, &[d("spp", "7"), d("res_x", "40"), d("res_y", "30"), d("integrator", "path")]).unwrap();
+    assert_eq!((s.camera.spp, s.camera.width, s.camera.height), (7, 40, 30));
+    assert_eq!(s.integrator, IntegratorDesc::Path { max_depth: -1, rr_depth: 5 });
+    let s = load("cornell.xml");
+    assert_eq!((s.camera.spp, s.camera.width, s.camera.height), (400, 256, 192));
+    assert!(matches!(s.integrator, IntegratorDesc::FiveTerm(_)));
+}
+
+#[test]
+fn furnace_sphere_faces_inwards_around_the_camera() {
+    let s = load("furnace.xml");
+    assert_eq!(s.shapes.len(), 1);
+    let sh = &s.shapes[0];
+    assert!(sh.flip_normals);
+    let Shape::Sphere(sp) = sh.shape else { panic!("expected a sphere") };
+    assert!(sp.center.distance(s.camera.to_world.translation.into()) < 1e-6 && sp.radius == 1.0);
+}
