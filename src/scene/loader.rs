@@ -7,7 +7,7 @@ use super::integrator::build_integrator;
 use super::props::{Obj, Props};
 use super::sensor::build_camera;
 use super::shapes::build_shape;
-use super::xml::Ctx;
+use super::xml::{too_deep, Ctx, MAX_XML_DEPTH};
 use glam::{DVec3, Vec3};
 use roxmltree::{Node, NodeId};
 use std::collections::HashMap;
@@ -59,6 +59,12 @@ pub fn load_scene(path: &Path, defines: &[(String, String)]) -> Result<SceneDesc
 /// Loads a scene from a string; `virtual_path` names it in errors and anchors relative mesh paths.
 pub fn load_scene_str(xml: &str, virtual_path: &Path, defines: &[(String, String)]) -> Result<SceneDesc> {
     let file = Arc::new(virtual_path.to_path_buf());
+    if let Some(pos) = too_deep(xml, MAX_XML_DEPTH) {
+        let line = xml[..pos].matches('\n').count() as u32 + 1;
+        let col = xml[..pos].rsplit('\n').next().map_or(0, |l| l.chars().count()) as u32 + 1;
+        let msg = format!("elements are nested more than {MAX_XML_DEPTH} deep");
+        return Err(SceneError::new(SourceLoc { file, line, col }, msg));
+    }
     let opts = roxmltree::ParsingOptions { allow_dtd: false, nodes_limit: 50_000_000 };
     let doc = roxmltree::Document::parse_with_options(xml, opts).map_err(|e| {
         let p = e.pos();

@@ -121,7 +121,7 @@ fn area_emitter(shape: &Props, e: Obj) -> Result<AreaEmitterDesc> {
     let _guard = ctx.enter(e.node, e.at)?;
     let p = Props::new(ctx, e.node)?;
     if p.ty != "area" {
-        return Err(ctx.attr_err(e.node, "type", format!("a shape can only carry an \"area\" emitter, found \"{}\"", p.ty)));
+        return Err(ctx.err(e.at, format!("a shape can only carry an \"area\" emitter, found \"{}\"", p.ty)));
     }
     // Mitsuba 3 area.cpp: radiance defaults to 1.
     let radiance = p.color("radiance", Vec3::ONE, |c| c >= 0.0, "at least 0")?;

@@ -147,3 +147,52 @@ impl<'a, 'i> Ctx<'a, 'i> {
         Ok(Guard { stack: &self.stack })
     }
 }
+
+/// Deepest element nesting accepted before parsing (the XML parser recurses once per level).
+pub(crate) const MAX_XML_DEPTH: usize = 512;
+
+/// Byte offset of the first element nested deeper than `limit`, found by a quote- and comment-aware scan.
+pub(crate) fn too_deep(text: &str, limit: usize) -> Option<usize> {
+    let b = text.as_bytes();
+    let (mut i, mut depth) = (0usize, 0usize);
+    let skip_to = |from: usize, end: &str| text[from..].find(end).map_or(b.len(), |k| from + k + end.len());
+    while i < b.len() {
+        if b[i] != b'<' {
+            i += 1;
+            continue;
+        }
+        let rest = &text[i..];
+        if rest.starts_with("<!--") {
+            i = skip_to(i + 4, "-->");
+        } else if rest.starts_with("<![CDATA[") {
+            i = skip_to(i + 9, "]]>");
+        } else if rest.starts_with("<?") {
+            i = skip_to(i + 2, "?>");
+        } else if rest.starts_with("<!") {
+            i = skip_to(i + 2, ">");
+        } else if rest.starts_with("</") {
+            depth = depth.saturating_sub(1);
+            i = skip_to(i + 2, ">");
+        } else {
+            depth += 1;
+            if depth > limit {
+                return Some(i);
+            }
+            let (mut j, mut quote) = (i + 1, None);
+            while j < b.len() {
+                match (quote, b[j]) {
+                    (None, q @ (b'"' | b'\'')) => quote = Some(q),
+                    (Some(q), c) if c == q => quote = None,
+                    (None, b'>') => break,
+                    _ => {}
+                }
+                j += 1;
+            }
+            if j > i + 1 && j < b.len() && b[j - 1] == b'/' {
+                depth -= 1;
+            }
+            i = j + 1;
+        }
+    }
+    None
+}

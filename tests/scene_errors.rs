@@ -1,0 +1,169 @@
+//! Malformed scenes: each gives a located error with the expected text, at the place marked `§` in the input.
+
+use caustic::scene::{load_scene, load_scene_str, SceneError};
+use std::path::{Path, PathBuf};
+
+const MARK: char = '§';
+
+fn data_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data")
+}
+
+/// A scene with a sensor around `body`.
+fn scene(body: &str) -> String {
+    format!("<scene version=\"3.0.0\">\n<sensor type=\"perspective\"><float name=\"fov\" value=\"40\"/></sensor>\n{body}\n</scene>\n")
+}
+
+fn sphere(params: &str) -> String {
+    scene(&format!("<shape type=\"sphere\">\n{params}\n</shape>"))
+}
+
+/// Removes the marker and returns the text with the marker's 1-based line and column (in characters).
+fn unmark(marked: &str) -> (String, u32, u32) {
+    let i = marked.find(MARK).unwrap_or_else(|| panic!("no marker in {marked}"));
+    let before = &marked[..i];
+    let line = before.matches('\n').count() as u32 + 1;
+    let col = before.rsplit('\n').next().unwrap_or("").chars().count() as u32 + 1;
+    (marked.replacen(MARK, "", 1), line, col)
+}
+
+fn check(marked: &str, expected: &str) {
+    let (xml, line, col) = unmark(marked);
+    let path = data_dir().join("case.xml");
+    let err: SceneError = match load_scene_str(&xml, &path, &[]) {
+        Ok(_) => panic!("accepted:\n{xml}"),
+        Err(e) => e,
+    };
+    let shown = err.to_string();
+    assert!(shown.contains(expected), "expected \"{expected}\" in\n  {shown}\nfor\n{xml}");
+    assert_eq!((err.loc.line, err.loc.col), (line, col), "wrong place: {shown}\nfor\n{xml}");
+    assert!(shown.starts_with(&format!("{}:{line}:{col}: ", path.display())), "{shown}");
+}
+
+#[test]
+fn malformed_inputs_give_located_errors() {
+    let cases: Vec<(String, &str)> = vec![
+        // XML itself
+        ("§<scene version=\"3.0.0\"><shape type=\"sphere\">".into(), "malformed XML: the root node was opened but never closed"),
+        ("§".into(), "malformed XML"),
+        ("<scene version=\"3.0.0\">\n  <shape type=\"sphere\">§</bsdf>\n</scene>".into(), "malformed XML"),
+        ("§<scene>\n</scene>".into(), "needs a `version`"),
+        ("<scene version=\"§0.6.0\"/>".into(), "not Mitsuba 3's dialect"),
+        ("§<scene version=\"3.0.0\"/>".into(), "has no <sensor>"),
+        ("§<mitsuba version=\"3.0.0\"/>".into(), "expected <scene"),
+        // tags, plugins, parameters
+        (scene("§<foo/>"), "unsupported tag <foo>"),
+        (scene("<shape type=\"§torus\"/>"), "unsupported shape type \"torus\""),
+        (scene("<shape type=\"§ply\"/>"), "PLY meshes are not supported"),
+        (scene("<shape type=\"sphere\" §foo=\"1\"/>"), "unexpected attribute `foo`"),
+        (sphere("<float name=\"§radus\" value=\"1\"/>"), "`radus` is not a parameter of <shape type=\"sphere\">"),
+        (sphere("§<floaty name=\"radius\" value=\"1\"/>"), "unknown tag <floaty>"),
+        (sphere("§<string name=\"radius\" value=\"1\"/>"), "`radius` must be <float> or <integer>, found <string>"),
+        (sphere("<float name=\"radius\" value=\"1\"/>\n<float name=\"§radius\" value=\"2\"/>"), "given twice"),
+        (sphere("§<default name=\"r\" value=\"1\"/>"), "only allowed directly inside <scene>"),
+        (scene("<emitter type=\"§spot\"/>"), "unsupported emitter type \"spot\""),
+        (scene("§<emitter type=\"area\"/>"), "must be nested inside a <shape>"),
+        (scene("<integrator type=\"§bdpt\"/>"), "unsupported integrator type \"bdpt\""),
+        // values
+        (sphere("<float name=\"radius\" value=\"§1.0x\"/>"), "expected a number, found \"1.0x\""),
+        (sphere("<float name=\"radius\" value=\"§NaN\"/>"), "expected a finite number"),
+        (sphere("<float name=\"radius\" value=\"§inf\"/>"), "expected a finite number"),
+        (sphere("<float name=\"radius\" value=\"§1e39\"/>"), "out of range for a 32-bit float"),
+        (sphere("<float name=\"radius\" value=\"§-1\"/>"), "`radius` must be positive, found -1"),
+        (sphere("<float name=\"radius\" value=\"§$r\"/>"), "parameter `$r` has no value"),
+        (sphere("<point name=\"center\" value=\"§1, 2\"/>"), "expected three numbers"),
+        (sphere("<boolean name=\"flip_normals\" value=\"§yes\"/>"), "expected \"true\" or \"false\""),
+        (sphere("<bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"§1.5, 0, 0\"/></bsdf>"), "in [0, 1] in every channel"),
+        (sphere("<bsdf type=\"diffuse\"><spectrum name=\"reflectance\" value=\"§400:0.5\"/></bsdf>"), "single grey value"),
+        // transforms
+        (sphere("<transform name=\"to_world\">§<rotate angle=\"30\"/></transform>"), "zero-length axis"),
+        (sphere("<transform name=\"to_world\"><lookat origin=\"0,0,0\" target=\"0,0,-1\" up=\"§0,0,0\"/></transform>"), "up vector is zero"),
+        (sphere("<transform name=\"to_world\"><lookat origin=\"0,0,0\" target=\"0,0,-1\" up=\"§0,0,1\"/></transform>"), "parallel to the view direction"),
+        (sphere("<transform name=\"to_world\"><matrix value=\"§1 0 0 0 0 1 0 0 0 0 1 0 0 0 0\"/></transform>"), "needs 16 (or 9) numbers, found 15"),
+        (sphere("<transform name=\"to_world\"><matrix value=\"§1 0 0 0 0 1 0 0 0 0 1 0 0 0 1 1\"/></transform>"), "must be affine"),
+        (sphere("§<transform name=\"to_world\"><scale x=\"2\"/></transform>"), "non-uniform scale or shear"),
+        (sphere("§<transform name=\"to_world\"><scale z=\"0\"/></transform>"), "singular"),
+        (sphere("<transform name=\"to_world\">§<shear/></transform>"), "unknown transform <shear>"),
+        // references
+        (sphere("<ref id=\"§nope\"/>"), "reference to unknown id \"nope\""),
+        (scene("<bsdf type=\"twosided\" id=\"a\">\n  §<ref id=\"a\"/>\n</bsdf>"), "cyclic reference"),
+        (scene("<bsdf type=\"twosided\" id=\"a\"><ref id=\"b\"/></bsdf>\n<bsdf type=\"twosided\" id=\"b\">§<ref id=\"a\"/></bsdf>"), "cyclic reference"),
+        (scene("<bsdf type=\"diffuse\" id=\"a\"/>\n<bsdf type=\"diffuse\" id=\"§a\"/>"), "declared twice"),
+        (sphere("<ref id=\"e\"/>").replace("<shape", "<emitter type=\"point\" id=\"e\"/>\n<shape").replacen("<ref", "§<ref", 1), "a shape can only carry an \"area\" emitter, found \"point\""),
+        // BSDFs
+        (sphere("<bsdf type=\"conductor\"><string name=\"material\" value=\"§Au\"/></bsdf>"), "conductor material \"Au\" is not supported"),
+        (sphere("<bsdf type=\"dielectric\"><string name=\"int_ior\" value=\"§glass\"/></bsdf>"), "unknown material \"glass\""),
+        (sphere("<bsdf type=\"dielectric\"><float name=\"int_ior\" value=\"§0\"/></bsdf>"), "`int_ior` must be positive"),
+        (sphere("<bsdf type=\"blendbsdf\"><float name=\"weight\" value=\"§1.5\"/><bsdf type=\"diffuse\"/><bsdf type=\"diffuse\"/></bsdf>"), "`weight` must be in [0, 1]"),
+        (sphere("§<bsdf type=\"blendbsdf\"><float name=\"weight\" value=\"0.5\"/><bsdf type=\"diffuse\"/></bsdf>"), "exactly two nested BSDFs, found 1"),
+        (sphere("<bsdf type=\"twosided\"><bsdf type=\"diffuse\"/>§<bsdf type=\"diffuse\"/></bsdf>"), "different BSDF per side is not supported"),
+        (sphere("<bsdf type=\"§plastic\"/>"), "unsupported BSDF type \"plastic\""),
+        // sensor, film, sampler, integrator
+        ("<scene version=\"3.0.0\"><sensor type=\"perspective\"><float name=\"fov\" value=\"§180\"/></sensor></scene>".into(), "`fov` must be in (0, 180)"),
+        ("<scene version=\"3.0.0\"><sensor type=\"perspective\">§<transform name=\"to_world\"><scale value=\"2\"/></transform></sensor></scene>".into(), "must not scale"),
+        ("<scene version=\"3.0.0\"><sensor type=\"perspective\"><film type=\"hdrfilm\"><integer name=\"width\" value=\"§2.5\"/></film></sensor></scene>".into(), "expected an integer"),
+        ("<scene version=\"3.0.0\"><sensor type=\"perspective\"><film type=\"hdrfilm\"><integer name=\"height\" value=\"§0\"/></film></sensor></scene>".into(), "`height` must be in [1, 65536]"),
+        ("<scene version=\"3.0.0\"><sensor type=\"perspective\"><film type=\"hdrfilm\"><rfilter type=\"gaussian\"><float name=\"§stddev\" value=\"1\"/></rfilter></film></sensor></scene>".into(), "`stddev` is not a parameter"),
+        ("<scene version=\"3.0.0\"><sensor type=\"perspective\"><sampler type=\"§stratified\"/></sensor></scene>".into(), "unsupported sampler type"),
+        (scene("<integrator type=\"fiveterm\"><float name=\"alpha\" value=\"§0\"/></integrator>"), "`alpha` must be in (0, 1]"),
+        (scene("<integrator type=\"fiveterm\"><string name=\"terms\" value=\"§1,6\"/></integrator>"), "expected term numbers 1 to 5"),
+        (scene("<integrator type=\"fiveterm\"><float name=\"rr_termination\" value=\"§1\"/></integrator>"), "in (0, 1)"),
+        (scene("<integrator type=\"path\"><integer name=\"max_depth\" value=\"§-2\"/></integrator>"), "`max_depth` must be in [-1,"),
+        // meshes
+        (scene("<shape type=\"obj\"><string name=\"filename\" value=\"§missing.obj\"/></shape>"), "cannot read mesh file"),
+        (scene("<shape type=\"obj\"><string name=\"filename\" value=\"§bad_index.obj\"/></shape>"), "bad_index.obj:4: face refers to vertex 9, but only 3 are defined"),
+        (scene("<shape type=\"obj\"><string name=\"filename\" value=\"§zero_index.obj\"/></shape>"), "zero_index.obj:4: face refers to vertex 0"),
+        (scene("<shape type=\"obj\"><string name=\"filename\" value=\"§bad_normal.obj\"/></shape>"), "bad_normal.obj:5: face refers to normal 2, but only 1"),
+        (scene("<shape type=\"obj\"><string name=\"filename\" value=\"§short_face.obj\"/></shape>"), "short_face.obj:4: a face needs at least three vertices"),
+        (scene("<shape type=\"obj\"><string name=\"filename\" value=\"§nan_vertex.obj\"/></shape>"), "nan_vertex.obj:2: expected a finite number"),
+        (scene("<shape type=\"obj\"><string name=\"filename\" value=\"§empty.obj\"/></shape>"), "has no faces"),
+        (scene("<shape type=\"obj\"><string name=\"filename\" value=\"§binary.obj\"/></shape>"), "is not a text OBJ file"),
+        (scene("§<shape type=\"obj\"/>"), "needs <string name=\"filename\">"),
+    ];
+    assert!(cases.len() >= 30);
+    let failures: Vec<String> = cases
+        .iter()
+        .filter_map(|(m, e)| std::panic::catch_unwind(|| check(m, e)).err())
+        .map(|p| p.downcast_ref::<String>().cloned().unwrap_or_default())
+        .collect();
+    assert!(failures.is_empty(), "{} of {} cases failed:\n{}", failures.len(), cases.len(), failures.join("\n---\n"));
+}
+
+#[test]
+fn deep_nesting_is_bounded() {
+    let n = 100;
+    let mut body = String::new();
+    for i in 0..n {
+        // The shape is the first of the 64 levels.
+        if i == 63 {
+            body.push(MARK);
+        }
+        body.push_str("<bsdf type=\"twosided\">");
+    }
+    body.push_str("<bsdf type=\"diffuse\"/>");
+    body.push_str(&"</bsdf>".repeat(n));
+    check(&sphere(&body), "nested more than 64 deep");
+}
+
+#[test]
+fn very_deep_xml_does_not_crash() {
+    let n = 100_000;
+    let xml = format!("<scene version=\"3.0.0\">{}{}</scene>", "<shape type=\"cube\">".repeat(n), "</shape>".repeat(n));
+    assert!(load_scene_str(&xml, Path::new("deep.xml"), &[]).is_err());
+}
+
+#[test]
+fn binary_and_missing_scene_files_are_located_errors() {
+    let e = load_scene(&data_dir().join("binary.xml"), &[]).unwrap_err();
+    assert!(e.to_string().ends_with("binary.xml:1:1: not a text file: invalid UTF-8 at byte 1"), "{e}");
+    let e = load_scene(&data_dir().join("no_such_scene.xml"), &[]).unwrap_err();
+    assert!(e.to_string().contains("no_such_scene.xml:1:1: cannot read scene file"), "{e}");
+}
+
+#[test]
+fn a_define_without_value_is_an_error_and_defines_win_over_defaults() {
+    let xml = scene("<default name=\"r\" value=\"-1\"/>\n<shape type=\"sphere\"><float name=\"radius\" value=\"$r\"/></shape>");
+    assert!(load_scene_str(&xml, Path::new("d.xml"), &[]).unwrap_err().to_string().contains("must be positive"));
+    let s = load_scene_str(&xml, Path::new("d.xml"), &[("r".into(), "2".into())]).unwrap();
+    assert_eq!(s.shapes.len(), 1);
+}
