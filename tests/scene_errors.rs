@@ -162,7 +162,9 @@ fn binary_and_missing_scene_files_are_located_errors() {
 
 #[test]
 fn a_define_without_value_is_an_error_and_defines_win_over_defaults() {
-    let xml = scene("<default name=\"r\" value=\"-1\"/>\n<shape type=\"sphere\"><float name=\"radius\" value=\"$r\"/></shape>");
+    let xml = scene(
+        "<default name=\"r\" value=\"-1\"/>\n<shape type=\"sphere\"><float name=\"radius\" value=\"$r\"/></shape>",
+    );
     assert!(load_scene_str(&xml, Path::new("d.xml"), &[]).unwrap_err().to_string().contains("must be positive"));
     let s = load_scene_str(&xml, Path::new("d.xml"), &[("r".into(), "2".into())]).unwrap();
     assert_eq!(s.shapes.len(), 1);

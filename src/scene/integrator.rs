@@ -20,8 +20,7 @@ pub(crate) fn build_integrator(ctx: &Ctx, obj: Obj) -> Result<IntegratorDesc> {
         "fiveterm" => {
             let d = FiveTermDesc::default();
             let max_bounces = p.int_in("max_bounces", -1, -1, u32::MAX as i64)?;
-            let rr_termination =
-                p.float_in("rr_termination", d.rr_termination, |v| v > 0.0 && v < 1.0, "in (0, 1)")?;
+            let rr_termination = p.float_in("rr_termination", d.rr_termination, |v| v > 0.0 && v < 1.0, "in (0, 1)")?;
             let terms = match p.string("terms")? {
                 None => d.terms,
                 Some((s, n)) => parse_terms(&s).map_err(|m| ctx.attr_err(n, "value", m))?,
@@ -42,7 +41,11 @@ pub(crate) fn build_integrator(ctx: &Ctx, obj: Obj) -> Result<IntegratorDesc> {
                     "cone" => PhotonFilter::Cone,
                     "epanechnikov" => PhotonFilter::Epanechnikov,
                     _ => {
-                        return Err(ctx.attr_err(n, "value", format!("unknown photon_filter \"{s}\"; expected box, cone or epanechnikov")))
+                        return Err(ctx.attr_err(
+                            n,
+                            "value",
+                            format!("unknown photon_filter \"{s}\"; expected box, cone or epanechnikov"),
+                        ))
                     }
                 },
             };

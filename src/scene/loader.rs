@@ -76,7 +76,8 @@ pub fn load_scene_str(xml: &str, virtual_path: &Path, defines: &[(String, String
     let mut ctx = Ctx::new(&doc, file, dir);
     let root = doc.root_element();
     if root.tag_name().name() != "scene" {
-        return Err(ctx.err(root, format!("expected <scene version=\"3.0.0\"> as the root, found <{}>", root.tag_name().name())));
+        return Err(ctx
+            .err(root, format!("expected <scene version=\"3.0.0\"> as the root, found <{}>", root.tag_name().name())));
     }
     ctx.check_attrs(root, &["version"])?;
     read_defaults(&mut ctx, root, defines)?;
@@ -90,7 +91,11 @@ fn check_version(ctx: &Ctx, root: Node) -> Result<()> {
     let v = ctx.req_attr(root, "version")?;
     match v.split('.').next().and_then(|m| m.trim().parse::<u32>().ok()) {
         Some(2 | 3) => Ok(()),
-        Some(_) => Err(ctx.attr_err(root, "version", format!("scene version \"{v}\" is not Mitsuba 3's dialect; expected \"3.x.y\""))),
+        Some(_) => Err(ctx.attr_err(
+            root,
+            "version",
+            format!("scene version \"{v}\" is not Mitsuba 3's dialect; expected \"3.x.y\""),
+        )),
         None => Err(ctx.attr_err(root, "version", format!("expected a version such as \"3.0.0\", found \"{v}\""))),
     }
 }
@@ -173,7 +178,11 @@ fn point_light(ctx: &Ctx, obj: Obj) -> Result<PointLightDesc> {
         "point" => {}
         "area" => return Err(ctx.err(obj.node, "an area emitter must be nested inside a <shape>")),
         other => {
-            return Err(ctx.attr_err(obj.node, "type", format!("unsupported emitter type \"{other}\"; expected \"point\" (or \"area\" inside a shape)")))
+            return Err(ctx.attr_err(
+                obj.node,
+                "type",
+                format!("unsupported emitter type \"{other}\"; expected \"point\" (or \"area\" inside a shape)"),
+            ))
         }
     }
     // Mitsuba 3 point.cpp: intensity 1; `position` and `to_world` are mutually exclusive.

@@ -8,9 +8,7 @@ pub(crate) const DISK_SEGMENTS: u32 = 128;
 
 /// Mitsuba's `cube`: `[-1, 1]^3`, 12 triangles wound counter-clockwise seen from outside, flat shaded.
 pub(crate) fn cube() -> TriangleMesh {
-    let positions = (0..8)
-        .map(|i| Vec3::new(sign(i & 1), sign(i & 2), sign(i & 4)))
-        .collect::<Vec<_>>();
+    let positions = (0..8).map(|i| Vec3::new(sign(i & 1), sign(i & 2), sign(i & 4))).collect::<Vec<_>>();
     // (normal axis, sign, tangent 1, tangent 2) with t1 x t2 = normal
     let faces = [(0, 1.0, 1, 2), (0, -1.0, 2, 1), (1, 1.0, 2, 0), (1, -1.0, 0, 2), (2, 1.0, 0, 1), (2, -1.0, 1, 0)];
     let mut indices = Vec::with_capacity(12);
@@ -80,7 +78,7 @@ pub(crate) fn vertex_normals(positions: &[Vec3], indices: &[[u32; 3]]) -> Vec<Ve
     for tri in indices {
         let p = tri.map(|i| positions.get(i as usize).copied().unwrap_or(Vec3::ZERO));
         let n = (p[1] - p[0]).cross(p[2] - p[0]);
-        if !(n.length_squared() > 0.0) {
+        if n.length_squared() <= 0.0 || n.is_nan() {
             continue;
         }
         let n = n.normalize();

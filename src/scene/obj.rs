@@ -71,9 +71,13 @@ fn scan(text: &str) -> Result<(), (usize, String)> {
                 for c in corners {
                     let parts: Vec<&str> = c.split('/').collect();
                     if parts.len() > 3 || parts[0].is_empty() {
-                        return Err(err(format!("expected a face vertex \"v\", \"v/vt\", \"v//vn\" or \"v/vt/vn\", found \"{c}\"")));
+                        return Err(err(format!(
+                            "expected a face vertex \"v\", \"v/vt\", \"v//vn\" or \"v/vt/vn\", found \"{c}\""
+                        )));
                     }
-                    for (part, (what, count)) in parts.iter().zip([("vertex", nv), ("texture coordinate", nvt), ("normal", nvn)]) {
+                    for (part, (what, count)) in
+                        parts.iter().zip([("vertex", nv), ("texture coordinate", nvt), ("normal", nvn)])
+                    {
                         if part.is_empty() {
                             continue;
                         }

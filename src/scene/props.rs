@@ -9,7 +9,8 @@ use glam::{DMat4, Vec3};
 use roxmltree::Node;
 use std::cell::Cell;
 
-const PROPERTY_TAGS: &[&str] = &["float", "integer", "boolean", "string", "rgb", "spectrum", "point", "vector", "transform"];
+const PROPERTY_TAGS: &[&str] =
+    &["float", "integer", "boolean", "string", "rgb", "spectrum", "point", "vector", "transform"];
 const OBJECT_TAGS: &[&str] =
     &["bsdf", "emitter", "shape", "sensor", "film", "sampler", "rfilter", "integrator", "texture", "medium", "phase"];
 
@@ -183,7 +184,8 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
         }
         let mut p = [0.0; 3];
         for (i, a) in ["x", "y", "z"].into_iter().enumerate() {
-            let v = self.ctx.attr(n, a)?.ok_or_else(|| self.ctx.err(n, format!("`{name}` needs `value` or x, y and z")))?;
+            let v =
+                self.ctx.attr(n, a)?.ok_or_else(|| self.ctx.err(n, format!("`{name}` needs `value` or x, y and z")))?;
             p[i] = parse_f32(&v).map_err(|m| self.ctx.attr_err(n, a, format!("`{name}`: {m}")))?;
         }
         Ok(Some((Vec3::from(p), n)))
@@ -229,10 +231,9 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
             ));
         }
         if let Some((o, _)) = self.objects.iter().find(|(_, u)| !u.get()) {
-            return Err(self.ctx.err(
-                o.at,
-                format!("a <{}> is not allowed inside {}", o.node.tag_name().name(), self.what()),
-            ));
+            return Err(self
+                .ctx
+                .err(o.at, format!("a <{}> is not allowed inside {}", o.node.tag_name().name(), self.what())));
         }
         Ok(())
     }

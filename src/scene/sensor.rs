@@ -11,7 +11,11 @@ pub(crate) fn build_camera(ctx: &Ctx, obj: Obj) -> Result<CameraDesc> {
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
     if p.ty != "perspective" {
-        return Err(ctx.attr_err(obj.node, "type", format!("unsupported sensor type \"{}\"; expected \"perspective\"", p.ty)));
+        return Err(ctx.attr_err(
+            obj.node,
+            "type",
+            format!("unsupported sensor type \"{}\"; expected \"perspective\"", p.ty),
+        ));
     }
     let (to_world, tnode) = p.transform("to_world")?.unwrap_or((DMat4::IDENTITY, obj.node));
     let l = DMat3::from_mat4(to_world);
@@ -37,7 +41,11 @@ pub(crate) fn build_camera(ctx: &Ctx, obj: Obj) -> Result<CameraDesc> {
                 "larger" => FovAxis::Larger,
                 "diagonal" => FovAxis::Diagonal,
                 _ => {
-                    return Err(ctx.attr_err(n, "value", format!("unknown fov_axis \"{s}\"; expected x, y, smaller, larger or diagonal")))
+                    return Err(ctx.attr_err(
+                        n,
+                        "value",
+                        format!("unknown fov_axis \"{s}\"; expected x, y, smaller, larger or diagonal"),
+                    ))
                 }
             },
         };
@@ -48,7 +56,11 @@ pub(crate) fn build_camera(ctx: &Ctx, obj: Obj) -> Result<CameraDesc> {
         let mm = f.strip_suffix("mm").unwrap_or(&f).trim().parse::<f64>().ok().filter(|v| v.is_finite() && *v > 0.0);
         let Some(mm) = mm else {
             let at = node.unwrap_or(obj.node);
-            return Err(ctx.attr_err(at, "value", format!("could not parse focal length \"{f}\"; expected \"<x>mm\" with x > 0")));
+            return Err(ctx.attr_err(
+                at,
+                "value",
+                format!("could not parse focal length \"{f}\"; expected \"<x>mm\" with x > 0"),
+            ));
         };
         let diag = (36.0f64 * 36.0 + 24.0 * 24.0).sqrt();
         ((2.0 * (diag / (2.0 * mm)).atan()).to_degrees() as f32, FovAxis::Diagonal)
@@ -66,9 +78,24 @@ pub(crate) fn build_camera(ctx: &Ctx, obj: Obj) -> Result<CameraDesc> {
         // Mitsuba 3 independent.cpp: 4 samples per pixel, seed 0.
         None => (4, 0),
     };
-    let accepted = if fov_given { &["fov", "fov_axis", "near_clip", "far_clip", "to_world"][..] } else { &["focal_length", "near_clip", "far_clip", "to_world"][..] };
+    let accepted = if fov_given {
+        &["fov", "fov_axis", "near_clip", "far_clip", "to_world"][..]
+    } else {
+        &["focal_length", "near_clip", "far_clip", "to_world"][..]
+    };
     p.finish(accepted)?;
-    Ok(CameraDesc { to_world: Affine3A::from_mat4(to_world.as_mat4()), fov, fov_axis, near_clip, far_clip, width, height, filter, spp, seed })
+    Ok(CameraDesc {
+        to_world: Affine3A::from_mat4(to_world.as_mat4()),
+        fov,
+        fov_axis,
+        near_clip,
+        far_clip,
+        width,
+        height,
+        filter,
+        spp,
+        seed,
+    })
 }
 
 /// `<film type="hdrfilm">`: width, height and an optional `<rfilter>`.
@@ -76,7 +103,11 @@ fn film(ctx: &Ctx, obj: Obj) -> Result<(u32, u32, FilterDesc)> {
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
     if p.ty != "hdrfilm" {
-        return Err(ctx.attr_err(obj.node, "type", format!("unsupported film type \"{}\"; expected \"hdrfilm\"", p.ty)));
+        return Err(ctx.attr_err(
+            obj.node,
+            "type",
+            format!("unsupported film type \"{}\"; expected \"hdrfilm\"", p.ty),
+        ));
     }
     // Mitsuba 3 film.cpp: width 768, height 576.
     let width = p.int_in("width", 768, 1, 1 << 16)? as u32;
@@ -92,7 +123,11 @@ fn film(ctx: &Ctx, obj: Obj) -> Result<(u32, u32, FilterDesc)> {
                 "tent" => FilterDesc::Tent,
                 "gaussian" => FilterDesc::Gaussian,
                 other => {
-                    return Err(ctx.attr_err(f.node, "type", format!("unsupported rfilter \"{other}\"; expected box, tent or gaussian")))
+                    return Err(ctx.attr_err(
+                        f.node,
+                        "type",
+                        format!("unsupported rfilter \"{other}\"; expected box, tent or gaussian"),
+                    ))
                 }
             };
             fp.finish(&["(none: only Mitsuba's default radius and stddev are supported)"])?;
@@ -108,7 +143,11 @@ fn sampler(ctx: &Ctx, obj: Obj) -> Result<(u32, u64)> {
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
     if p.ty != "independent" {
-        return Err(ctx.attr_err(obj.node, "type", format!("unsupported sampler type \"{}\"; expected \"independent\"", p.ty)));
+        return Err(ctx.attr_err(
+            obj.node,
+            "type",
+            format!("unsupported sampler type \"{}\"; expected \"independent\"", p.ty),
+        ));
     }
     let spp = p.int_in("sample_count", 4, 1, u32::MAX as i64)? as u32;
     let seed = p.int_in("seed", 0, 0, i64::MAX)? as u64;

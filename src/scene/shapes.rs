@@ -79,11 +79,19 @@ pub(crate) fn build_shape(b: &mut Builder, obj: Obj) -> Result<ShapeDesc> {
             }
             transform_mesh(&mut mesh, &m);
             if !mesh.positions.iter().all(|p| p.is_finite()) {
-                return Err(ctx.attr_err(fnode, "value", format!("mesh \"{file}\" has vertices that are not finite after `to_world`")));
+                return Err(ctx.attr_err(
+                    fnode,
+                    "value",
+                    format!("mesh \"{file}\" has vertices that are not finite after `to_world`"),
+                ));
             }
             if let Some(n) = &mesh.normals {
                 if n.iter().any(|n| *n == Vec3::ZERO || !n.is_finite()) {
-                    return Err(ctx.attr_err(fnode, "value", format!("mesh \"{file}\" has a zero or invalid vertex normal")));
+                    return Err(ctx.attr_err(
+                        fnode,
+                        "value",
+                        format!("mesh \"{file}\" has a zero or invalid vertex normal"),
+                    ));
                 }
             }
             if !face_normals && mesh.normals.is_none() {
@@ -94,7 +102,9 @@ pub(crate) fn build_shape(b: &mut Builder, obj: Obj) -> Result<ShapeDesc> {
             }
             (Shape::Mesh(mesh), &["filename", "face_normals", "flip_normals", "flip_tex_coords", "to_world"])
         }
-        "ply" => return Err(ctx.attr_err(obj.node, "type", "PLY meshes are not supported yet; convert the mesh to OBJ")),
+        "ply" => {
+            return Err(ctx.attr_err(obj.node, "type", "PLY meshes are not supported yet; convert the mesh to OBJ"))
+        }
         other => {
             return Err(ctx.attr_err(
                 obj.node,

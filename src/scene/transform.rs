@@ -84,7 +84,7 @@ fn rotate(ctx: &Ctx, n: Node) -> Result<DMat4> {
         ),
     };
     let len = axis.length();
-    if !(len > 0.0) {
+    if len <= 0.0 || len.is_nan() {
         return Err(ctx.err(n, "<rotate> has a zero-length axis; expected a nonzero x, y or z"));
     }
     Ok(DMat4::from_axis_angle(axis / len, angle.to_radians()))
@@ -117,12 +117,12 @@ fn look_at(ctx: &Ctx, n: Node) -> Result<DMat4> {
     };
     let (origin, target, up) = (get("origin")?, get("target")?, get("up")?);
     let dir = target - origin;
-    if !(dir.length() > 0.0) {
+    if dir.length() <= 0.0 {
         return Err(ctx.attr_err(n, "target", "<lookat> target equals origin; expected a view direction"));
     }
     let dir = dir.normalize();
     let left = up.cross(dir);
-    if !(left.length() > 1e-9 * up.length().max(1e-300)) || up.length() == 0.0 {
+    if up.length() == 0.0 || left.length() <= 1e-9 * up.length() {
         return Err(ctx.attr_err(n, "up", "<lookat> up vector is zero or parallel to the view direction"));
     }
     let left = left.normalize();

@@ -72,6 +72,9 @@ pub(crate) fn named_ior(name: &str) -> Result<f32, String> {
     let lower = name.trim().to_ascii_lowercase();
     IOR_TABLE.iter().find(|(n, _)| *n == lower).map(|&(_, v)| v).ok_or_else(|| {
         let names: Vec<&str> = IOR_TABLE.iter().map(|(n, _)| *n).collect();
-        format!("unknown material \"{name}\" for an index of refraction; expected a number or one of: {}", names.join(", "))
+        format!(
+            "unknown material \"{name}\" for an index of refraction; expected a number or one of: {}",
+            names.join(", ")
+        )
     })
 }
