@@ -1,19 +1,23 @@
 //! Scene description, loading and the render-ready scene.
+//!
+//! Scenes are written in Mitsuba 3's XML dialect (see [`load_scene`]); the loader turns them into a
+//! [`desc::SceneDesc`] that every backend is built from.
 
 pub mod builtin;
+mod bsdf;
 pub mod desc;
+mod error;
+mod integrator;
+mod loader;
+mod mesh;
+mod obj;
+mod props;
 pub mod render_scene;
+mod sensor;
+mod shapes;
+mod transform;
+mod values;
+mod xml;
 
-/// TEMPORARY until the loader lands.
-#[derive(Debug, thiserror::Error)]
-#[error("{0}")]
-pub struct SceneError(pub String);
-
-/// TEMPORARY until the loader lands: `builtin:cornell` only.
-pub fn load_scene(path: &std::path::Path, _d: &[(String, String)]) -> Result<desc::SceneDesc, SceneError> {
-    if path.to_str() == Some("builtin:cornell") {
-        Ok(builtin::cornell_box(256, 256, 16))
-    } else {
-        Err(SceneError(format!("{}: no loader yet", path.display())))
-    }
-}
+pub use error::SceneError;
+pub use loader::{load_scene, load_scene_str};
