@@ -1,0 +1,106 @@
+//! The Embree device, with its error callback installed once.
+
+use crate::accel::AccelError;
+use embree_sys as sys;
+use std::ffi::{c_char, c_void, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+use std::sync::{Arc, Mutex};
+
+/// Errors Embree reported through the callback since the last [`Device::check`].
+#[derive(Default)]
+struct ErrorLog(Mutex<Vec<String>>);
+
+impl ErrorLog {
+    fn push(&self, msg: String) {
+        self.0.lock().unwrap_or_else(|e| e.into_inner()).push(msg);
+    }
+
+    fn take(&self) -> Vec<String> {
+        std::mem::take(&mut *self.0.lock().unwrap_or_else(|e| e.into_inner()))
+    }
+}
+
+struct DeviceInner {
+    raw: sys::RTCDevice,
+    /// Target of the callback's user pointer; dropped after the device is released.
+    log: Box<ErrorLog>,
+}
+
+// SAFETY: Embree's device API is thread-safe (rtcore_device.h, "Device Object"), and the error log the
+// callback writes to from any thread is behind a Mutex.
+unsafe impl Send for DeviceInner {}
+// SAFETY: as for Send; shared references only reach the thread-safe device calls and the Mutex.
+unsafe impl Sync for DeviceInner {}
+
+impl Drop for DeviceInner {
+    fn drop(&mut self) {
+        // SAFETY: `raw` is a live device created in `Device::new`; every scene holds a clone of the Arc, so
+        // none outlives this release, and the log outlives it (fields drop after this body).
+        unsafe { sys::rtcReleaseDevice(self.raw) };
+    }
+}
+
+/// A shared handle to one Embree device; scenes keep it alive.
+#[derive(Clone)]
+pub struct Device(Arc<DeviceInner>);
+
+impl Device {
+    /// Creates a device with the default configuration and installs the error callback.
+    pub fn new() -> Result<Self, AccelError> {
+        // SAFETY: a null configuration string selects Embree's defaults.
+        let raw = unsafe { sys::rtcNewDevice(ptr::null()) };
+        if raw.is_null() {
+            // SAFETY: a null device asks for the error of the failed device creation.
+            let code = unsafe { sys::rtcGetDeviceError(ptr::null_mut()) };
+            return Err(AccelError::Embree(format!("could not create a device ({})", error_name(code))));
+        }
+        let log = Box::new(ErrorLog::default());
+        let user = &*log as *const ErrorLog as *mut c_void;
+        // SAFETY: `raw` is live; `user` points to the boxed log, which lives until after the device is released.
+        unsafe { sys::rtcSetDeviceErrorFunction(raw, Some(on_error), user) };
+        Ok(Device(Arc::new(DeviceInner { raw, log })))
+    }
+
+    /// The raw handle, valid while `self` lives.
+    pub fn raw(&self) -> sys::RTCDevice {
+        self.0.raw
+    }
+
+    /// Turns the errors Embree reported while doing `what` into a Rust error.
+    pub fn check(&self, what: &str) -> Result<(), AccelError> {
+        let errors = self.0.log.take();
+        if errors.is_empty() {
+            Ok(())
+        } else {
+            Err(AccelError::Embree(format!("{what}: {}", errors.join("; "))))
+        }
+    }
+}
+
+/// The device error callback; records the error for the next [`Device::check`].
+unsafe extern "C" fn on_error(user: *mut c_void, code: sys::RTCError, msg: *const c_char) {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        let text = if msg.is_null() {
+            String::new()
+        } else {
+            // SAFETY: Embree passes a NUL-terminated message valid for the duration of the call.
+            unsafe { CStr::from_ptr(msg) }.to_string_lossy().into_owned()
+        };
+        // SAFETY: `user` is the boxed ErrorLog registered in `Device::new`, alive while the device lives.
+        let log = unsafe { &*(user as *const ErrorLog) };
+        log.push(format!("{} ({text})", error_name(code)));
+    }));
+}
+
+fn error_name(code: sys::RTCError) -> &'static str {
+    match code {
+        sys::RTCError::RTC_ERROR_NONE => "no error",
+        sys::RTCError::RTC_ERROR_INVALID_ARGUMENT => "invalid argument",
+        sys::RTCError::RTC_ERROR_INVALID_OPERATION => "invalid operation",
+        sys::RTCError::RTC_ERROR_OUT_OF_MEMORY => "out of memory",
+        sys::RTCError::RTC_ERROR_UNSUPPORTED_CPU => "unsupported CPU",
+        sys::RTCError::RTC_ERROR_CANCELLED => "cancelled",
+        _ => "unknown error",
+    }
+}

@@ -1,0 +1,216 @@
+//! Embree scenes: an editable [`Scene`] that a commit turns into the queryable [`CommittedScene`].
+
+use super::device::Device;
+use super::sphere;
+use crate::accel::AccelError;
+use crate::geometry::{Hit, Quad, Ray, Sphere, TriangleMesh};
+use embree_sys as sys;
+use embree_sys::RTC_INVALID_GEOMETRY_ID;
+use glam::Vec3;
+use std::ffi::c_void;
+
+/// Vertex stride in bytes: a float3 padded to 16, so every vertex (the last one included) can be read
+/// with one 16-byte SSE load, as Embree requires of vertex buffers.
+const VERTEX_STRIDE: usize = 16;
+
+/// Owns a geometry handle until it is attached (the scene then holds its own reference).
+struct GeometryHandle(sys::RTCGeometry);
+
+impl GeometryHandle {
+    fn new(device: &Device, kind: sys::RTCGeometryType) -> Result<Self, AccelError> {
+        // SAFETY: the device is live for the duration of the call.
+        let raw = unsafe { sys::rtcNewGeometry(device.raw(), kind) };
+        device.check("creating a geometry")?;
+        if raw.is_null() {
+            return Err(AccelError::Embree("could not create a geometry".into()));
+        }
+        Ok(Self(raw))
+    }
+
+    /// Allocates a buffer of `count` items of `stride` bytes, owned by Embree, and fills it with `items`.
+    fn fill<T: Copy>(&self, device: &Device, kind: sys::RTCBufferType, format: sys::RTCFormat, stride: usize, items: &[T]) -> Result<(), AccelError> {
+        debug_assert!(std::mem::size_of::<T>() == stride);
+        // SAFETY: the geometry is live; Embree allocates `stride * items.len()` bytes (plus its own padding).
+        let ptr = unsafe { sys::rtcSetNewGeometryBuffer(self.0, kind, 0, format, stride, items.len()) };
+        device.check("allocating a geometry buffer")?;
+        if ptr.is_null() {
+            return Err(AccelError::Embree("could not allocate a geometry buffer".into()));
+        }
+        // SAFETY: the buffer holds `items.len()` items of `stride == size_of::<T>()` bytes, is at least 4-byte
+        // aligned (Embree aligns to 16) like every T used here, and nothing else writes it before the commit.
+        unsafe { std::slice::from_raw_parts_mut(ptr.cast::<T>(), items.len()) }.copy_from_slice(items);
+        Ok(())
+    }
+}
+
+impl Drop for GeometryHandle {
+    fn drop(&mut self) {
+        // SAFETY: we own one reference to the live geometry; an attached scene keeps its own.
+        unsafe { sys::rtcReleaseGeometry(self.0) };
+    }
+}
+
+fn padded(p: Vec3) -> [f32; 4] {
+    [p.x, p.y, p.z, 0.0]
+}
+
+/// The handle and the data the callbacks point into, shared by both typestates.
+struct SceneInner {
+    raw: sys::RTCScene,
+    /// User data of the sphere geometries; freed only after the scene is released.
+    spheres: Vec<Box<Sphere>>,
+    /// Dropped last: the device outlives the scene.
+    device: Device,
+}
+
+impl Drop for SceneInner {
+    fn drop(&mut self) {
+        // SAFETY: `raw` is a live scene we own; the sphere data and the device are dropped after this call.
+        unsafe { sys::rtcReleaseScene(self.raw) };
+    }
+}
+
+/// An editable scene: geometries can be attached, but it cannot be queried until committed.
+pub struct Scene {
+    inner: SceneInner,
+}
+
+impl Scene {
+    /// A new empty scene on `device`, robust traversal, medium build quality.
+    pub fn new(device: &Device) -> Result<Self, AccelError> {
+        // SAFETY: the device is live.
+        let raw = unsafe { sys::rtcNewScene(device.raw()) };
+        device.check("creating a scene")?;
+        if raw.is_null() {
+            return Err(AccelError::Embree("could not create a scene".into()));
+        }
+        let inner = SceneInner { raw, spheres: Vec::new(), device: device.clone() };
+        // SAFETY: the scene is live and not yet committed.
+        unsafe { sys::rtcSetSceneFlags(raw, sys::RTCSceneFlags::RTC_SCENE_FLAG_ROBUST) };
+        Ok(Self { inner })
+    }
+
+    fn attach(&mut self, geometry: GeometryHandle, id: u32) -> Result<(), AccelError> {
+        debug_assert!(id != RTC_INVALID_GEOMETRY_ID);
+        // SAFETY: scene and geometry are live; `id` is unused in this scene (one id per shape index).
+        unsafe {
+            sys::rtcCommitGeometry(geometry.0);
+            sys::rtcAttachGeometryByID(self.inner.raw, geometry.0, id);
+        }
+        self.inner.device.check(&format!("attaching shape {id}"))
+    }
+
+    /// Attaches `mesh` as triangle geometry with geometry ID `id`.
+    pub fn attach_mesh(&mut self, id: u32, mesh: &TriangleMesh) -> Result<(), AccelError> {
+        if mesh.indices.is_empty() {
+            return Ok(());
+        }
+        let n = mesh.positions.len();
+        if let Some(t) = mesh.indices.iter().position(|t| t.iter().any(|&i| i as usize >= n)) {
+            return Err(AccelError::Embree(format!("shape {id}: triangle {t} indexes past the {n} vertices")));
+        }
+        let device = self.inner.device.clone();
+        let g = GeometryHandle::new(&device, sys::RTCGeometryType::RTC_GEOMETRY_TYPE_TRIANGLE)?;
+        let vertices: Vec<[f32; 4]> = mesh.positions.iter().map(|&p| padded(p)).collect();
+        g.fill(&device, sys::RTCBufferType::RTC_BUFFER_TYPE_VERTEX, sys::RTCFormat::RTC_FORMAT_FLOAT3, VERTEX_STRIDE, &vertices)?;
+        g.fill(&device, sys::RTCBufferType::RTC_BUFFER_TYPE_INDEX, sys::RTCFormat::RTC_FORMAT_UINT3, 12, &mesh.indices)?;
+        self.attach(g, id)
+    }
+
+    /// Attaches the parallelogram `quad` as one-quad geometry with geometry ID `id`.
+    pub fn attach_quad(&mut self, id: u32, quad: &Quad) -> Result<(), AccelError> {
+        let device = self.inner.device.clone();
+        let g = GeometryHandle::new(&device, sys::RTCGeometryType::RTC_GEOMETRY_TYPE_QUAD)?;
+        let vertices = quad.corners().map(padded);
+        g.fill(&device, sys::RTCBufferType::RTC_BUFFER_TYPE_VERTEX, sys::RTCFormat::RTC_FORMAT_FLOAT3, VERTEX_STRIDE, &vertices)?;
+        g.fill(&device, sys::RTCBufferType::RTC_BUFFER_TYPE_INDEX, sys::RTCFormat::RTC_FORMAT_UINT4, 16, &[[0u32, 1, 2, 3]])?;
+        self.attach(g, id)
+    }
+
+    /// Attaches `sphere` as one-primitive user geometry with geometry ID `id`.
+    pub fn attach_sphere(&mut self, id: u32, sphere: Sphere) -> Result<(), AccelError> {
+        let device = self.inner.device.clone();
+        let g = GeometryHandle::new(&device, sys::RTCGeometryType::RTC_GEOMETRY_TYPE_USER)?;
+        let data = Box::new(sphere);
+        let user = &*data as *const Sphere as *mut c_void;
+        // SAFETY: the geometry is live; `user` points to the boxed sphere, which `self.inner.spheres` keeps
+        // at a fixed heap address until after the scene (and with it the geometry) is released.
+        unsafe {
+            sys::rtcSetGeometryUserPrimitiveCount(g.0, 1);
+            sys::rtcSetGeometryUserData(g.0, user);
+            sys::rtcSetGeometryBoundsFunction(g.0, Some(sphere::bounds), std::ptr::null_mut());
+            sys::rtcSetGeometryIntersectFunction(g.0, Some(sphere::intersect));
+            sys::rtcSetGeometryOccludedFunction(g.0, Some(sphere::occluded));
+        }
+        self.inner.spheres.push(data);
+        self.attach(g, id)
+    }
+
+    /// Builds the BVH; the committed scene can be queried but no longer edited.
+    pub fn commit(self) -> Result<CommittedScene, AccelError> {
+        // SAFETY: the scene is live, and no query can run on it yet (queries need a CommittedScene).
+        unsafe { sys::rtcCommitScene(self.inner.raw) };
+        self.inner.device.check("committing the scene")?;
+        Ok(CommittedScene { inner: self.inner })
+    }
+}
+
+/// A committed, immutable scene: the only type that can be queried.
+pub struct CommittedScene {
+    inner: SceneInner,
+}
+
+// SAFETY: Embree scene handles are not tied to a thread, and the sphere data is owned and immutable.
+unsafe impl Send for CommittedScene {}
+// SAFETY: rtcIntersect1/rtcOccluded1 on a committed scene are thread-safe (Embree API, "Scene Object");
+// `&self` allows no edits, the callbacks only read the spheres, and the device's error log is a Mutex.
+unsafe impl Sync for CommittedScene {}
+
+impl CommittedScene {
+    /// The closest hit on `(0, t_max)`; `None` for invalid rays (non-finite or zero direction), which
+    /// Embree must never see.
+    pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
+        if !ray.is_valid() || !(t_max > 0.0) {
+            return None;
+        }
+        let mut rh = sys::RTCRayHit { ray: rtc_ray(ray, t_max), hit: rtc_hit() };
+        super::query::intersect1(self.inner.raw, &mut rh);
+        let h = rh.hit;
+        (h.geomID != RTC_INVALID_GEOMETRY_ID).then_some(Hit { t: rh.ray.tfar, shape: h.geomID, prim: h.primID, u: h.u, v: h.v })
+    }
+
+    /// True when anything lies on `(0, t_max)`; false for invalid rays.
+    pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+        if !ray.is_valid() || !(t_max > 0.0) {
+            return false;
+        }
+        let mut r = rtc_ray(ray, t_max);
+        super::query::occluded1(self.inner.raw, &mut r);
+        r.tfar == f32::NEG_INFINITY
+    }
+}
+
+fn rtc_ray(ray: &Ray, t_max: f32) -> sys::RTCRay {
+    sys::RTCRay {
+        org_x: ray.o.x,
+        org_y: ray.o.y,
+        org_z: ray.o.z,
+        tnear: 0.0,
+        dir_x: ray.d.x,
+        dir_y: ray.d.y,
+        dir_z: ray.d.z,
+        time: 0.0,
+        tfar: t_max,
+        mask: u32::MAX,
+        ..Default::default()
+    }
+}
+
+fn rtc_hit() -> sys::RTCHit {
+    sys::RTCHit {
+        geomID: RTC_INVALID_GEOMETRY_ID,
+        primID: RTC_INVALID_GEOMETRY_ID,
+        instID: [RTC_INVALID_GEOMETRY_ID; sys::RTC_MAX_INSTANCE_LEVEL_COUNT as usize],
+        ..Default::default()
+    }
+}
