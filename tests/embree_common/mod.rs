@@ -89,7 +89,7 @@ pub fn disagreement(g: &Geometry, ray: &Ray, a: Option<Hit>, b: Option<Hit>) -> 
                 let quad = matches!(g.shapes[x.shape as usize], Shape::Quad(_) | Shape::Mesh(_));
                 let uv_ok = !quad || ((x.u - y.u).abs() < 1e-3 && (x.v - y.v).abs() < 1e-3);
                 (!uv_ok).then(|| format!("uv differ: {x:?} vs {y:?}"))
-            } else if near_edge(&a) || near_edge(&b) || (same_t && !same_prim) && (near_edge(&a) || near_edge(&b)) {
+            } else if near_edge(&a) || near_edge(&b) {
                 None
             } else {
                 Some(format!("hits differ: {x:?} vs {y:?}"))
