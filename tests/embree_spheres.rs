@@ -142,7 +142,8 @@ fn invalid_rays_never_hit() {
 
 #[test]
 fn quad_uv_are_the_parallelogram_coordinates() {
-    let q = Quad { origin: Vec3::new(-1.0, 0.5, 2.0), edge_u: Vec3::new(2.0, 0.3, 0.0), edge_v: Vec3::new(0.4, 1.5, 0.7) };
+    let q =
+        Quad { origin: Vec3::new(-1.0, 0.5, 2.0), edge_u: Vec3::new(2.0, 0.3, 0.0), edge_v: Vec3::new(0.4, 1.5, 0.7) };
     let g = Geometry { shapes: vec![Shape::Quad(q)] };
     let e = EmbreeAccel::new(&g).expect("embree builds");
     let b = BruteForce::new(&g);

@@ -66,7 +66,9 @@ pub fn edge_distance(g: &Geometry, ray: &Ray, hit: &Hit) -> f32 {
         }
         Shape::Quad(q) => {
             let c = q.corners();
-            (0..4).map(|i| relative_edge_distance(p, c[i], c[(i + 1) % 4], c[(i + 1) % 4])).fold(f32::INFINITY, f32::min)
+            (0..4)
+                .map(|i| relative_edge_distance(p, c[i], c[(i + 1) % 4], c[(i + 1) % 4]))
+                .fold(f32::INFINITY, f32::min)
         }
         Shape::Sphere(s) => {
             let d = ray.d.normalize();

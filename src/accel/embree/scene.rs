@@ -28,7 +28,14 @@ impl GeometryHandle {
     }
 
     /// Allocates a buffer of `count` items of `stride` bytes, owned by Embree, and fills it with `items`.
-    fn fill<T: Copy>(&self, device: &Device, kind: sys::RTCBufferType, format: sys::RTCFormat, stride: usize, items: &[T]) -> Result<(), AccelError> {
+    fn fill<T: Copy>(
+        &self,
+        device: &Device,
+        kind: sys::RTCBufferType,
+        format: sys::RTCFormat,
+        stride: usize,
+        items: &[T],
+    ) -> Result<(), AccelError> {
         debug_assert!(std::mem::size_of::<T>() == stride);
         // SAFETY: the geometry is live; Embree allocates `stride * items.len()` bytes (plus its own padding).
         let ptr = unsafe { sys::rtcSetNewGeometryBuffer(self.0, kind, 0, format, stride, items.len()) };
@@ -58,6 +65,7 @@ fn padded(p: Vec3) -> [f32; 4] {
 struct SceneInner {
     raw: sys::RTCScene,
     /// User data of the sphere geometries; freed only after the scene is released.
+    #[allow(clippy::vec_box, reason = "each sphere's address is a callback's user pointer and must not move")]
     spheres: Vec<Box<Sphere>>,
     /// Dropped last: the device outlives the scene.
     device: Device,
@@ -112,8 +120,20 @@ impl Scene {
         let device = self.inner.device.clone();
         let g = GeometryHandle::new(&device, sys::RTCGeometryType::RTC_GEOMETRY_TYPE_TRIANGLE)?;
         let vertices: Vec<[f32; 4]> = mesh.positions.iter().map(|&p| padded(p)).collect();
-        g.fill(&device, sys::RTCBufferType::RTC_BUFFER_TYPE_VERTEX, sys::RTCFormat::RTC_FORMAT_FLOAT3, VERTEX_STRIDE, &vertices)?;
-        g.fill(&device, sys::RTCBufferType::RTC_BUFFER_TYPE_INDEX, sys::RTCFormat::RTC_FORMAT_UINT3, 12, &mesh.indices)?;
+        g.fill(
+            &device,
+            sys::RTCBufferType::RTC_BUFFER_TYPE_VERTEX,
+            sys::RTCFormat::RTC_FORMAT_FLOAT3,
+            VERTEX_STRIDE,
+            &vertices,
+        )?;
+        g.fill(
+            &device,
+            sys::RTCBufferType::RTC_BUFFER_TYPE_INDEX,
+            sys::RTCFormat::RTC_FORMAT_UINT3,
+            12,
+            &mesh.indices,
+        )?;
         self.attach(g, id)
     }
 
@@ -122,8 +142,20 @@ impl Scene {
         let device = self.inner.device.clone();
         let g = GeometryHandle::new(&device, sys::RTCGeometryType::RTC_GEOMETRY_TYPE_QUAD)?;
         let vertices = quad.corners().map(padded);
-        g.fill(&device, sys::RTCBufferType::RTC_BUFFER_TYPE_VERTEX, sys::RTCFormat::RTC_FORMAT_FLOAT3, VERTEX_STRIDE, &vertices)?;
-        g.fill(&device, sys::RTCBufferType::RTC_BUFFER_TYPE_INDEX, sys::RTCFormat::RTC_FORMAT_UINT4, 16, &[[0u32, 1, 2, 3]])?;
+        g.fill(
+            &device,
+            sys::RTCBufferType::RTC_BUFFER_TYPE_VERTEX,
+            sys::RTCFormat::RTC_FORMAT_FLOAT3,
+            VERTEX_STRIDE,
+            &vertices,
+        )?;
+        g.fill(
+            &device,
+            sys::RTCBufferType::RTC_BUFFER_TYPE_INDEX,
+            sys::RTCFormat::RTC_FORMAT_UINT4,
+            16,
+            &[[0u32, 1, 2, 3]],
+        )?;
         self.attach(g, id)
     }
 
@@ -170,18 +202,24 @@ impl CommittedScene {
     /// The closest hit on `(0, t_max)`; `None` for invalid rays (non-finite or zero direction), which
     /// Embree must never see.
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
-        if !ray.is_valid() || !(t_max > 0.0) {
+        if !ray.is_valid() || t_max.is_nan() || t_max <= 0.0 {
             return None;
         }
         let mut rh = sys::RTCRayHit { ray: rtc_ray(ray, t_max), hit: rtc_hit() };
         super::query::intersect1(self.inner.raw, &mut rh);
         let h = rh.hit;
-        (h.geomID != RTC_INVALID_GEOMETRY_ID).then_some(Hit { t: rh.ray.tfar, shape: h.geomID, prim: h.primID, u: h.u, v: h.v })
+        (h.geomID != RTC_INVALID_GEOMETRY_ID).then_some(Hit {
+            t: rh.ray.tfar,
+            shape: h.geomID,
+            prim: h.primID,
+            u: h.u,
+            v: h.v,
+        })
     }
 
     /// True when anything lies on `(0, t_max)`; false for invalid rays.
     pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
-        if !ray.is_valid() || !(t_max > 0.0) {
+        if !ray.is_valid() || t_max.is_nan() || t_max <= 0.0 {
             return false;
         }
         let mut r = rtc_ray(ray, t_max);
