@@ -23,11 +23,13 @@ fn main() {
 fn run() -> Result<(), ProbeError> {
     let target = std::env::var("TARGET").unwrap_or_default();
     let env_dir = std::env::var_os("EMBREE_DIR").filter(|s| !s.is_empty()).map(PathBuf::from);
-    let install = probe::find_embree(env_dir.as_deref(), &probe::default_include_dirs(), &probe::default_lib_dirs(&target))?;
+    let install =
+        probe::find_embree(env_dir.as_deref(), &probe::default_include_dirs(), &probe::default_lib_dirs(&target))?;
     let libclang_path = std::env::var_os("LIBCLANG_PATH").filter(|s| !s.is_empty()).map(PathBuf::from);
     probe::find_libclang(libclang_path.as_deref(), &probe::default_libclang_dirs(&target))?;
 
-    let out = PathBuf::from(std::env::var_os("OUT_DIR").ok_or_else(|| ProbeError::Bindgen("OUT_DIR is not set".into()))?);
+    let out =
+        PathBuf::from(std::env::var_os("OUT_DIR").ok_or_else(|| ProbeError::Bindgen("OUT_DIR is not set".into()))?);
     generate(&install, &out.join("bindings.rs"))?;
 
     println!("cargo:rustc-link-search=native={}", install.lib_dir.display());

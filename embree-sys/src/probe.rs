@@ -144,7 +144,11 @@ fn has_lib(dir: &Path, name: &str) -> bool {
 ///
 /// With `env_dir` (the `EMBREE_DIR` variable) only `env_dir/include` and `env_dir/lib` (and `lib64`) are
 /// searched, so an override never silently falls back to the system copy.
-pub fn find_embree(env_dir: Option<&Path>, include_dirs: &[PathBuf], lib_dirs: &[PathBuf]) -> Result<Install, ProbeError> {
+pub fn find_embree(
+    env_dir: Option<&Path>,
+    include_dirs: &[PathBuf],
+    lib_dirs: &[PathBuf],
+) -> Result<Install, ProbeError> {
     let (includes, libs) = match env_dir {
         Some(dir) => (vec![dir.join("include")], vec![dir.join("lib"), dir.join("lib64")]),
         None => (include_dirs.to_vec(), lib_dirs.to_vec()),

@@ -37,7 +37,10 @@ impl Drop for TempDir {
 }
 
 fn dirs(t: &TempDir) -> (Vec<PathBuf>, Vec<PathBuf>) {
-    (vec![t.path("usr/local/include"), t.path("usr/include")], vec![t.path("usr/lib/x86_64-linux-gnu"), t.path("usr/lib")])
+    (
+        vec![t.path("usr/local/include"), t.path("usr/include")],
+        vec![t.path("usr/lib/x86_64-linux-gnu"), t.path("usr/lib")],
+    )
 }
 
 #[test]
