@@ -59,6 +59,11 @@ pub fn ray_sphere(ray: &Ray, s: &Sphere, t_max: f32) -> Option<PrimHit> {
 /// Returns the barycentrics of `p1` and `p2`. Degenerate triangles never hit.
 #[inline]
 pub fn ray_triangle(ray: &Ray, p0: Vec3, p1: Vec3, p2: Vec3, t_max: f32) -> Option<PrimHit> {
+    // A zero-area triangle has no surface; without this test rounding in the shear can still report a hit
+    // on a ray through its segment.
+    if (p1 - p0).cross(p2 - p0) == Vec3::ZERO {
+        return None;
+    }
     let d = ray.d;
     // Permute so that z is the largest dimension of the direction.
     let ad = d.abs();
