@@ -5,6 +5,8 @@ The OBJ is about 9.7 units tall with its base at y = 0: scaled by 0.12 to stand 
 Units: the box spans [-1, 1]^3, floor at y = -1, open front at z = +1; the camera looks along -z.
 -->
 <scene version="3.0.0">
+    <!-- fiveterm is caustic's own; Mitsuba 3 renders this file with -D integrator=path -->
+    <default name="integrator" value="fiveterm"/>
     <default name="spp" value="400"/>
     <default name="res_x" value="256"/>
     <default name="res_y" value="192"/>
@@ -98,5 +100,5 @@ Units: the box spans [-1, 1]^3, floor at y = -1, open front at z = +1; the camer
         <ref id="white"/>
     </shape>
 
-    <integrator type="fiveterm"/>
+    <integrator type="$integrator"/>
 </scene>
