@@ -8,6 +8,7 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod accel;
+pub mod bench;
 pub mod bsdf;
 pub mod geometry;
 pub mod sampling;

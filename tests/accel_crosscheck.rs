@@ -1,0 +1,151 @@
+//! Cross-check of the accelerators on seeded random rays: the octree against brute force (and against
+//! Embree when it is built and works) on the real meshes and on a sphere-and-quad scene.
+//!
+//! Run with `cargo test --test accel_crosscheck -- --nocapture` to see the disagreement rates.
+
+mod common;
+
+use caustic::accel::{build, Accel, Backend};
+use caustic::geometry::{Geometry, Ray};
+use common::{compare_closest, compare_occluded, Verdict};
+use rand::Rng;
+use rayon::prelude::*;
+
+/// Highest tolerated rate of disagreements (excused edge rays aside).
+const MAX_RATE: f64 = 1e-5;
+/// Rays per ray kind (incoherent, camera, surface) checked against brute force, per scene.
+const SUZANNE: usize = 110_000;
+const BUNNY: usize = 70_000;
+const SPHERES: usize = 150_000;
+/// Brute force is O(n) per ray on the 202k-triangle dragon, so it sees a subset.
+const DRAGON_BRUTE: usize = 4_000;
+/// Rays per kind on the dragon against Embree.
+const DRAGON_EMBREE: usize = 100_000;
+const _: () = assert!(3 * (SUZANNE + BUNNY + SPHERES + DRAGON_BRUTE) >= 1_000_000);
+
+/// Embree over `g` when this build has it and it initialises.
+fn embree(g: &Geometry) -> Option<Box<dyn Accel>> {
+    match build(Backend::Embree, g) {
+        Ok(a) => Some(a),
+        Err(e) => {
+            if cfg!(feature = "embree") {
+                println!("Embree did not build ({e}); checking the octree against brute force only");
+            }
+            None
+        }
+    }
+}
+
+#[derive(Default)]
+struct Tally {
+    counts: [[u64; 3]; 2],
+    examples: Vec<String>,
+}
+
+impl Tally {
+    fn add(mut self, kind: usize, v: Verdict, what: impl FnOnce() -> String) -> Self {
+        self.counts[kind][v as usize] += 1;
+        if v == Verdict::Disagree && self.examples.len() < 5 {
+            self.examples.push(what());
+        }
+        self
+    }
+
+    fn merge(mut self, o: Tally) -> Self {
+        for k in 0..2 {
+            for v in 0..3 {
+                self.counts[k][v] += o.counts[k][v];
+            }
+        }
+        self.examples.extend(o.examples);
+        self.examples.truncate(5);
+        self
+    }
+}
+
+/// Compares `a` and `b` on closest hits and on occlusion up to a random distance; returns the worst rate.
+///
+/// Brute force's occlusion answer is read off its closest hit (the same primitive tests, so the same
+/// answer), which halves the cost of the O(n) reference.
+fn check(case: &str, g: &Geometry, rays: &[Ray], a: &dyn Accel, b: &dyn Accel, seed: u64) -> f64 {
+    let b_is_brute = b.name() == "brute";
+    let diag = g.bounds().extent().length();
+    let mut r = common::rng(seed);
+    let t_occ: Vec<f32> = rays.iter().map(|_| r.random_range(0.0..1.5) * diag).collect();
+    let t = rays
+        .par_iter()
+        .zip(&t_occ)
+        .fold(Tally::default, |t, (ray, &tm)| {
+            let (ha, hb) = (a.intersect(ray, f32::INFINITY), b.intersect(ray, f32::INFINITY));
+            let t = t.add(0, compare_closest(g, ray, ha, hb), || format!("closest {ray:?}: {ha:?} vs {hb:?}"));
+            let ob = if b_is_brute { hb.is_some_and(|h| h.t < tm) } else { b.occluded(ray, tm) };
+            let v = compare_occluded(g, ray, tm, (a, a.occluded(ray, tm)), (b, ob));
+            t.add(1, v, || format!("occluded {ray:?} t_max {tm}"))
+        })
+        .reduce(Tally::default, Tally::merge);
+    let mut worst = 0.0f64;
+    for (k, label) in ["closest", "occluded"].iter().enumerate() {
+        let [agree, excused, bad] = t.counts[k];
+        let rate = bad as f64 / rays.len().max(1) as f64;
+        worst = worst.max(rate);
+        println!(
+            "{case:34} {label:8} {} vs {}: {:>7} rays, {agree} agree, {excused} edge-excused, {bad} disagree, rate {rate:.2e}",
+            a.name(),
+            b.name(),
+            rays.len()
+        );
+    }
+    for e in &t.examples {
+        println!("    {e}");
+    }
+    worst
+}
+
+/// The three ray kinds over `g`, `n` each, checked between the octree and `reference`.
+fn check_scene(name: &str, g: &Geometry, n: usize, reference: &dyn Accel, seed: u64) {
+    let octree = build(Backend::Octree, g).expect("the octree always builds");
+    let b = g.bounds();
+    let kinds = [
+        ("incoherent", common::incoherent_rays(&b, n, seed)),
+        ("camera", common::camera_rays(&b, n, seed + 1)),
+        ("surface", common::surface_rays(g, octree.as_ref(), &b, n, seed + 2)),
+    ];
+    let mut failures = Vec::new();
+    for (i, (kind, rays)) in kinds.iter().enumerate() {
+        let case = format!("{name}/{kind}");
+        let rate = check(&case, g, rays, octree.as_ref(), reference, seed + 10 + i as u64);
+        if rate > MAX_RATE {
+            failures.push(format!("{case}: {rate:.2e}"));
+        }
+    }
+    assert!(failures.is_empty(), "disagreement above {MAX_RATE}: {failures:?}");
+}
+
+/// The octree against brute force on `n` rays per kind, and against Embree (if present) on `n_embree`.
+fn run(name: &str, g: &Geometry, n: usize, n_embree: usize, seed: u64) {
+    let brute = build(Backend::Brute, g).expect("brute force always builds");
+    check_scene(name, g, n, brute.as_ref(), seed);
+    if let Some(e) = embree(g) {
+        check_scene(name, g, n_embree, e.as_ref(), seed + 100);
+    }
+}
+
+#[test]
+fn suzanne() {
+    run("suzanne", &common::mesh_geometry("suzanne.obj"), SUZANNE, SUZANNE, 1);
+}
+
+#[test]
+fn bunny() {
+    run("bunny", &common::mesh_geometry("bunny.obj"), BUNNY, BUNNY, 1000);
+}
+
+#[test]
+fn spheres_and_quads() {
+    run("spheres+quads", &common::spheres_and_quads(5), SPHERES, SPHERES, 2000);
+}
+
+#[test]
+fn dragon() {
+    run("dragon", &common::mesh_geometry("dragon.obj"), DRAGON_BRUTE, DRAGON_EMBREE, 3000);
+}
