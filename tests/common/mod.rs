@@ -56,7 +56,11 @@ pub fn spheres_and_quads(seed: u64) -> Geometry {
         shapes.push(Shape::Quad(Quad { origin, edge_u, edge_v }));
     }
     shapes.push(Shape::Sphere(Sphere { center: Vec3::new(0.3, 0.2, -0.1), radius: 1e-3 }));
-    shapes.push(Shape::Quad(Quad { origin: Vec3::new(-15.0, -6.0, -15.0), edge_u: Vec3::Z * 30.0, edge_v: Vec3::X * 30.0 }));
+    shapes.push(Shape::Quad(Quad {
+        origin: Vec3::new(-15.0, -6.0, -15.0),
+        edge_u: Vec3::Z * 30.0,
+        edge_v: Vec3::X * 30.0,
+    }));
     shapes.push(Shape::Sphere(Sphere { center: Vec3::ZERO, radius: 20.0 }));
     Geometry { shapes }
 }
@@ -170,7 +174,13 @@ pub fn compare_closest(g: &Geometry, ray: &Ray, a: Option<Hit>, b: Option<Hit>) 
 
 /// Compares the occlusion answers `oa` of `a` and `ob` of `b`; a mismatch is excused when the hit
 /// responsible is on an edge or at `t_max` itself.
-pub fn compare_occluded(g: &Geometry, ray: &Ray, t_max: f32, (a, oa): (&dyn Accel, bool), (b, ob): (&dyn Accel, bool)) -> Verdict {
+pub fn compare_occluded(
+    g: &Geometry,
+    ray: &Ray,
+    t_max: f32,
+    (a, oa): (&dyn Accel, bool),
+    (b, ob): (&dyn Accel, bool),
+) -> Verdict {
     if oa == ob {
         return Verdict::Agree;
     }

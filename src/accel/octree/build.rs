@@ -60,14 +60,23 @@ impl Ctx<'_> {
 
     fn child_cell(cell: &Aabb, octant: usize) -> Aabb {
         let c = cell.center();
-        let pick = |bit: usize, axis: usize| if octant & bit == 0 { (cell.min[axis], c[axis]) } else { (c[axis], cell.max[axis]) };
+        let pick = |bit: usize, axis: usize| {
+            if octant & bit == 0 {
+                (cell.min[axis], c[axis])
+            } else {
+                (c[axis], cell.max[axis])
+            }
+        };
         let (x, y, z) = (pick(1, 0), pick(2, 1), pick(4, 2));
         Aabb::new(Vec3::new(x.0, y.0, z.0), Vec3::new(x.1, y.1, z.1))
     }
 
     fn child_refs(&self, refs: &[PrimRef], cell: &Aabb) -> Vec<PrimRef> {
         let g = self.grown(cell);
-        refs.iter().copied().filter(|&r| self.shape(r).prim_bounds(r.prim).overlaps(&g) && self.overlaps(r, &g)).collect()
+        refs.iter()
+            .copied()
+            .filter(|&r| self.shape(r).prim_bounds(r.prim).overlaps(&g) && self.overlaps(r, &g))
+            .collect()
     }
 
     fn build(&self, cell: Aabb, refs: Vec<PrimRef>, depth: u32, stall: u32) -> Tmp {
@@ -78,8 +87,11 @@ impl Ctx<'_> {
             let c = Self::child_cell(&cell, octant);
             (c, self.child_refs(&refs, &c))
         };
-        let parts: Vec<(Aabb, Vec<PrimRef>)> =
-            if refs.len() > PARALLEL_REFS { (0..8).into_par_iter().map(split).collect() } else { (0..8).map(split).collect() };
+        let parts: Vec<(Aabb, Vec<PrimRef>)> = if refs.len() > PARALLEL_REFS {
+            (0..8).into_par_iter().map(split).collect()
+        } else {
+            (0..8).map(split).collect()
+        };
         let n = refs.len();
         let occupied = parts.iter().filter(|(_, r)| !r.is_empty()).count();
         // A split whose non-empty children all keep every primitive does not reduce the count.
@@ -94,8 +106,11 @@ impl Ctx<'_> {
             (tight, self.build(c, r, depth + 1, s))
         };
         let parts = parts.into_iter().filter(|(_, r)| !r.is_empty());
-        let children: Vec<(Aabb, Tmp)> =
-            if n > PARALLEL_REFS { parts.collect::<Vec<_>>().into_par_iter().map(recurse).collect() } else { parts.map(recurse).collect() };
+        let children: Vec<(Aabb, Tmp)> = if n > PARALLEL_REFS {
+            parts.collect::<Vec<_>>().into_par_iter().map(recurse).collect()
+        } else {
+            parts.map(recurse).collect()
+        };
         Tmp::Inner(children)
     }
 }
@@ -126,10 +141,14 @@ pub(super) fn build(geometry: &Geometry) -> Built {
     let mut all = Vec::with_capacity(geometry.prim_count());
     for (si, s) in geometry.shapes.iter().enumerate() {
         // Primitives with non-finite bounds can never be hit and would poison the scene box.
-        all.extend((0..s.prim_count()).filter(|&p| {
-            let b = s.prim_bounds(p);
-            b.min.is_finite() && b.max.is_finite()
-        }).map(|p| PrimRef { shape: si as u32, prim: p }));
+        all.extend(
+            (0..s.prim_count())
+                .filter(|&p| {
+                    let b = s.prim_bounds(p);
+                    b.min.is_finite() && b.max.is_finite()
+                })
+                .map(|p| PrimRef { shape: si as u32, prim: p }),
+        );
     }
     let root = all.iter().fold(Aabb::EMPTY, |b, r| b.union(geometry.shapes[r.shape as usize].prim_bounds(r.prim)));
     if all.is_empty() {

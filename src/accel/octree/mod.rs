@@ -117,7 +117,7 @@ impl Octree {
     /// Visits the nodes the ray crosses, nearest first; `ANY` returns the first hit found.
     #[inline]
     fn traverse<const ANY: bool>(&self, ray: &Ray, t_max: f32, counter: &mut impl Counter) -> Option<Hit> {
-        if !ray.is_valid() || !(t_max > 0.0) || self.nodes.is_empty() {
+        if !ray.is_valid() || t_max.is_nan() || t_max <= 0.0 || self.nodes.is_empty() {
             return None;
         }
         let inv_d = ray.d.recip();

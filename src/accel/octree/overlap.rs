@@ -96,7 +96,9 @@ mod tests {
         for _ in 0..200_000 {
             let c = Vec3::new(rng.random_range(-3.0..3.0), rng.random_range(-3.0..3.0), rng.random_range(-3.0..4.0));
             let s = rng.random_range(0.05..3.0f32);
-            let mut p = || c + s * Vec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+            let mut p = || {
+                c + s * Vec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0))
+            };
             let tri = [p(), p(), p()];
             let sat = triangle_box(tri, &b);
             let clip = clip_overlaps(tri, &b);
@@ -106,7 +108,11 @@ mod tests {
                 let shrunk = Aabb::new(b.min + 1e-4, b.max - 1e-4);
                 assert!(clip_overlaps(tri, &grown) && !clip_overlaps(tri, &shrunk), "{tri:?}: sat {sat}, clip {clip}");
             }
-            if clip { hits += 1 } else { misses += 1 }
+            if clip {
+                hits += 1
+            } else {
+                misses += 1
+            }
         }
         assert!(hits > 20_000 && misses > 20_000, "{hits} {misses}");
     }
