@@ -2,6 +2,9 @@
 //! statistically.
 #![allow(dead_code)]
 
+mod accel;
+pub use accel::*;
+
 use caustic::accel::Backend;
 use caustic::film::Film;
 use caustic::integrator::{FiveTerm, Integrator, PathTracer};
