@@ -160,13 +160,36 @@ pub enum Verdict {
     Disagree,
 }
 
+/// True when two ray parameters agree: relative `T_TOL`, or within the rounding of the hit point's
+/// coordinates (a few f32 ulps of `|p|`), which bounds how well any backend can place a hit near the origin.
+pub fn t_agrees(ray: &Ray, ta: f32, tb: f32) -> bool {
+    let p = ray.o.abs().max(ray.at(ta).abs()).max_element();
+    (ta - tb).abs() <= T_TOL * ta.max(tb) + 16.0 * f32::EPSILON * p / ray.d.length()
+}
+
+/// True when `b`'s primitive, tested alone with the shared routine, is hit at `a`'s distance: a tie between
+/// coincident primitives (the dragon has duplicated faces), where either answer is the closest hit.
+fn is_tie(g: &Geometry, ray: &Ray, a: &Hit, b: &Hit) -> bool {
+    let shape = &g.shapes[b.shape as usize];
+    let reach = a.t.max(b.t) * (1.0 + 2.0 * T_TOL) + f32::MIN_POSITIVE;
+    let hit = |s: &Shape, prim| match s {
+        Shape::Mesh(m) => {
+            let [p0, p1, p2] = m.triangle(prim);
+            caustic::geometry::intersect::ray_triangle(ray, p0, p1, p2, reach).map(|h| h.t)
+        }
+        Shape::Sphere(sp) => caustic::geometry::intersect::ray_sphere(ray, sp, reach).map(|h| h.t),
+        Shape::Quad(q) => caustic::geometry::intersect::ray_quad(ray, q, reach).map(|h| h.t),
+    };
+    let other = &g.shapes[a.shape as usize];
+    matches!(hit(shape, b.prim), Some(t) if t_agrees(ray, a.t, t)) && matches!(hit(other, a.prim), Some(t) if t_agrees(ray, b.t, t))
+}
+
 /// Compares two closest hits of the same ray.
 pub fn compare_closest(g: &Geometry, ray: &Ray, a: Option<Hit>, b: Option<Hit>) -> Verdict {
     match (a, b) {
         (None, None) => Verdict::Agree,
-        (Some(x), Some(y)) if x.shape == y.shape && x.prim == y.prim && (x.t - y.t).abs() <= T_TOL * x.t.max(y.t) => {
-            Verdict::Agree
-        }
+        (Some(x), Some(y)) if x.shape == y.shape && x.prim == y.prim && t_agrees(ray, x.t, y.t) => Verdict::Agree,
+        (Some(x), Some(y)) if t_agrees(ray, x.t, y.t) && is_tie(g, ray, &x, &y) => Verdict::Agree,
         _ if a.iter().chain(b.iter()).any(|h| near_edge(g, ray, h)) => Verdict::Excused,
         _ => Verdict::Disagree,
     }
