@@ -113,5 +113,3 @@ pub trait Bsdf: Send + Sync + std::fmt::Debug {
     fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2, mask: Lobes, mode: Transport) -> Option<BsdfSample>;
 }
 
-mod stub;
-pub use stub::build_bsdf;
