@@ -6,10 +6,12 @@ use crate::accel::Backend;
 use crate::film::{write_image, Film};
 use crate::integrator::{FiveTerm, Integrator, PathTracer};
 use crate::light::Light;
+use crate::photon::{CausticTotals, ProgressiveCaustics};
 use crate::render::{render, RenderOptions};
 use crate::scene::desc::{FiveTermDesc, IntegratorDesc, PhotonFilter, SceneDesc};
 use crate::scene::render_scene::RenderScene;
 use clap::Args;
+use std::cell::{Cell, RefCell};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
@@ -260,24 +262,38 @@ fn render_loaded(
     threads: usize,
 ) -> Result<Summary, CliError> {
     let scene = RenderScene::build(desc, backend)?;
-    let photon_time = Duration::ZERO;
-    let photons_note: String;
-    let mut make: Box<dyn FnMut(u32) -> Arc<dyn Integrator>> = match &desc.integrator {
+    let totals = RefCell::new(CausticTotals::default());
+    // Photon time spent inside the render loop (passes after the first), which its clock also counts.
+    let in_loop = Cell::new(Duration::ZERO);
+    let photons_note: Option<String>;
+    let mut make: Box<dyn FnMut(u32) -> Arc<dyn Integrator> + '_> = match &desc.integrator {
         IntegratorDesc::Path { max_depth, rr_depth } => {
-            photons_note = "not used by the path integrator".into();
+            photons_note = Some("not used by the path integrator".into());
             let it: Arc<dyn Integrator> = Arc::new(PathTracer { max_depth: *max_depth, rr_depth: *rr_depth });
             Box::new(move |_| it.clone())
         }
         IntegratorDesc::FiveTerm(p) => {
-            photons_note = if p.terms & (1 << 4) == 0 {
-                "skipped: term 5 not rendered".into()
-            } else if !scene.has_specular() {
-                "skipped: no specular or refractive surface".into()
-            } else {
-                "not implemented yet: term 5 is zero".into()
-            };
-            let it: Arc<dyn Integrator> = Arc::new(FiveTerm { params: p.clone(), caustics: None });
-            Box::new(move |_| it.clone())
+            let start = Instant::now();
+            match ProgressiveCaustics::new(&scene, p, desc.camera.seed) {
+                Err(skip) => {
+                    photons_note = Some(skip.to_string());
+                    let it: Arc<dyn Integrator> = Arc::new(FiveTerm { params: p.clone(), caustics: None });
+                    Box::new(move |_| it.clone())
+                }
+                Ok(caustics) => {
+                    photons_note = None;
+                    totals.borrow_mut().time += start.elapsed();
+                    let (scene, totals, in_loop, params) = (&scene, &totals, &in_loop, p.clone());
+                    Box::new(move |pass| {
+                        let (map, traced) = caustics.pass(scene, pass);
+                        totals.borrow_mut().add(&traced, &map, caustics.radius(pass));
+                        if pass > 0 {
+                            in_loop.set(in_loop.get() + traced.time);
+                        }
+                        Arc::new(FiveTerm { params: params.clone(), caustics: Some(Arc::new(map)) })
+                    })
+                }
+            }
         }
     };
     let spp = desc.camera.spp;
@@ -311,7 +327,9 @@ fn render_loaded(
         IntegratorDesc::FiveTerm(p) => p.terms,
         _ => 0,
     })?;
-    let render_seconds = stats.render_time.as_secs_f64();
+    drop(make);
+    let totals = totals.into_inner();
+    let render_seconds = stats.render_time.saturating_sub(in_loop.get()).as_secs_f64();
     let summary = Summary {
         scene: a.scene.display().to_string(),
         output: output.display().to_string(),
@@ -325,7 +343,7 @@ fn render_loaded(
         wall_seconds: wall.elapsed().as_secs_f64(),
         load_seconds,
         accel_seconds: scene.accel_build_time.as_secs_f64(),
-        photon_seconds: photon_time.as_secs_f64(),
+        photon_seconds: totals.time.as_secs_f64(),
         render_seconds,
         spp: film.spp,
         rays: stats.rays,
@@ -334,7 +352,11 @@ fn render_loaded(
         saturated_samples: film.saturated,
         threads,
         lights: light_summary(&scene),
-        photons: photons_note,
+        photons: photons_note.unwrap_or_else(|| totals.note()),
+        photons_emitted: totals.emitted,
+        photons_stored: totals.stored,
+        photons_wasted: totals.wasted,
+        photon_passes: totals.passes,
     };
     if let Some(path) = &a.stats_json {
         let json = serde_json::to_string_pretty(&summary).map_err(|e| CliError::Stats { path: path.clone(), msg: e.to_string() })?;

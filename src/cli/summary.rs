@@ -54,6 +54,14 @@ pub struct Summary {
     pub lights: Vec<LightSummary>,
     /// What happened to the caustic photon map.
     pub photons: String,
+    /// Caustic photons emitted over all passes.
+    pub photons_emitted: u64,
+    /// Caustic photons stored over all passes.
+    pub photons_stored: u64,
+    /// Emitted caustic photons that stored nothing.
+    pub photons_wasted: u64,
+    /// Caustic photon passes traced.
+    pub photon_passes: u32,
 }
 
 impl Summary {

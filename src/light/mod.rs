@@ -2,8 +2,10 @@
 //! their power.
 
 mod area;
+mod emit;
 
 pub use area::AreaSampler;
+pub use emit::EmissionSample;
 
 use crate::geometry::{Geometry, Shape};
 use crate::scene::desc::Rgb;

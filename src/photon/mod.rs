@@ -3,15 +3,25 @@
 //!
 //! A photon stores where it landed, the direction `wi` back toward where it came from (pbrt's convention:
 //! the negated travel direction), its flux and the surface normal at the store point for the leak guard.
-//! The tracing pass builds a `Vec<Photon>` with [`Photon::new`] and hands it to [`PhotonMap::build`].
+//! The tracing pass ([`trace_caustic_photons`]) builds a `Vec<Photon>` with [`Photon::new`] and hands it
+//! to [`PhotonMap::build`]; [`CausticMap`] answers term 5 of the five-term integrator from it, and
+//! [`ProgressiveCaustics`] traces a new map with a smaller radius for every render pass.
 
+mod emit;
 mod estimate;
 mod kdtree;
+mod lookup;
 mod progressive;
+mod trace;
 
+pub use emit::{Casters, ConeScratch};
 pub use estimate::{kernel, EstimateParams, Gather};
 pub use kdtree::{PhotonMap, PhotonMapStats};
+pub use lookup::{CausticMap, CausticTotals, ProgressiveCaustics, AUTO_RADIUS_CASTERS, AUTO_RADIUS_SCENE};
 pub use progressive::{ProgressiveAverage, ProgressiveRadius};
+pub use trace::{plan, trace_caustic_photons, CausticPass, Skip, DOMAIN_CAUSTIC, REACH_TRIES};
+#[doc(hidden)]
+pub use trace::{trace_photons_with, TraceOptions};
 
 use crate::scene::desc::Rgb;
 use glam::{Vec2, Vec3};

@@ -87,3 +87,52 @@ pub fn furnace(albedo: f32, emission: f32, width: u32, height: u32) -> SceneDesc
         integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
     }
 }
+
+/// A glass sphere (radius 0.5, index 1.5) resting on a 6 x 6 diffuse floor at `y = 0`, lit from the side
+/// by a square area light facing it, so the caustic falls beside the sphere where the camera sees it.
+/// Shape 0 is the floor, 1 the sphere, 2 the light.
+pub fn glass_sphere_caustic(width: u32, height: u32, spp: u32) -> SceneDesc {
+    let bsdfs = vec![
+        BsdfDesc::Diffuse { reflectance: Rgb::splat(0.8) },
+        BsdfDesc::Dielectric {
+            int_ior: 1.5,
+            ext_ior: 1.0,
+            specular_reflectance: Rgb::ONE,
+            specular_transmittance: Rgb::ONE,
+        },
+        BsdfDesc::Diffuse { reflectance: Rgb::ZERO },
+    ];
+    // The light faces the sphere's centre along (0.8, -0.6, 0).
+    let (centre, axis) = (Vec3::new(-1.6, 1.7, 0.0), Vec3::new(0.8, -0.6, 0.0));
+    let (eu, ev) = (Vec3::new(0.6, 0.8, 0.0) * 0.6, Vec3::new(0.0, 0.0, 0.6));
+    debug_assert!(eu.cross(ev).dot(axis) > 0.0);
+    let shapes = vec![
+        shape(quad(Vec3::new(-3.0, 0.0, 3.0), Vec3::new(6.0, 0.0, 0.0), Vec3::new(0.0, 0.0, -6.0)), 0, None),
+        shape(Shape::Sphere(Sphere { center: Vec3::new(0.0, 0.5, 0.0), radius: 0.5 }), 1, None),
+        shape(quad(centre - 0.5 * (eu + ev), eu, ev), 2, Some(Rgb::splat(10.0))),
+    ];
+    SceneDesc {
+        shapes,
+        bsdfs,
+        point_lights: Vec::new(),
+        camera: camera(Vec3::new(0.4, 2.6, 2.4), Vec3::new(0.5, 0.0, 0.0), 45.0, width, height, spp),
+        integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+    }
+}
+
+/// A point light of intensity `intensity` at height `h` above the diffuse plane `z = 0` (a `2 size` square
+/// centred on the origin, normal +z), and nothing else.
+pub fn point_over_plane(h: f32, intensity: Rgb, size: f32) -> SceneDesc {
+    let s = size;
+    SceneDesc {
+        shapes: vec![shape(
+            quad(Vec3::new(-s, -s, 0.0), Vec3::new(2.0 * s, 0.0, 0.0), Vec3::new(0.0, 2.0 * s, 0.0)),
+            0,
+            None,
+        )],
+        bsdfs: vec![BsdfDesc::Diffuse { reflectance: Rgb::splat(0.5) }],
+        point_lights: vec![PointLightDesc { position: Vec3::new(0.0, 0.0, h), intensity, loc: SourceLoc::default() }],
+        camera: camera(Vec3::new(0.0, -2.0, 2.0), Vec3::ZERO, 60.0, 8, 8, 1),
+        integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+    }
+}

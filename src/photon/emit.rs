@@ -1,0 +1,197 @@
+//! Photon emission aimed at the caustic casters: the cones subtended by the casters' bounding spheres as
+//! seen from the point on the light (Jensen 1996, "Global Illumination using Photon Maps", section 3.1,
+//! with cones in place of his projection maps).
+//!
+//! Every direction whose first hit is a caster lies in that caster's cone, so directions outside all cones
+//! can never start a caustic path and are not sampled. Cone `j` is chosen with probability `Omega_j /
+//! sum Omega` and sampled uniformly; the mixture pdf of a direction is then `(cones holding it) / sum
+//! Omega`, which divides the photon's flux.
+
+use crate::bsdf::Lobes;
+use crate::geometry::{offset_origin, Frame, Ray, Shape};
+use crate::light::{AreaSampler, EmissionSample, Light};
+use crate::sampler::SampleStream;
+use crate::scene::render_scene::RenderScene;
+use glam::{Vec2, Vec3};
+use std::f32::consts::TAU;
+
+/// With more casters than this, one sphere bounding them all is aimed at instead.
+const MAX_CONES: usize = 16;
+
+/// Relative enlargement of the bounding spheres, so rounding never loses a grazing hit.
+const SPHERE_MARGIN: f32 = 1e-3;
+
+/// Random-stream domain of the reachability test.
+const DOMAIN_REACH: u64 = 0x7eac_4ab1e;
+
+/// The bounding spheres photons are aimed at.
+#[derive(Clone, Debug, Default)]
+pub struct Casters {
+    /// Indices of the caster shapes.
+    pub shapes: Vec<u32>,
+    spheres: Vec<(Vec3, f32)>,
+}
+
+/// The cone of directions from a point towards one bounding sphere.
+#[derive(Clone, Copy, Debug)]
+struct Cone {
+    axis: Vec3,
+    cos_max: f32,
+    /// `1 - cos_max`, computed without cancellation.
+    one_minus_cos: f32,
+}
+
+impl Cone {
+    fn solid_angle(&self) -> f32 {
+        TAU * self.one_minus_cos
+    }
+
+    fn contains(&self, d: Vec3) -> bool {
+        self.cos_max <= -1.0 || d.dot(self.axis) >= self.cos_max
+    }
+
+    /// A uniform direction in the cone (pbrt-v4 `SampleUniformCone`, with `1 - cos` kept exact).
+    fn sample(&self, u: Vec2) -> Vec3 {
+        let t = u.x * self.one_minus_cos;
+        let z = 1.0 - t;
+        let r = (t * (2.0 - t)).max(0.0).sqrt();
+        let phi = TAU * u.y;
+        Frame::from_normal(self.axis).to_world(Vec3::new(r * phi.cos(), r * phi.sin(), z))
+    }
+}
+
+/// Centre and radius of a sphere holding `shape`.
+fn bounding_sphere(shape: &Shape) -> (Vec3, f32) {
+    match shape {
+        Shape::Sphere(s) => (s.center, s.radius),
+        _ => {
+            let b = shape.bounds();
+            (b.center(), 0.5 * b.extent().length())
+        }
+    }
+}
+
+impl Casters {
+    /// Every shape with a specular lobe.
+    pub fn all(scene: &RenderScene) -> Self {
+        let shapes = (0..scene.shapes.len() as u32)
+            .filter(|&i| scene.bsdfs[scene.shapes[i as usize].bsdf as usize].lobes().intersects(Lobes::SPECULAR))
+            .collect();
+        Self::from_shapes(scene, shapes)
+    }
+
+    /// The casters `shapes` of `scene`.
+    pub fn from_shapes(scene: &RenderScene, shapes: Vec<u32>) -> Self {
+        let mut spheres: Vec<(Vec3, f32)> =
+            shapes.iter().map(|&i| bounding_sphere(&scene.geometry.shapes[i as usize])).collect();
+        if spheres.len() > MAX_CONES {
+            let b = shapes
+                .iter()
+                .fold(crate::geometry::Aabb::EMPTY, |b, &i| b.union(scene.geometry.shapes[i as usize].bounds()));
+            spheres = vec![(b.center(), 0.5 * b.extent().length())];
+        }
+        spheres.retain(|(c, r)| c.is_finite() && r.is_finite() && *r >= 0.0);
+        spheres.iter_mut().for_each(|s| s.1 = s.1 * (1.0 + SPHERE_MARGIN) + f32::MIN_POSITIVE);
+        Self { shapes, spheres }
+    }
+
+    /// True when there is nothing to aim at.
+    pub fn is_empty(&self) -> bool {
+        self.spheres.is_empty()
+    }
+
+    /// The casters that a light reaches directly: for each caster, up to `tries` rays from points on the
+    /// lights (picked by power) to points on the caster's surface; a caster is kept when one of them first
+    /// hits it, or when it is the first hit of a ray aimed at another caster.
+    ///
+    /// A heuristic: a caster visible from the lights only through a gap that all tries miss is dropped
+    /// (its caustic would be lost), which needs a visible fraction below about `3 / tries`.
+    pub fn reachable(self, scene: &RenderScene, tries: u32, seed: u64) -> Self {
+        let mut reached = vec![false; scene.shapes.len()];
+        for &c in &self.shapes {
+            let shape = &scene.geometry.shapes[c as usize];
+            let sampler = AreaSampler::new(shape);
+            for t in 0..tries {
+                if reached[c as usize] {
+                    break;
+                }
+                let mut rng = SampleStream::for_domain(seed, DOMAIN_REACH, c as u64, t as u64);
+                let Some((li, _, u_pick)) = scene.lights.pick(rng.next_1d()) else { return Self::default() };
+                let light = &scene.lights.lights[li];
+                let lp = light.sample_point(&scene.geometry, u_pick, rng.next_2d());
+                let q = sampler.sample(shape, rng.next_1d(), rng.next_2d()).p;
+                let d = q - lp.p;
+                let o = match light {
+                    Light::Area { .. } if lp.n.dot(d) <= 0.0 => continue,
+                    Light::Area { .. } => offset_origin(lp.p, lp.p_err, lp.n, d),
+                    Light::Point { .. } => lp.p,
+                };
+                if let Some(its) = scene.intersect(&Ray::new(o, d), f32::INFINITY) {
+                    reached[its.hit.shape as usize] = true;
+                }
+            }
+        }
+        let shapes = self.shapes.into_iter().filter(|&c| reached[c as usize]).collect();
+        Self::from_shapes(scene, shapes)
+    }
+
+    /// The cones seen from `p`; with a normal `n` (area lights), cones wholly below its horizon are left out.
+    fn cones(&self, p: Vec3, n: Option<Vec3>, out: &mut Vec<Cone>) {
+        out.clear();
+        for &(c, r) in &self.spheres {
+            let v = c - p;
+            let dist2 = v.length_squared();
+            if dist2 <= r * r {
+                out.push(Cone { axis: Vec3::Z, cos_max: -1.0, one_minus_cos: 2.0 });
+                continue;
+            }
+            let sin2 = r * r / dist2;
+            let cos_max = (1.0 - sin2).max(0.0).sqrt();
+            let axis = v / dist2.sqrt();
+            // Wholly below the horizon: the angle to the normal is at least 90 degrees plus the half-angle.
+            if n.is_some_and(|n| axis.dot(n) <= -sin2.sqrt()) {
+                continue;
+            }
+            out.push(Cone { axis, cos_max, one_minus_cos: sin2 / (1.0 + cos_max) });
+        }
+    }
+
+    /// An emission from `light` aimed at the casters: a uniform point on the light, then a direction from
+    /// the cone mixture. `None` when no cone is above the light's horizon there (no direction could start
+    /// a caustic path, so the photon is emitted and wasted).
+    pub fn sample_emission(
+        &self,
+        scene: &RenderScene,
+        light: &Light,
+        u_pick: f32,
+        u_pos: Vec2,
+        u_cone: f32,
+        u_dir: Vec2,
+        scratch: &mut ConeScratch,
+    ) -> Option<EmissionSample> {
+        let scratch = &mut scratch.0;
+        let point = light.sample_point(&scene.geometry, u_pick, u_pos);
+        let n = matches!(light, Light::Area { .. }).then_some(point.n);
+        self.cones(point.p, n, scratch);
+        let total: f32 = scratch.iter().map(Cone::solid_angle).sum();
+        if !(total > 0.0) {
+            return None;
+        }
+        let mut target = u_cone * total;
+        let chosen = scratch
+            .iter()
+            .position(|c| {
+                target -= c.solid_angle();
+                target < 0.0
+            })
+            .unwrap_or(scratch.len() - 1);
+        let d = scratch[chosen].sample(u_dir);
+        let holding = 1 + scratch.iter().enumerate().filter(|&(j, c)| j != chosen && c.contains(d)).count();
+        let pdf_dir = holding as f32 / total;
+        Some(EmissionSample { point, d, pdf_dir, emitted: light.emitted_toward(&point, d) })
+    }
+}
+
+/// Scratch space for [`Casters::sample_emission`], reused between photons.
+#[derive(Clone, Debug, Default)]
+pub struct ConeScratch(Vec<Cone>);

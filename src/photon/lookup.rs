@@ -1,0 +1,156 @@
+//! Term 5 of the five-term integrator from a photon map: the report's equation 16 through the diffuse
+//! lobes of the BSDF at the query point, one progressive pass at a time.
+
+use super::emit::Casters;
+use super::trace::{plan, trace_photons_with, CausticPass, Skip, TraceOptions};
+use super::{EstimateParams, Gather, PhotonMap, ProgressiveRadius};
+use crate::bsdf::{Bsdf, Lobes};
+use crate::geometry::Frame;
+use crate::integrator::CausticLookup;
+use crate::scene::desc::{FiveTermDesc, Rgb};
+use crate::scene::render_scene::{Intersection, RenderScene};
+use glam::Vec3;
+use std::cell::RefCell;
+use std::time::Instant;
+
+/// Automatic initial radius: this fraction of the diagonal of the casters' bounds, at most
+/// [`AUTO_RADIUS_SCENE`] of the scene's diagonal.
+pub const AUTO_RADIUS_CASTERS: f32 = 0.02;
+
+/// Cap of the automatic initial radius, as a fraction of the scene's bounds diagonal.
+pub const AUTO_RADIUS_SCENE: f32 = 0.01;
+
+thread_local! {
+    static SCRATCH: RefCell<Vec<(f32, u32)>> = const { RefCell::new(Vec::new()) };
+}
+
+/// A photon map with its gather parameters, as term 5 queries it.
+#[derive(Clone, Debug)]
+pub struct CausticMap {
+    /// The photons.
+    pub map: PhotonMap,
+    /// Radius, kernel and leak guard.
+    pub params: EstimateParams,
+}
+
+impl CausticLookup for CausticMap {
+    /// L = sum K f_d(wo, wi_p) dPhi_p / r^2 over the photons near `its` (equation 16), with `wi_p` each
+    /// photon's incoming direction and the leak guard on the geometric normal turned to the viewer.
+    fn radiance(&self, its: &Intersection, frame: &Frame, wo: Vec3, bsdf: &dyn Bsdf) -> Rgb {
+        if self.map.is_empty() {
+            return Rgb::ZERO;
+        }
+        let ng = its.sp.ng;
+        let n = if ng.dot(frame.to_world(wo)) < 0.0 { -ng } else { ng };
+        let f_d = |wi: Vec3| bsdf.eval(wo, frame.to_local(wi), Lobes::DIFFUSE);
+        SCRATCH.with(|s| self.map.estimate(its.sp.p, n, f_d, &self.params, &mut s.borrow_mut()))
+    }
+}
+
+/// Progressive caustics for a render: the casters found once, then one photon map per render pass with
+/// the radius of that pass.
+#[derive(Clone, Debug)]
+pub struct ProgressiveCaustics {
+    casters: Casters,
+    params: FiveTermDesc,
+    r0: f32,
+    seed: u64,
+}
+
+impl ProgressiveCaustics {
+    /// The plan for `scene`, or why it needs no photons.
+    ///
+    /// The initial radius is `params.radius`, or when `None` [`AUTO_RADIUS_CASTERS`] of the diagonal of the
+    /// casters' bounds (a caustic has the scale of its caster), capped at [`AUTO_RADIUS_SCENE`] of the
+    /// scene's diagonal.
+    pub fn new(scene: &RenderScene, params: &FiveTermDesc, seed: u64) -> Result<Self, Skip> {
+        let casters = plan(scene, params, seed)?;
+        let r0 = params.radius.filter(|r| *r > 0.0 && r.is_finite()).unwrap_or_else(|| {
+            let b = casters
+                .shapes
+                .iter()
+                .fold(crate::geometry::Aabb::EMPTY, |b, &i| b.union(scene.geometry.shapes[i as usize].bounds()));
+            let scene_cap = AUTO_RADIUS_SCENE * scene.bounds.extent().length();
+            (AUTO_RADIUS_CASTERS * b.extent().length()).min(scene_cap).max(f32::MIN_POSITIVE)
+        });
+        Ok(Self { casters, params: params.clone(), r0, seed })
+    }
+
+    /// Radius of render pass `pass` (from 0): r_{pass + 1} of the progressive schedule (Knaus and Zwicker
+    /// 2011); alpha >= 1 keeps r0.
+    pub fn radius(&self, pass: u32) -> f32 {
+        match ProgressiveRadius::new(self.r0, self.params.alpha) {
+            Ok(s) => s.radius(pass + 1),
+            Err(_) => self.r0,
+        }
+    }
+
+    /// Gather parameters of pass `pass`: the k nearest photons within r_i when `k_nearest >= 2`, else every
+    /// photon within r_i. Once r_i falls below the k-th neighbour's distance both are the fixed-radius
+    /// estimate, so the average over passes converges either way.
+    pub fn gather(&self, pass: u32) -> EstimateParams {
+        let r = self.radius(pass);
+        let k = self.params.k_nearest as usize;
+        let mut p = EstimateParams::fixed(r, self.params.filter);
+        if k >= 2 {
+            p.gather = Gather::Nearest { k, max_radius: r };
+        }
+        p
+    }
+
+    /// Traces the photon map of render pass `pass`.
+    pub fn pass(&self, scene: &RenderScene, pass: u32) -> (CausticMap, CausticPass) {
+        let start = Instant::now();
+        let n = self.params.caustic_photons as u64;
+        let mut traced = trace_photons_with(scene, &self.casters, n, pass, self.seed, TraceOptions::default());
+        let map = CausticMap { map: std::mem::take(&mut traced.map), params: self.gather(pass) };
+        traced.map = PhotonMap::default();
+        traced.time = start.elapsed();
+        (map, traced)
+    }
+}
+
+/// Photon work summed over the passes of a render, for the summary.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct CausticTotals {
+    /// Photon passes traced.
+    pub passes: u32,
+    /// Photons emitted over all passes.
+    pub emitted: u64,
+    /// Photons stored over all passes.
+    pub stored: u64,
+    /// Emitted photons that stored nothing.
+    pub wasted: u64,
+    /// Largest photon map, bytes.
+    pub max_bytes: usize,
+    /// Gather radius of the last pass.
+    pub last_radius: f32,
+    /// Time spent planning and tracing photons.
+    pub time: std::time::Duration,
+}
+
+impl CausticTotals {
+    /// Adds one pass traced with gather radius `radius`.
+    pub fn add(&mut self, pass: &CausticPass, map: &CausticMap, radius: f32) {
+        self.passes += 1;
+        self.emitted += pass.emitted;
+        self.stored += pass.stored;
+        self.wasted += pass.wasted;
+        self.max_bytes = self.max_bytes.max(map.map.bytes());
+        self.last_radius = radius;
+        self.time += pass.time;
+    }
+
+    /// One line for the summary.
+    pub fn note(&self) -> String {
+        format!(
+            "{} pass(es): {} emitted, {} stored, {} wasted; last radius {:.4}; largest map {:.1} MiB",
+            self.passes,
+            self.emitted,
+            self.stored,
+            self.wasted,
+            self.last_radius,
+            self.max_bytes as f64 / (1u64 << 20) as f64
+        )
+    }
+}

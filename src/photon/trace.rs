@@ -1,0 +1,234 @@
+//! The caustic photon pass: photons leave the lights in proportion to their flux, are kept only when
+//! their first hit is specular, follow specular bounces and are stored at the diffuse vertices after that
+//! (paths `L S+ D`, the report's caustic term; Jensen 1996).
+//!
+//! Storage rule: at every vertex with a diffuse lobe after at least one specular bounce the photon is
+//! stored with its full flux (the lookup's diffuse BSDF then applies a blend's weight), and wherever the
+//! surface has a specular lobe the photon also continues through it, sampled with the specular mask (the
+//! sample's weight carries a blend's specular weight and the Schlick choice). Both branches count disjoint
+//! light paths, so nothing is counted twice.
+
+use super::emit::{Casters, ConeScratch};
+use super::{Photon, PhotonMap};
+use crate::bsdf::{Lobes, Transport};
+use crate::geometry::{offset_origin, Ray};
+use crate::light::Light;
+use crate::sampler::SampleStream;
+use crate::scene::desc::{FiveTermDesc, Rgb};
+use crate::scene::render_scene::RenderScene;
+use glam::DVec3;
+use rayon::prelude::*;
+use std::fmt;
+use std::time::{Duration, Instant};
+
+/// Random-stream domain of the caustic photons.
+pub const DOMAIN_CAUSTIC: u64 = 0xca05_71c0;
+
+/// Photons per parallel work item.
+const CHUNK: u64 = 4096;
+
+/// Specular bounces after which Russian roulette may end a chain.
+const RR_DEPTH: u32 = 8;
+
+/// Light-to-caster rays per caster for the reachability test.
+pub const REACH_TRIES: u32 = 64;
+
+/// Result of one photon pass.
+#[derive(Clone, Debug, Default)]
+pub struct CausticPass {
+    /// The photon map.
+    pub map: PhotonMap,
+    /// Photons emitted (the N that divides the flux).
+    pub emitted: u64,
+    /// Photons stored.
+    pub stored: u64,
+    /// Emitted photons that stored nothing.
+    pub wasted: u64,
+    /// Sum of the emitted photons' flux.
+    pub emitted_flux: Rgb,
+    /// Wall time of the pass.
+    pub time: Duration,
+}
+
+/// Why a scene builds no caustic photon map.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Skip {
+    /// Term 5 is not rendered.
+    TermOff,
+    /// The photon count is zero.
+    NoPhotons,
+    /// The scene has no light with positive power.
+    NoLight,
+    /// No surface has a specular or refractive lobe.
+    NoSpecular,
+    /// No specular surface is reached directly by a light (see [`Casters::reachable`]).
+    Unreachable,
+}
+
+impl fmt::Display for Skip {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Skip::TermOff => "skipped: term 5 not rendered",
+            Skip::NoPhotons => "skipped: zero caustic photons requested",
+            Skip::NoLight => "skipped: no light",
+            Skip::NoSpecular => "skipped: no specular or refractive surface",
+            Skip::Unreachable => "skipped: no specular surface is reached by a light",
+        })
+    }
+}
+
+/// Options of [`trace_photons_with`].
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TraceOptions {
+    /// Also store photons at the first hit (direct light), for tests of the density estimate.
+    pub store_direct: bool,
+    /// Aim the emission at the casters instead of the whole cosine lobe.
+    pub aim: bool,
+}
+
+impl Default for TraceOptions {
+    fn default() -> Self {
+        Self { store_direct: false, aim: true }
+    }
+}
+
+/// Decides whether the scene needs caustic photons and finds the casters to aim at.
+pub fn plan(scene: &RenderScene, params: &FiveTermDesc, seed: u64) -> Result<Casters, Skip> {
+    if params.terms & (1 << 4) == 0 {
+        return Err(Skip::TermOff);
+    }
+    if params.caustic_photons == 0 {
+        return Err(Skip::NoPhotons);
+    }
+    if scene.lights.is_empty() {
+        return Err(Skip::NoLight);
+    }
+    let casters = Casters::all(scene);
+    if casters.shapes.is_empty() {
+        return Err(Skip::NoSpecular);
+    }
+    let casters = casters.reachable(scene, REACH_TRIES, seed);
+    if casters.is_empty() {
+        return Err(Skip::Unreachable);
+    }
+    Ok(casters)
+}
+
+/// One caustic photon pass of `params.caustic_photons` photons for render pass `pass`; an empty pass when
+/// [`plan`] skips the scene.
+pub fn trace_caustic_photons(scene: &RenderScene, params: &FiveTermDesc, pass: u32, seed: u64) -> CausticPass {
+    let start = Instant::now();
+    let Ok(casters) = plan(scene, params, seed) else { return CausticPass::default() };
+    let mut out =
+        trace_photons_with(scene, &casters, params.caustic_photons as u64, pass, seed, TraceOptions::default());
+    out.time = start.elapsed();
+    out
+}
+
+/// Traces `n` photons aimed at `casters` (or not, per `opts`); deterministic for a given seed and pass on
+/// any number of threads.
+#[doc(hidden)]
+pub fn trace_photons_with(
+    scene: &RenderScene,
+    casters: &Casters,
+    n: u64,
+    pass: u32,
+    seed: u64,
+    opts: TraceOptions,
+) -> CausticPass {
+    let start = Instant::now();
+    let chunks: Vec<_> = (0..n.div_ceil(CHUNK))
+        .into_par_iter()
+        .map(|c| {
+            let mut photons = Vec::new();
+            let mut scratch = ConeScratch::default();
+            let (mut wasted, mut flux) = (0u64, DVec3::ZERO);
+            for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
+                let mut rng = SampleStream::for_domain(seed, DOMAIN_CAUSTIC, pass as u64, i);
+                let before = photons.len();
+                flux += trace_one(scene, casters, n, &mut rng, opts, &mut scratch, &mut photons).as_dvec3();
+                wasted += (photons.len() == before) as u64;
+            }
+            (photons, wasted, flux)
+        })
+        .collect();
+    let mut all = Vec::with_capacity(chunks.iter().map(|c| c.0.len()).sum());
+    let (mut wasted, mut flux) = (0, DVec3::ZERO);
+    for (p, w, f) in chunks {
+        all.extend(p);
+        wasted += w;
+        flux += f;
+    }
+    let map = PhotonMap::build(all);
+    CausticPass {
+        stored: map.len() as u64,
+        map,
+        emitted: n,
+        wasted,
+        emitted_flux: flux.as_vec3(),
+        time: start.elapsed(),
+    }
+}
+
+/// Emits and traces one photon into `out`; returns its emitted flux.
+fn trace_one(
+    scene: &RenderScene,
+    casters: &Casters,
+    n: u64,
+    rng: &mut SampleStream,
+    opts: TraceOptions,
+    scratch: &mut ConeScratch,
+    out: &mut Vec<Photon>,
+) -> Rgb {
+    let Some((li, pmf, u_pick)) = scene.lights.pick(rng.next_1d()) else { return Rgb::ZERO };
+    let light = &scene.lights.lights[li];
+    let (u_pos, u_cone, u_dir) = (rng.next_2d(), rng.next_1d(), rng.next_2d());
+    let emission = if opts.aim {
+        casters.sample_emission(scene, light, u_pick, u_pos, u_cone, u_dir, scratch)
+    } else {
+        Some(light.sample_emission(&scene.geometry, u_pick, u_pos, u_dir))
+    };
+    let Some(es) = emission else { return Rgb::ZERO };
+    let flux0 = es.flux(pmf, n);
+    if !(flux0.max_element() > 0.0) || !flux0.is_finite() {
+        return Rgb::ZERO;
+    }
+    let o = match light {
+        Light::Area { .. } => offset_origin(es.point.p, es.point.p_err, es.point.n, es.d),
+        Light::Point { .. } => es.point.p,
+    };
+    let mut ray = Ray::new(o, es.d);
+    let mut beta = Rgb::ONE;
+    let mut bounces = 0u32;
+    while let Some(its) = scene.intersect(&ray, f32::INFINITY) {
+        let bsdf = scene.bsdf(&its);
+        let lobes = bsdf.lobes();
+        if lobes.intersects(Lobes::DIFFUSE) && (bounces > 0 || opts.store_direct) {
+            out.push(Photon::new(its.sp.p, -ray.d, its.sp.ng, flux0 * beta));
+        }
+        if !lobes.intersects(Lobes::SPECULAR) {
+            break;
+        }
+        let frame = its.sp.frame();
+        let wo = frame.to_local(-ray.d);
+        let Some(bs) = bsdf.sample(wo, rng.next_1d(), rng.next_2d(), Lobes::SPECULAR, Transport::Importance) else {
+            break;
+        };
+        beta *= bs.weight;
+        bounces += 1;
+        // Russian roulette on long chains (unbiased: survivors are divided by the survival probability).
+        if bounces > RR_DEPTH {
+            let q = beta.max_element().min(0.95);
+            if !(rng.next_1d() < q) {
+                break;
+            }
+            beta /= q;
+        }
+        if !(beta.max_element() > 0.0) {
+            break;
+        }
+        ray = its.sp.spawn(frame.to_world(bs.wi).normalize_or_zero());
+    }
+    flux0
+}
