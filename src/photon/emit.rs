@@ -159,22 +159,23 @@ impl Casters {
     /// An emission from `light` aimed at the casters: a uniform point on the light, then a direction from
     /// the cone mixture. `None` when no cone is above the light's horizon there (no direction could start
     /// a caustic path, so the photon is emitted and wasted).
+    ///
+    /// Draws the point, cone and direction from `rng` in that order.
     pub fn sample_emission(
         &self,
         scene: &RenderScene,
         light: &Light,
         u_pick: f32,
-        u_pos: Vec2,
-        u_cone: f32,
-        u_dir: Vec2,
+        rng: &mut SampleStream,
         scratch: &mut ConeScratch,
     ) -> Option<EmissionSample> {
         let scratch = &mut scratch.0;
+        let (u_pos, u_cone, u_dir) = (rng.next_2d(), rng.next_1d(), rng.next_2d());
         let point = light.sample_point(&scene.geometry, u_pick, u_pos);
         let n = matches!(light, Light::Area { .. }).then_some(point.n);
         self.cones(point.p, n, scratch);
         let total: f32 = scratch.iter().map(Cone::solid_angle).sum();
-        if !(total > 0.0) {
+        if total.is_nan() || total <= 0.0 {
             return None;
         }
         let mut target = u_cone * total;

@@ -183,15 +183,15 @@ fn trace_one(
 ) -> Rgb {
     let Some((li, pmf, u_pick)) = scene.lights.pick(rng.next_1d()) else { return Rgb::ZERO };
     let light = &scene.lights.lights[li];
-    let (u_pos, u_cone, u_dir) = (rng.next_2d(), rng.next_1d(), rng.next_2d());
     let emission = if opts.aim {
-        casters.sample_emission(scene, light, u_pick, u_pos, u_cone, u_dir, scratch)
+        casters.sample_emission(scene, light, u_pick, rng, scratch)
     } else {
+        let (u_pos, u_dir) = (rng.next_2d(), rng.next_2d());
         Some(light.sample_emission(&scene.geometry, u_pick, u_pos, u_dir))
     };
     let Some(es) = emission else { return Rgb::ZERO };
     let flux0 = es.flux(pmf, n);
-    if !(flux0.max_element() > 0.0) || !flux0.is_finite() {
+    if !flux0.is_finite() || flux0.max_element() <= 0.0 {
         return Rgb::ZERO;
     }
     let o = match light {
@@ -220,12 +220,12 @@ fn trace_one(
         // Russian roulette on long chains (unbiased: survivors are divided by the survival probability).
         if bounces > RR_DEPTH {
             let q = beta.max_element().min(0.95);
-            if !(rng.next_1d() < q) {
+            if rng.next_1d() >= q {
                 break;
             }
             beta /= q;
         }
-        if !(beta.max_element() > 0.0) {
+        if beta.is_nan() || beta.max_element() <= 0.0 {
             break;
         }
         ray = its.sp.spawn(frame.to_world(bs.wi).normalize_or_zero());

@@ -115,7 +115,7 @@ pub fn glass_sphere_caustic(width: u32, height: u32, spp: u32) -> SceneDesc {
         shapes,
         bsdfs,
         point_lights: Vec::new(),
-        camera: camera(Vec3::new(0.4, 2.6, 2.4), Vec3::new(0.5, 0.0, 0.0), 45.0, width, height, spp),
+        camera: camera(Vec3::new(0.4, 2.6, 2.4), Vec3::new(0.4, 0.0, 0.0), 32.0, width, height, spp),
         integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
     }
 }
