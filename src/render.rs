@@ -157,7 +157,8 @@ pub fn render(
             // Size the next pass to fit the remaining budget at the observed speed.
             let per_sample = elapsed.as_secs_f64() / done as f64;
             let left = (limit - elapsed).as_secs_f64();
-            pass_spp = ((left / per_sample * 0.9) as u32).clamp(1, pass_spp.saturating_mul(2));
+            // Passes stay small so that every progressive photon map weighs about the same in the average.
+            pass_spp = ((left / per_sample * 0.9) as u32).clamp(1, pass_spp.saturating_mul(2).min(16));
         }
     }
     stats.render_time = start.elapsed();

@@ -2,10 +2,17 @@
 //!
 //! 1. emission seen directly or through chains of specular vertices: paths `E S* L`;
 //! 2. direct diffuse light by shadow rays at the first vertex: `E D L`;
-//! 3. indirect diffuse light by cosine-weighted sampling ended by Russian roulette: `E D (S* D)+ ... L`;
+//! 3. indirect diffuse light by cosine-weighted sampling ended by Russian roulette: `E D (S* D)+ ... L`
+//!    and `E D (S* D)+ S+ L`;
 //! 4. indirect specular and transmitted light, everything seen through specular vertices that reaches a
 //!    diffuse one: `E S+ D ... L`;
 //! 5. caustics at the first vertex from the photon map: `E D S+ L`.
+//!
+//! The photon map serves the first diffuse vertex of a camera path (term 5, and term 4 for the first diffuse
+//! vertex seen through specular surfaces). Caustic light arriving at deeper diffuse vertices is part of the
+//! indirect light of the vertex before them and is estimated by the specular chain of their diffuse sample
+//! reaching an emitter: a photon lookup per deep vertex would cost more than the rest of the path and the
+//! estimate there is blurred by two diffuse reflections anyway.
 //!
 //! Each vertex is classified by the lobe that scatters there (a blend of diffuse and specular splits into
 //! both), so every light path is counted by exactly one term and the five sum to the full solution.
@@ -75,9 +82,8 @@ impl FiveTerm {
         rng: &mut SampleStream,
         depth: u32,
     ) -> Rgb {
-        self.direct(tr, its, frame, wo, bsdf, rng)
-            + self.caustic(its, frame, wo, bsdf)
-            + self.indirect(tr, its, frame, wo, bsdf, rng, depth)
+        let caustic = if depth == 1 { self.caustic(its, frame, wo, bsdf) } else { Rgb::ZERO };
+        self.direct(tr, its, frame, wo, bsdf, rng) + caustic + self.indirect(tr, its, frame, wo, bsdf, rng, depth)
     }
 
     /// Term 3 at one vertex: light that has been diffusely reflected at least once more, by a
@@ -115,6 +121,10 @@ impl FiveTerm {
         let mut result = Rgb::ZERO;
         let mut specular = 0;
         while let Some(y) = tr.intersect(&ray, f32::INFINITY) {
+            // Caustics of deeper vertices (`x S+ L`) are traced, not looked up: see the module docs.
+            if depth >= 2 && specular > 0 {
+                result += throughput * tr.scene.emitted(&y, -ray.d);
+            }
             let b = tr.scene.bsdf(&y);
             let fy = y.sp.frame();
             let wo_y = fy.to_local(-ray.d);
