@@ -6,6 +6,8 @@
 //! octree behind one [`accel::Accel`] trait.
 #![warn(missing_docs)]
 #![deny(unsafe_op_in_unsafe_fn)]
+// `!(x > 0.0)` is how this crate rejects NaN together with the out-of-range values; keep it.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod accel;
 pub mod bench;

@@ -17,7 +17,7 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Render a scene file.
-    Render(RenderArgs),
+    Render(Box<RenderArgs>),
     /// Measure the intersection backends: build time and Mrays/s (closest hit and occlusion, coherent and
     /// incoherent rays, one thread and all threads), as a Markdown table.
     BenchAccel(BenchArgs),

@@ -76,7 +76,8 @@ fn render_pass(
     progress: Option<Progress>,
 ) -> (u64, u64) {
     let (w, h) = (film.width, film.height);
-    let tiles: Vec<(u32, u32)> = (0..h.div_ceil(TILE)).flat_map(|ty| (0..w.div_ceil(TILE)).map(move |tx| (tx, ty))).collect();
+    let tiles: Vec<(u32, u32)> =
+        (0..h.div_ceil(TILE)).flat_map(|ty| (0..w.div_ceil(TILE)).map(move |tx| (tx, ty))).collect();
     let groups = integrator.groups();
     let results: Vec<_> = tiles
         .par_iter()

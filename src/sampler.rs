@@ -67,10 +67,12 @@ mod tests {
 
     #[test]
     fn streams_are_reproducible_and_distinct() {
-        let a: Vec<f32> = (0..8).map({
-            let mut s = SampleStream::new(1, 2, 3);
-            move |_| s.next_1d()
-        }).collect();
+        let a: Vec<f32> = (0..8)
+            .map({
+                let mut s = SampleStream::new(1, 2, 3);
+                move |_| s.next_1d()
+            })
+            .collect();
         let mut s = SampleStream::new(1, 2, 3);
         assert!(a.iter().all(|&x| x == s.next_1d()));
         let mut t = SampleStream::new(1, 2, 4);

@@ -36,7 +36,8 @@ fn render_writes_image_and_stats() {
             .expect("run caustic");
         assert!(status.success());
         assert!(out.exists());
-        let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&stats).expect("stats")).expect("json");
+        let json: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&stats).expect("stats")).expect("json");
         for key in ["wall_seconds", "spp", "rays", "mrays_per_second", "nan_samples"] {
             assert!(json.get(key).is_some(), "missing key {key}");
         }
@@ -68,7 +69,13 @@ fn bad_input_fails_cleanly_without_output() {
         vec![scene("cornell.xml").display().to_string(), "--threads".into(), "0".into()],
         vec![scene("cornell.xml").display().to_string(), "--backend".into(), "optix".into()],
         vec![scene("cornell.xml").display().to_string(), "-D".into(), "novalue".into()],
-        vec![scene("cornell.xml").display().to_string(), "-D".into(), "res_x=1000000".into(), "-D".into(), "res_y=1000000".into()],
+        vec![
+            scene("cornell.xml").display().to_string(),
+            "-D".into(),
+            "res_x=1000000".into(),
+            "-D".into(),
+            "res_y=1000000".into(),
+        ],
     ];
     for args in cases {
         let o = caustic().arg("render").args(&args).arg("-o").arg(&out).output().expect("run caustic");

@@ -32,7 +32,8 @@ fn terms_are_disjoint_and_sum_to_the_whole() {
     let full = render_desc(&desc, Backend::Brute, 8, 5);
     for term in 1..=5u8 {
         let mut single = desc.clone();
-        single.integrator = IntegratorDesc::FiveTerm(FiveTermDesc { terms: 1 << (term - 1), ..FiveTermDesc::default() });
+        single.integrator =
+            IntegratorDesc::FiveTerm(FiveTermDesc { terms: 1 << (term - 1), ..FiveTermDesc::default() });
         let alone = render_desc(&single, Backend::Brute, 8, 5);
         for y in 0..16 {
             for x in 0..16 {

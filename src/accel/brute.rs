@@ -35,7 +35,11 @@ impl Accel for BruteForce {
 
     fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
         ray.is_valid()
-            && self.geometry.shapes.iter().any(|s| (0..s.prim_count()).any(|p| intersect_prim(s, p, ray, t_max).is_some()))
+            && self
+                .geometry
+                .shapes
+                .iter()
+                .any(|s| (0..s.prim_count()).any(|p| intersect_prim(s, p, ray, t_max).is_some()))
     }
 
     fn name(&self) -> &'static str {

@@ -219,9 +219,10 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
             return Err(usage(format!("--time {t}: must be a positive number of seconds")));
         }
     }
-    let output = a.output.clone().unwrap_or_else(|| {
-        PathBuf::from(a.scene.file_stem().unwrap_or_default()).with_extension("exr")
-    });
+    let output = a
+        .output
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(a.scene.file_stem().unwrap_or_default()).with_extension("exr"));
     check_output(&output)?;
     let defines = parse_defines(&a.define)?;
     let mut desc = crate::scene::load_scene(&a.scene, &defines)?;
@@ -323,10 +324,14 @@ fn render_loaded(
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    write_image(&film, output, match &desc.integrator {
-        IntegratorDesc::FiveTerm(p) => p.terms,
-        _ => 0,
-    })?;
+    write_image(
+        &film,
+        output,
+        match &desc.integrator {
+            IntegratorDesc::FiveTerm(p) => p.terms,
+            _ => 0,
+        },
+    )?;
     drop(make);
     let totals = totals.into_inner();
     let render_seconds = stats.render_time.saturating_sub(in_loop.get()).as_secs_f64();
@@ -359,7 +364,8 @@ fn render_loaded(
         photon_passes: totals.passes,
     };
     if let Some(path) = &a.stats_json {
-        let json = serde_json::to_string_pretty(&summary).map_err(|e| CliError::Stats { path: path.clone(), msg: e.to_string() })?;
+        let json = serde_json::to_string_pretty(&summary)
+            .map_err(|e| CliError::Stats { path: path.clone(), msg: e.to_string() })?;
         std::fs::write(path, json + "\n").map_err(|e| CliError::Stats { path: path.clone(), msg: e.to_string() })?;
     }
     if !a.quiet {

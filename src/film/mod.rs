@@ -138,10 +138,8 @@ impl Film {
     pub fn mean(&self, x: u32, y: u32) -> Rgb {
         let i = (y * self.width + x) as usize * self.groups * 3;
         let mut s = [0i64; 3];
-        for g in 0..self.groups {
-            for c in 0..3 {
-                s[c] += self.sums[i + g * 3 + c];
-            }
+        for group in self.sums[i..i + self.groups * 3].chunks_exact(3) {
+            s.iter_mut().zip(group).for_each(|(a, b)| *a += b);
         }
         self.to_rgb(&s)
     }
@@ -191,8 +189,8 @@ impl FilmTile {
                 total[c] += q;
             }
         }
-        for c in 0..3 {
-            self.squares[p * 3 + c] += total[c] as i128 * total[c] as i128;
+        for (sq, t) in self.squares[p * 3..p * 3 + 3].iter_mut().zip(total) {
+            *sq += t as i128 * t as i128;
         }
     }
 }

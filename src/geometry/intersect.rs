@@ -67,7 +67,17 @@ pub fn ray_triangle(ray: &Ray, p0: Vec3, p1: Vec3, p2: Vec3, t_max: f32) -> Opti
     let d = ray.d;
     // Permute so that z is the largest dimension of the direction.
     let ad = d.abs();
-    let kz = if ad.x > ad.y { if ad.x > ad.z { 0 } else { 2 } } else if ad.y > ad.z { 1 } else { 2 };
+    let kz = if ad.x > ad.y {
+        if ad.x > ad.z {
+            0
+        } else {
+            2
+        }
+    } else if ad.y > ad.z {
+        1
+    } else {
+        2
+    };
     if !(ad[kz] > 0.0) {
         return None;
     }

@@ -54,7 +54,15 @@ impl FiveTerm {
     }
 
     /// Term 2 at one vertex: `shadow_rays` light samples through the diffuse lobes.
-    fn direct(&self, tr: &mut Tracer, its: &Intersection, frame: &Frame, wo: Vec3, bsdf: &dyn Bsdf, rng: &mut SampleStream) -> Rgb {
+    fn direct(
+        &self,
+        tr: &mut Tracer,
+        its: &Intersection,
+        frame: &Frame,
+        wo: Vec3,
+        bsdf: &dyn Bsdf,
+        rng: &mut SampleStream,
+    ) -> Rgb {
         let n = self.params.shadow_rays.max(1);
         let mut sum = Rgb::ZERO;
         for _ in 0..n {

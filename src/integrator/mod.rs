@@ -9,10 +9,10 @@ pub use fiveterm::{CausticLookup, FiveTerm};
 pub use path::PathTracer;
 
 use crate::geometry::Ray;
+use crate::geometry::SurfacePoint;
 use crate::sampler::SampleStream;
 use crate::scene::desc::Rgb;
 use crate::scene::render_scene::{Intersection, RenderScene};
-use crate::geometry::SurfacePoint;
 use glam::Vec3;
 
 /// Traces rays through a scene and counts them.

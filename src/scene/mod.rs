@@ -3,8 +3,8 @@
 //! Scenes are written in Mitsuba 3's XML dialect (see [`load_scene`]); the loader turns them into a
 //! [`desc::SceneDesc`] that every backend is built from.
 
-pub mod builtin;
 mod bsdf;
+pub mod builtin;
 pub mod desc;
 mod error;
 mod integrator;

@@ -181,7 +181,8 @@ fn is_tie(g: &Geometry, ray: &Ray, a: &Hit, b: &Hit) -> bool {
         Shape::Quad(q) => caustic::geometry::intersect::ray_quad(ray, q, reach).map(|h| h.t),
     };
     let other = &g.shapes[a.shape as usize];
-    matches!(hit(shape, b.prim), Some(t) if t_agrees(ray, a.t, t)) && matches!(hit(other, a.prim), Some(t) if t_agrees(ray, b.t, t))
+    matches!(hit(shape, b.prim), Some(t) if t_agrees(ray, a.t, t))
+        && matches!(hit(other, a.prim), Some(t) if t_agrees(ray, b.t, t))
 }
 
 /// Compares two closest hits of the same ray.

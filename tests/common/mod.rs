@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 
 mod accel;
+#[allow(unused_imports)]
 pub use accel::*;
 
 use caustic::accel::Backend;
@@ -27,14 +28,8 @@ pub fn integrator(desc: &SceneDesc) -> Arc<dyn Integrator> {
 pub fn render_range(desc: &SceneDesc, backend: Backend, first: u32, spp: u32, seed: u64, threads: usize) -> Film {
     let scene = RenderScene::build(desc, backend).expect("scene builds");
     let it = integrator(desc);
-    let opts = RenderOptions {
-        spp,
-        first_sample: first,
-        time_limit: None,
-        seed,
-        antialias: true,
-        filter: desc.camera.filter,
-    };
+    let opts =
+        RenderOptions { spp, first_sample: first, time_limit: None, seed, antialias: true, filter: desc.camera.filter };
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool");
     pool.install(|| render(&scene, &mut |_| it.clone(), &opts, None).0)
 }
@@ -48,14 +43,20 @@ pub fn render_desc(desc: &SceneDesc, backend: Backend, spp: u32, seed: u64) -> F
 pub fn erfc(x: f64) -> f64 {
     let z = x.abs();
     let t = 1.0 / (1.0 + 0.5 * z);
-    let r = t * (-z * z - 1.26551223
-        + t * (1.00002368
-            + t * (0.37409196
-                + t * (0.09678418
-                    + t * (-0.18628806
-                        + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587 + t * (-0.82215223 + t * 0.17087277)))))))))
-        .exp();
-    if x >= 0.0 { r } else { 2.0 - r }
+    let r = t
+        * (-z * z - 1.26551223
+            + t * (1.00002368
+                + t * (0.37409196
+                    + t * (0.09678418
+                        + t * (-0.18628806
+                            + t * (0.27886807
+                                + t * (-1.13520398 + t * (1.48851587 + t * (-0.82215223 + t * 0.17087277)))))))))
+            .exp();
+    if x >= 0.0 {
+        r
+    } else {
+        2.0 - r
+    }
 }
 
 /// Result of a per-pixel Z-test between two independent renders.
