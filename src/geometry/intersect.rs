@@ -1,6 +1,7 @@
 //! Analytic ray-primitive tests shared by every backend (the octree, brute force, and Embree's sphere
 //! callbacks), so the backends cannot disagree on what a primitive is.
 
+use super::aabb::gamma;
 use super::{Quad, Ray, Sphere};
 use glam::{DVec3, Vec3};
 
@@ -118,6 +119,18 @@ pub fn ray_triangle(ray: &Ray, p0: Vec3, p1: Vec3, p2: Vec3, t_max: f32) -> Opti
     let inv_det = 1.0 / det;
     let t = t_scaled * inv_det;
     if !(t > 0.0 && t < t_max) {
+        return None;
+    }
+    // Keep only hits whose t is provably positive under its rounding-error bound (pbrt-v4, section 6.8.4).
+    let max_z = a.z.abs().max(b.z.abs()).max(c.z.abs());
+    let max_x = a.x.abs().max(b.x.abs()).max(c.x.abs());
+    let max_y = a.y.abs().max(b.y.abs()).max(c.y.abs());
+    let delta_x = gamma(5) * (max_x + max_z);
+    let delta_y = gamma(5) * (max_y + max_z);
+    let delta_e = 2.0 * (gamma(2) * max_x * max_y + delta_y * max_x + delta_x * max_y);
+    let max_e = e0.abs().max(e1.abs()).max(e2.abs());
+    let delta_t = 3.0 * (gamma(3) * max_e * max_z + delta_e * max_z + delta_x * max_e) * inv_det.abs();
+    if t <= delta_t {
         return None;
     }
     Some(PrimHit { t, u: e1 * inv_det, v: e2 * inv_det })
