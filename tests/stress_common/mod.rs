@@ -1,0 +1,87 @@
+//! Helpers shared by the stress tests: the backends under test, scene scaling and seeded random numbers.
+#![allow(dead_code)]
+
+use caustic::accel::Backend;
+use caustic::geometry::Shape;
+use caustic::scene::desc::SceneDesc;
+use glam::{Affine3A, Vec3};
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64;
+
+/// The backends every stress test runs on. The octree joins when `CAUSTIC_TEST_OCTREE=1` is set (the lead
+/// sets it once branch `octree` is merged; before that the placeholder octree never hits).
+pub fn backends() -> Vec<Backend> {
+    let mut b = vec![Backend::Brute];
+    if cfg!(feature = "embree") {
+        b.push(Backend::Embree);
+    }
+    if std::env::var("CAUSTIC_TEST_OCTREE").is_ok_and(|v| v == "1") {
+        b.push(Backend::Octree);
+    }
+    b
+}
+
+/// A seeded generator.
+pub fn rng(seed: u64) -> Pcg64 {
+    Pcg64::seed_from_u64(seed)
+}
+
+/// A number whose magnitude is log-uniform in `[lo, hi]`, with a random sign.
+pub fn log_uniform(r: &mut Pcg64, lo: f32, hi: f32) -> f32 {
+    let (a, b) = (lo.ln(), hi.ln());
+    let m = (a + r.random::<f32>() * (b - a)).exp();
+    if r.random::<bool>() {
+        m
+    } else {
+        -m
+    }
+}
+
+/// A point with log-uniform coordinates in `[lo, hi]`.
+pub fn log_point(r: &mut Pcg64, lo: f32, hi: f32) -> Vec3 {
+    Vec3::new(log_uniform(r, lo, hi), log_uniform(r, lo, hi), log_uniform(r, lo, hi))
+}
+
+/// A uniform direction on the unit sphere.
+pub fn sphere_dir(r: &mut Pcg64) -> Vec3 {
+    let z = 1.0 - 2.0 * r.random::<f32>();
+    let phi = std::f32::consts::TAU * r.random::<f32>();
+    let s = (1.0 - z * z).max(0.0).sqrt();
+    Vec3::new(s * phi.cos(), s * phi.sin(), z)
+}
+
+/// A random rigid motion with a log-uniform translation in `[lo, hi]`.
+pub fn random_rigid(r: &mut Pcg64, lo: f32, hi: f32) -> Affine3A {
+    let axis = sphere_dir(r);
+    let angle = std::f32::consts::TAU * r.random::<f32>();
+    Affine3A::from_rotation_translation(glam::Quat::from_axis_angle(axis, angle), log_point(r, lo, hi))
+}
+
+/// Scales every shape, the camera position and the clip planes of `desc` by `k` (radiance is unchanged, so
+/// the image is the same).
+pub fn scale(desc: &SceneDesc, k: f32) -> SceneDesc {
+    let mut d = desc.clone();
+    for s in &mut d.shapes {
+        match &mut s.shape {
+            Shape::Mesh(m) => m.positions.iter_mut().for_each(|p| *p *= k),
+            Shape::Sphere(sp) => {
+                sp.center *= k;
+                sp.radius *= k;
+            }
+            Shape::Quad(q) => {
+                q.origin *= k;
+                q.edge_u *= k;
+                q.edge_v *= k;
+            }
+        }
+    }
+    for l in &mut d.point_lights {
+        // Intensity falls off as 1/d^2: scale it with the scene to keep the irradiance.
+        l.position *= k;
+        l.intensity *= k * k;
+    }
+    d.camera.to_world.translation *= k;
+    d.camera.near_clip *= k;
+    d.camera.far_clip *= k;
+    d
+}
