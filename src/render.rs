@@ -40,6 +40,8 @@ pub struct RenderStats {
     pub rays: u64,
     /// Samples whose value was NaN or infinite and was dropped.
     pub nan_samples: u64,
+    /// Largest channel of any finite sample's beauty value (the sum of its groups): the firefly gauge.
+    pub max_sample: f32,
     /// Wall time of the sample loop.
     pub render_time: Duration,
     /// Passes run.
@@ -65,7 +67,8 @@ fn filter_offset(filter: FilterDesc, rng: &mut SampleStream) -> Vec2 {
     }
 }
 
-/// Renders samples `[s0, s1)` of every pixel into `film`; returns rays traced and NaN samples.
+/// Renders samples `[s0, s1)` of every pixel into `film`; returns rays traced, NaN samples and the
+/// largest sample value.
 fn render_pass(
     scene: &RenderScene,
     integrator: &dyn Integrator,
@@ -74,7 +77,7 @@ fn render_pass(
     s0: u32,
     s1: u32,
     progress: Option<Progress>,
-) -> (u64, u64) {
+) -> (u64, u64, f32) {
     let (w, h) = (film.width, film.height);
     let tiles: Vec<(u32, u32)> = (0..h.div_ceil(TILE)).flat_map(|ty| (0..w.div_ceil(TILE)).map(move |tx| (tx, ty))).collect();
     let groups = integrator.groups();
@@ -86,6 +89,7 @@ fn render_pass(
             let mut tile = film.tile(x0, y0, tw, th);
             let mut tracer = Tracer::new(scene);
             let mut nan = 0u64;
+            let mut max = 0.0f32;
             let mut values = vec![Rgb::ZERO; groups];
             for py in 0..th {
                 for px in 0..tw {
@@ -99,6 +103,7 @@ fn render_pass(
                         values.iter_mut().for_each(|v| *v = Rgb::ZERO);
                         integrator.sample(&mut tracer, ray, t_max, &mut rng.child(u64::MAX), &mut values);
                         if values.iter().all(|v| v.is_finite()) {
+                            max = max.max(values.iter().sum::<Rgb>().max_element());
                             tile.add(px, py, &values);
                         } else {
                             nan += 1;
@@ -109,17 +114,18 @@ fn render_pass(
             if let Some(p) = progress {
                 p((tw * th) as u64 * (s1 - s0) as u64);
             }
-            (tile, tracer.rays, nan)
+            (tile, tracer.rays, nan, max)
         })
         .collect();
-    let (mut rays, mut nan) = (0, 0);
-    for (tile, r, n) in &results {
+    let (mut rays, mut nan, mut max) = (0, 0, 0.0f32);
+    for (tile, r, n, m) in &results {
         film.merge_tile(tile);
         rays += r;
         nan += n;
+        max = max.max(*m);
     }
     film.spp += (s1 - s0) as u64;
-    (rays, nan)
+    (rays, nan, max)
 }
 
 /// Renders the scene; with a time limit, passes of growing size run until the budget is spent.
@@ -144,7 +150,8 @@ pub fn render(
         let n = pass_spp.min(target - done);
         let s0 = opts.first_sample + done;
         let current = integrator.take().unwrap_or_else(|| integrator_for_pass(stats.passes));
-        let (rays, nan) = render_pass(scene, current.as_ref(), &mut film, opts, s0, s0 + n, progress);
+        let (rays, nan, max) = render_pass(scene, current.as_ref(), &mut film, opts, s0, s0 + n, progress);
+        stats.max_sample = stats.max_sample.max(max);
         done += n;
         stats.rays += rays;
         stats.nan_samples += nan;
