@@ -202,7 +202,7 @@ impl CommittedScene {
     /// The closest hit on `(0, t_max)`; `None` for invalid rays (non-finite or zero direction), which
     /// Embree must never see.
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
-        if !ray.is_valid() || t_max.is_nan() || t_max <= 0.0 {
+        if !embree_valid(ray) || t_max.is_nan() || t_max <= 0.0 {
             return None;
         }
         let mut rh = sys::RTCRayHit { ray: rtc_ray(ray, t_max), hit: rtc_hit() };
@@ -219,13 +219,21 @@ impl CommittedScene {
 
     /// True when anything lies on `(0, t_max)`; false for invalid rays.
     pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
-        if !ray.is_valid() || t_max.is_nan() || t_max <= 0.0 {
+        if !embree_valid(ray) || t_max.is_nan() || t_max <= 0.0 {
             return false;
         }
         let mut r = rtc_ray(ray, t_max);
         super::query::occluded1(self.inner.raw, &mut r);
         r.tfar == f32::NEG_INFINITY
     }
+}
+
+/// Embree's `FLT_LARGE` (common/math/constants.h): it asserts that every ray component lies below this.
+const EMBREE_FLT_LARGE: f32 = 1.844e18;
+
+/// A valid ray whose origin and direction Embree accepts (its `RayK::valid()`, which aborts otherwise).
+fn embree_valid(ray: &Ray) -> bool {
+    ray.is_valid() && ray.o.abs().max_element() < EMBREE_FLT_LARGE && ray.d.abs().max_element() < EMBREE_FLT_LARGE
 }
 
 fn rtc_ray(ray: &Ray, t_max: f32) -> sys::RTCRay {
