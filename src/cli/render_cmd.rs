@@ -229,7 +229,8 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
     let bytes = Film::bytes_needed(desc.camera.width, desc.camera.height, groups);
     if bytes > MAX_FILM_BYTES {
         return Err(usage(format!(
-            "{}x{} image would need {:.1} GiB of film memory (limit {} GiB)",
+            "{}: {}x{} image would need {:.1} GiB of film memory (limit {} GiB)",
+            a.scene.display(),
             desc.camera.width,
             desc.camera.height,
             bytes as f64 / (1u64 << 30) as f64,
