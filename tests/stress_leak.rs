@@ -68,7 +68,8 @@ fn escapes(g: &Geometry, backend: Backend, rays: usize, seed: u64) -> (usize, us
         let prim = r.random_range(0..m.indices.len() as u32);
         let (u, v) = (r.random::<f32>(), r.random::<f32>());
         let (u, v) = if u + v > 1.0 { (1.0 - u, 1.0 - v) } else { (u, v) };
-        let sp: SurfacePoint = g.surface_point(&caustic::geometry::Ray::new(Vec3::ZERO, Vec3::Z), &Hit { t: 1.0, shape: 0, prim, u, v });
+        let sp: SurfacePoint =
+            g.surface_point(&caustic::geometry::Ray::new(Vec3::ZERO, Vec3::Z), &Hit { t: 1.0, shape: 0, prim, u, v });
         let d = sphere_dir(&mut r);
         let d = if d.dot(sp.ng) > 0.0 { -d } else { d };
         let ray = sp.spawn(d);

@@ -9,7 +9,9 @@ use caustic::film::Film;
 use caustic::geometry::{intersect, Geometry, Quad, Ray, Shape, Sphere, TriangleMesh};
 use caustic::render::{render, RenderOptions, RenderStats};
 use caustic::scene::builtin::cornell_box;
-use caustic::scene::desc::{AreaEmitterDesc, BsdfDesc, IntegratorDesc, PointLightDesc, Rgb, SceneDesc, ShapeDesc, SourceLoc};
+use caustic::scene::desc::{
+    AreaEmitterDesc, BsdfDesc, IntegratorDesc, PointLightDesc, Rgb, SceneDesc, ShapeDesc, SourceLoc,
+};
 use caustic::scene::render_scene::RenderScene;
 use common::{image_mean, z_test};
 use glam::{Vec2, Vec3};
@@ -41,10 +43,17 @@ fn sphere(c: Vec3, radius: f32) -> Shape {
 }
 
 /// Renders on `backend` and checks the film is finite and no sample was NaN or infinite.
-fn render_checked(desc: &SceneDesc, backend: caustic::accel::Backend, spp: u32, seed: u64, aa: bool) -> (Film, RenderStats) {
+fn render_checked(
+    desc: &SceneDesc,
+    backend: caustic::accel::Backend,
+    spp: u32,
+    seed: u64,
+    aa: bool,
+) -> (Film, RenderStats) {
     let scene = RenderScene::build(desc, backend).expect("scene builds");
     let it = common::integrator(desc);
-    let opts = RenderOptions { spp, first_sample: 0, time_limit: None, seed, antialias: aa, filter: desc.camera.filter };
+    let opts =
+        RenderOptions { spp, first_sample: 0, time_limit: None, seed, antialias: aa, filter: desc.camera.filter };
     let (film, stats) = render(&scene, &mut |_| it.clone(), &opts, None);
     assert_eq!(stats.nan_samples, 0, "{backend}: NaN or infinite samples");
     assert!(film.beauty().iter().all(|p| p.is_finite()), "{backend}: non-finite pixel");
@@ -100,7 +109,9 @@ fn grazing_incidence_reflects_everything() {
         assert!(f > 0.9999 && f <= 1.0, "Fresnel at cos {z}: {f}");
         let mut reflected = 0;
         for i in 0..1000 {
-            if let Some(s) = bsdf.sample(wo, (i as f32 + 0.5) / 1000.0, Vec2::splat(0.5), Lobes::ALL, Transport::Radiance) {
+            if let Some(s) =
+                bsdf.sample(wo, (i as f32 + 0.5) / 1000.0, Vec2::splat(0.5), Lobes::ALL, Transport::Radiance)
+            {
                 assert!(s.weight.is_finite() && s.wi.is_finite() && s.pdf > 0.0, "cos {z}: {s:?}");
                 reflected += (s.lobe == Lobes::SPECULAR_REFLECTION) as u32;
             }
@@ -189,9 +200,14 @@ fn lights_of_zero_area_or_zero_power_change_nothing() {
     let q = Quad { origin: Vec3::new(0.3, 0.5, -0.5), edge_u: Vec3::X * 0.2, edge_v: Vec3::ZERO };
     add(&mut with, Shape::Quad(q), black.clone(), Some(Rgb::splat(10.0)));
     add(&mut with, sphere(Vec3::new(-0.5, 0.5, 0.0), 0.0), black.clone(), Some(Rgb::splat(10.0)));
-    let tri = TriangleMesh { positions: vec![Vec3::ZERO, Vec3::X, Vec3::X * 2.0], indices: vec![[0, 1, 2]], normals: None };
+    let tri =
+        TriangleMesh { positions: vec![Vec3::ZERO, Vec3::X, Vec3::X * 2.0], indices: vec![[0, 1, 2]], normals: None };
     add(&mut with, Shape::Mesh(tri), black, Some(Rgb::splat(10.0)));
-    with.point_lights.push(PointLightDesc { position: Vec3::new(0.0, 0.5, 0.0), intensity: Rgb::ZERO, loc: SourceLoc::default() });
+    with.point_lights.push(PointLightDesc {
+        position: Vec3::new(0.0, 0.5, 0.0),
+        intensity: Rgb::ZERO,
+        loc: SourceLoc::default(),
+    });
     for backend in backends() {
         for p in [false, true] {
             let (mut a, mut b) = (base.clone(), with.clone());
@@ -225,7 +241,12 @@ fn a_tiny_extremely_bright_light() {
             e.radiance = Rgb::ZERO;
         }
     }
-    add(&mut desc, sphere(Vec3::new(0.0, 0.9, 0.0), r), BsdfDesc::Diffuse { reflectance: Rgb::ZERO }, Some(Rgb::new(17.0, 12.0, 4.0) * k));
+    add(
+        &mut desc,
+        sphere(Vec3::new(0.0, 0.9, 0.0), r),
+        BsdfDesc::Diffuse { reflectance: Rgb::ZERO },
+        Some(Rgb::new(17.0, 12.0, 4.0) * k),
+    );
     for backend in backends() {
         for p in [false, true] {
             let mut d = desc.clone();

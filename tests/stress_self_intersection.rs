@@ -240,7 +240,9 @@ fn spawned_rays_never_hit_their_own_sphere() {
     for backend in backends() {
         let c = spheres(backend, &b, 2);
         println!("{backend}: {} spheres, {} rays, {} failures", c.prims, c.rays, c.failed);
-        if c.failed > 0 { eprintln!("{}", c.failures.join("\n")); }
+        if c.failed > 0 {
+            eprintln!("{}", c.failures.join("\n"));
+        }
         assert_eq!(c.failed, 0, "{backend}:\n{}", c.failures.join("\n"));
     }
 }
