@@ -8,15 +8,11 @@ use glam::{Affine3A, Vec3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 
-/// The backends every stress test runs on. The octree joins when `CAUSTIC_TEST_OCTREE=1` is set (the lead
-/// sets it once branch `octree` is merged; before that the placeholder octree never hits).
+/// The backends every stress test runs on.
 pub fn backends() -> Vec<Backend> {
-    let mut b = vec![Backend::Brute];
+    let mut b = vec![Backend::Brute, Backend::Octree];
     if cfg!(feature = "embree") {
         b.push(Backend::Embree);
-    }
-    if std::env::var("CAUSTIC_TEST_OCTREE").is_ok_and(|v| v == "1") {
-        b.push(Backend::Octree);
     }
     b
 }
