@@ -48,66 +48,58 @@ pub struct FiveTerm {
     pub caustics: Option<Arc<dyn CausticLookup>>,
 }
 
+/// A scattering point: the intersection with its shading frame, outgoing direction and BSDF.
+struct Vertex<'a> {
+    its: Intersection,
+    frame: Frame,
+    /// Direction to the previous vertex, local frame.
+    wo: Vec3,
+    bsdf: &'a dyn Bsdf,
+}
+
+impl<'a> Vertex<'a> {
+    fn new(tr: &Tracer<'a>, its: Intersection, ray: &Ray) -> Self {
+        let frame = its.sp.frame();
+        Self { its, frame, wo: frame.to_local(-ray.d), bsdf: tr.scene.bsdf(&its) }
+    }
+
+    fn has(&self, lobes: Lobes) -> bool {
+        self.bsdf.lobes().intersects(lobes)
+    }
+}
+
 impl FiveTerm {
     fn on(&self, term: u8) -> bool {
         self.params.terms & (1 << (term - 1)) != 0
     }
 
     /// Term 2 at one vertex: `shadow_rays` light samples through the diffuse lobes.
-    fn direct(
-        &self,
-        tr: &mut Tracer,
-        its: &Intersection,
-        frame: &Frame,
-        wo: Vec3,
-        bsdf: &dyn Bsdf,
-        rng: &mut SampleStream,
-    ) -> Rgb {
+    fn direct(&self, tr: &mut Tracer, v: &Vertex, rng: &mut SampleStream) -> Rgb {
         let n = self.params.shadow_rays.max(1);
         let mut sum = Rgb::ZERO;
         for _ in 0..n {
-            if let Some(ls) = sample_light(tr, its, rng) {
-                let wi = frame.to_local(ls.wi);
-                sum += bsdf.eval(wo, wi, Lobes::DIFFUSE) * wi.z.abs() * ls.weight;
+            if let Some(ls) = sample_light(tr, &v.its, rng) {
+                let wi = v.frame.to_local(ls.wi);
+                sum += v.bsdf.eval(v.wo, wi, Lobes::DIFFUSE) * wi.z.abs() * ls.weight;
             }
         }
         sum / n as f32
     }
 
-    fn caustic(&self, its: &Intersection, frame: &Frame, wo: Vec3, bsdf: &dyn Bsdf) -> Rgb {
-        self.caustics.as_ref().map_or(Rgb::ZERO, |c| c.radiance(its, frame, wo, bsdf))
+    fn caustic(&self, v: &Vertex) -> Rgb {
+        self.caustics.as_ref().map_or(Rgb::ZERO, |c| c.radiance(&v.its, &v.frame, v.wo, v.bsdf))
     }
 
     /// Everything reflected by the diffuse lobes at a vertex: direct, caustic and indirect light.
-    #[allow(clippy::too_many_arguments)]
-    fn diffuse_reflected(
-        &self,
-        tr: &mut Tracer,
-        its: &Intersection,
-        frame: &Frame,
-        wo: Vec3,
-        bsdf: &dyn Bsdf,
-        rng: &mut SampleStream,
-        depth: u32,
-    ) -> Rgb {
-        let caustic = if depth == 1 { self.caustic(its, frame, wo, bsdf) } else { Rgb::ZERO };
-        self.direct(tr, its, frame, wo, bsdf, rng) + caustic + self.indirect(tr, its, frame, wo, bsdf, rng, depth)
+    fn diffuse_reflected(&self, tr: &mut Tracer, v: &Vertex, rng: &mut SampleStream, depth: u32) -> Rgb {
+        let caustic = if depth == 1 { self.caustic(v) } else { Rgb::ZERO };
+        self.direct(tr, v, rng) + caustic + self.indirect(tr, v, rng, depth)
     }
 
     /// Term 3 at one vertex: light that has been diffusely reflected at least once more, by a
     /// cosine-weighted direction (the diffuse BSDF's own sampling) and the specular chain behind it.
     /// `depth` counts the diffuse vertices on the path so far.
-    #[allow(clippy::too_many_arguments)]
-    fn indirect(
-        &self,
-        tr: &mut Tracer,
-        its: &Intersection,
-        frame: &Frame,
-        wo: Vec3,
-        bsdf: &dyn Bsdf,
-        rng: &mut SampleStream,
-        depth: u32,
-    ) -> Rgb {
+    fn indirect(&self, tr: &mut Tracer, v: &Vertex, rng: &mut SampleStream, depth: u32) -> Rgb {
         // Termination: a fixed number of diffuse bounces, or unbiased Russian roulette.
         let mut scale = 1.0;
         match self.params.max_bounces {
@@ -121,25 +113,23 @@ impl FiveTerm {
                 scale = 1.0 / (1.0 - p);
             }
         }
-        let Some(bs) = bsdf.sample(wo, rng.next_1d(), rng.next_2d(), Lobes::DIFFUSE, Transport::Radiance) else {
+        let Some(bs) = v.bsdf.sample(v.wo, rng.next_1d(), rng.next_2d(), Lobes::DIFFUSE, Transport::Radiance) else {
             return Rgb::ZERO;
         };
         let mut throughput = bs.weight * scale;
-        let mut ray = its.sp.spawn(frame.to_world(bs.wi));
+        let mut ray = v.its.sp.spawn(v.frame.to_world(bs.wi));
         let mut result = Rgb::ZERO;
         let mut specular = 0;
-        while let Some(y) = tr.intersect(&ray, f32::INFINITY) {
+        while let Some(its) = tr.intersect(&ray, f32::INFINITY) {
             // Caustics of deeper vertices (`x S+ L`) are traced, not looked up: see the module docs.
             if depth >= 2 && specular > 0 {
-                result += throughput * tr.scene.emitted(&y, -ray.d);
+                result += throughput * tr.scene.emitted(&its, -ray.d);
             }
-            let b = tr.scene.bsdf(&y);
-            let fy = y.sp.frame();
-            let wo_y = fy.to_local(-ray.d);
-            if b.lobes().intersects(Lobes::DIFFUSE) {
-                result += throughput * self.diffuse_reflected(tr, &y, &fy, wo_y, b, rng, depth + 1);
+            let y = Vertex::new(tr, its, &ray);
+            if y.has(Lobes::DIFFUSE) {
+                result += throughput * self.diffuse_reflected(tr, &y, rng, depth + 1);
             }
-            match self.specular_step(&y, &fy, wo_y, b, rng, &mut throughput, &mut specular) {
+            match self.specular_step(&y, rng, &mut throughput, &mut specular) {
                 Some(r) => ray = r,
                 None => break,
             }
@@ -148,21 +138,11 @@ impl FiveTerm {
     }
 
     /// Continues a path through the specular lobes of a vertex, with Russian roulette on long chains.
-    #[allow(clippy::too_many_arguments)]
-    fn specular_step(
-        &self,
-        its: &Intersection,
-        frame: &Frame,
-        wo: Vec3,
-        bsdf: &dyn Bsdf,
-        rng: &mut SampleStream,
-        throughput: &mut Rgb,
-        count: &mut u32,
-    ) -> Option<Ray> {
-        if !bsdf.lobes().intersects(Lobes::SPECULAR) {
+    fn specular_step(&self, v: &Vertex, rng: &mut SampleStream, throughput: &mut Rgb, count: &mut u32) -> Option<Ray> {
+        if !v.has(Lobes::SPECULAR) {
             return None;
         }
-        let bs = bsdf.sample(wo, rng.next_1d(), rng.next_2d(), Lobes::SPECULAR, Transport::Radiance)?;
+        let bs = v.bsdf.sample(v.wo, rng.next_1d(), rng.next_2d(), Lobes::SPECULAR, Transport::Radiance)?;
         *throughput *= bs.weight;
         *count += 1;
         if *count > SPECULAR_RR_DEPTH {
@@ -172,7 +152,7 @@ impl FiveTerm {
             }
             *throughput /= q;
         }
-        (*throughput != Rgb::ZERO).then(|| its.sp.spawn(frame.to_world(bs.wi)))
+        (*throughput != Rgb::ZERO).then(|| v.its.sp.spawn(v.frame.to_world(bs.wi)))
     }
 }
 
@@ -189,33 +169,30 @@ impl Integrator for FiveTerm {
         for vertex in 0u64.. {
             let Some(its) = tr.intersect(&ray, t_max) else { break };
             t_max = f32::INFINITY;
-            let wo_world = -ray.d;
             if self.on(1) {
-                out[0] += throughput * tr.scene.emitted(&its, wo_world);
+                out[0] += throughput * tr.scene.emitted(&its, -ray.d);
             }
-            let bsdf = tr.scene.bsdf(&its);
-            let frame = its.sp.frame();
-            let wo = frame.to_local(wo_world);
+            let v = Vertex::new(tr, its, &ray);
             let vr = rng.child(vertex);
-            if bsdf.lobes().intersects(Lobes::DIFFUSE) {
+            if v.has(Lobes::DIFFUSE) {
                 if specular == 0 {
                     if self.on(2) {
-                        out[1] += throughput * self.direct(tr, &its, &frame, wo, bsdf, &mut vr.child(2));
+                        out[1] += throughput * self.direct(tr, &v, &mut vr.child(2));
                     }
                     if self.on(5) {
-                        out[4] += throughput * self.caustic(&its, &frame, wo, bsdf);
+                        out[4] += throughput * self.caustic(&v);
                     }
                     if self.on(3) {
-                        out[2] += throughput * self.indirect(tr, &its, &frame, wo, bsdf, &mut vr.child(3), 1);
+                        out[2] += throughput * self.indirect(tr, &v, &mut vr.child(3), 1);
                     }
                 } else if self.on(4) {
-                    out[3] += throughput * self.diffuse_reflected(tr, &its, &frame, wo, bsdf, &mut vr.child(4), 1);
+                    out[3] += throughput * self.diffuse_reflected(tr, &v, &mut vr.child(4), 1);
                 }
             }
             if !need_chain && specular == 0 {
                 break;
             }
-            match self.specular_step(&its, &frame, wo, bsdf, &mut vr.child(1), &mut throughput, &mut specular) {
+            match self.specular_step(&v, &mut vr.child(1), &mut throughput, &mut specular) {
                 Some(r) => ray = r,
                 None => break,
             }
