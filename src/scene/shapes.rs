@@ -119,22 +119,37 @@ pub(crate) fn build_shape(b: &mut Builder, obj: Obj) -> Result<ShapeDesc> {
     };
     let emitter = match p.object("emitter")? {
         None => None,
-        Some(e) => Some(area_emitter(&p, e)?),
+        Some(e) => Some(area_emitter(&p, e, &shape)?),
     };
     p.finish(accepted)?;
     Ok(ShapeDesc { shape, bsdf, emitter, flip_normals: sphere_flip, loc: ctx.loc(obj.at) })
 }
 
-/// An `<emitter type="area">` nested in a shape.
-fn area_emitter(shape: &Props, e: Obj) -> Result<AreaEmitterDesc> {
+/// An `<emitter type="area">` nested in a shape. Besides Mitsuba's `radiance`, caustic accepts `flux`, the
+/// total emitted power in watts (the report works in flux), turned into the radiance `flux / (pi A)` of a
+/// one-sided Lambertian emitter of area `A`; Mitsuba 3 does not know this parameter.
+fn area_emitter(shape: &Props, e: Obj, geometry: &crate::geometry::Shape) -> Result<AreaEmitterDesc> {
     let ctx = shape.ctx;
     let _guard = ctx.enter(e.node, e.at)?;
     let p = Props::new(ctx, e.node)?;
     if p.ty != "area" {
         return Err(ctx.err(e.at, format!("a shape can only carry an \"area\" emitter, found \"{}\"", p.ty)));
     }
-    // Mitsuba 3 area.cpp: radiance defaults to 1.
-    let radiance = p.color("radiance", Vec3::ONE, |c| c >= 0.0, "at least 0")?;
-    p.finish(&["radiance"])?;
+    let radiance = match p.child("flux") {
+        Some(node) => {
+            if p.child("radiance").is_some() {
+                return Err(ctx.err(node, "give the area emitter either `radiance` or `flux`, not both"));
+            }
+            let flux = p.color("flux", Vec3::ZERO, |c| c >= 0.0, "at least 0")?;
+            let area = crate::light::AreaSampler::new(geometry).area();
+            if !(area > 0.0 && area.is_finite()) {
+                return Err(ctx.err(node, "`flux` needs a shape of non-zero, finite area"));
+            }
+            flux / (std::f32::consts::PI * area)
+        }
+        // Mitsuba 3 area.cpp: radiance defaults to 1.
+        None => p.color("radiance", Vec3::ONE, |c| c >= 0.0, "at least 0")?,
+    };
+    p.finish(&["radiance", "flux"])?;
     Ok(AreaEmitterDesc { radiance })
 }
