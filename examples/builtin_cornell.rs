@@ -19,8 +19,15 @@ fn main() {
     } else {
         Arc::new(FiveTerm { params: FiveTermDesc::default(), caustics: None })
     };
-    let opts =
-        RenderOptions { spp, first_sample: 0, time_limit: None, seed: 1, antialias: true, filter: FilterDesc::Box };
+    let opts = RenderOptions {
+        spp,
+        first_sample: 0,
+        time_limit: None,
+        seed: 1,
+        antialias: true,
+        filter: FilterDesc::Box,
+        clamp: None,
+    };
     let t = std::time::Instant::now();
     let (film, stats) = render(&scene, &mut |_| it.clone(), &opts, None);
     eprintln!("{which}: {:.2}s rays {} nan {}", t.elapsed().as_secs_f64(), stats.rays, stats.nan_samples);

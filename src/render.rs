@@ -28,6 +28,9 @@ pub struct RenderOptions {
     pub antialias: bool,
     /// Pixel filter.
     pub filter: FilterDesc,
+    /// Optional firefly clamp: a sample whose beauty value exceeds this in some channel is scaled down to
+    /// it (all terms alike). Biased, so off (`None`) unless asked for.
+    pub clamp: Option<f32>,
 }
 
 /// Reports progress in pixel-samples done (called from worker threads after each tile).
@@ -40,12 +43,25 @@ pub struct RenderStats {
     pub rays: u64,
     /// Samples whose value was NaN or infinite and was dropped.
     pub nan_samples: u64,
-    /// Largest channel of any finite sample's beauty value (the sum of its groups): the firefly gauge.
+    /// Largest channel of any finite sample's beauty value (the sum of its groups), before any clamp: the
+    /// firefly gauge.
     pub max_sample: f32,
+    /// Samples scaled down by the clamp.
+    pub clamped_samples: u64,
     /// Wall time of the sample loop.
     pub render_time: Duration,
     /// Passes run.
     pub passes: u32,
+}
+
+impl RenderStats {
+    /// Adds the sample counters of `o` (rays, NaN and clamped samples, the largest sample).
+    fn add_counts(&mut self, o: &RenderStats) {
+        self.rays += o.rays;
+        self.nan_samples += o.nan_samples;
+        self.clamped_samples += o.clamped_samples;
+        self.max_sample = self.max_sample.max(o.max_sample);
+    }
 }
 
 /// A pixel-filter offset from the pixel centre, importance-sampled from the filter.
@@ -77,7 +93,7 @@ fn render_pass(
     s0: u32,
     s1: u32,
     progress: Option<Progress>,
-) -> (u64, u64, f32) {
+) -> RenderStats {
     let (w, h) = (film.width, film.height);
     let tiles: Vec<(u32, u32)> =
         (0..h.div_ceil(TILE)).flat_map(|ty| (0..w.div_ceil(TILE)).map(move |tx| (tx, ty))).collect();
@@ -90,6 +106,7 @@ fn render_pass(
             let mut tile = film.tile(x0, y0, tw, th);
             let mut tracer = Tracer::new(scene);
             let mut nan = 0u64;
+            let mut clamped = 0u64;
             let mut max = 0.0f32;
             let mut values = vec![Rgb::ZERO; groups];
             for py in 0..th {
@@ -104,7 +121,12 @@ fn render_pass(
                         values.iter_mut().for_each(|v| *v = Rgb::ZERO);
                         integrator.sample(&mut tracer, ray, t_max, &mut rng.child(u64::MAX), &mut values);
                         if values.iter().all(|v| v.is_finite()) {
-                            max = max.max(values.iter().sum::<Rgb>().max_element());
+                            let peak = values.iter().sum::<Rgb>().max_element();
+                            max = max.max(peak);
+                            if let Some(c) = opts.clamp.filter(|&c| peak > c) {
+                                values.iter_mut().for_each(|v| *v *= c / peak);
+                                clamped += 1;
+                            }
                             tile.add(px, py, &values);
                         } else {
                             nan += 1;
@@ -115,18 +137,23 @@ fn render_pass(
             if let Some(p) = progress {
                 p((tw * th) as u64 * (s1 - s0) as u64);
             }
-            (tile, tracer.rays, nan, max)
+            let counts = RenderStats {
+                rays: tracer.rays,
+                nan_samples: nan,
+                max_sample: max,
+                clamped_samples: clamped,
+                ..RenderStats::default()
+            };
+            (tile, counts)
         })
         .collect();
-    let (mut rays, mut nan, mut max) = (0, 0, 0.0f32);
-    for (tile, r, n, m) in &results {
+    let mut counts = RenderStats::default();
+    for (tile, c) in &results {
         film.merge_tile(tile);
-        rays += r;
-        nan += n;
-        max = max.max(*m);
+        counts.add_counts(c);
     }
     film.spp += (s1 - s0) as u64;
-    (rays, nan, max)
+    counts
 }
 
 /// Renders the scene; with a time limit, passes of growing size run until the budget is spent.
@@ -151,11 +178,9 @@ pub fn render(
         let n = pass_spp.min(target - done);
         let s0 = opts.first_sample + done;
         let current = integrator.take().unwrap_or_else(|| integrator_for_pass(stats.passes));
-        let (rays, nan, max) = render_pass(scene, current.as_ref(), &mut film, opts, s0, s0 + n, progress);
-        stats.max_sample = stats.max_sample.max(max);
+        let counts = render_pass(scene, current.as_ref(), &mut film, opts, s0, s0 + n, progress);
+        stats.add_counts(&counts);
         done += n;
-        stats.rays += rays;
-        stats.nan_samples += nan;
         stats.passes += 1;
         if let Some(limit) = opts.time_limit {
             let elapsed = start.elapsed();

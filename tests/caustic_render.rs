@@ -20,7 +20,15 @@ fn desc() -> SceneDesc {
 }
 
 fn options(spp: u32, seed: u64) -> RenderOptions {
-    RenderOptions { spp, first_sample: 0, time_limit: None, seed, antialias: true, filter: desc().camera.filter }
+    RenderOptions {
+        spp,
+        first_sample: 0,
+        time_limit: None,
+        seed,
+        antialias: true,
+        filter: desc().camera.filter,
+        clamp: None,
+    }
 }
 
 /// `passes` render passes of 16 spp, each with a new photon map of the pass's radius (`None`: no term 5).

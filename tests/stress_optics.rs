@@ -52,8 +52,15 @@ fn render_checked(
 ) -> (Film, RenderStats) {
     let scene = RenderScene::build(desc, backend).expect("scene builds");
     let it = common::integrator(desc);
-    let opts =
-        RenderOptions { spp, first_sample: 0, time_limit: None, seed, antialias: aa, filter: desc.camera.filter };
+    let opts = RenderOptions {
+        spp,
+        first_sample: 0,
+        time_limit: None,
+        seed,
+        antialias: aa,
+        filter: desc.camera.filter,
+        clamp: None,
+    };
     let (film, stats) = render(&scene, &mut |_| it.clone(), &opts, None);
     assert_eq!(stats.nan_samples, 0, "{backend}: NaN or infinite samples");
     assert!(film.beauty().iter().all(|p| p.is_finite()), "{backend}: non-finite pixel");

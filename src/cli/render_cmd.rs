@@ -56,6 +56,9 @@ pub struct RenderArgs {
     /// Russian roulette termination probability (five-term; the report uses 0.2).
     #[arg(long)]
     pub rr: Option<f32>,
+    /// Scale down any sample brighter than this (a firefly clamp: biased, off by default).
+    #[arg(long, value_name = "VALUE")]
+    pub clamp: Option<f32>,
     /// Sample pixel centres only (no anti-aliasing).
     #[arg(long)]
     pub no_aa: bool,
@@ -214,6 +217,11 @@ fn progress_bar(total: u64, quiet: bool) -> Option<indicatif::ProgressBar> {
 pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
     let wall = Instant::now();
     let backend: Backend = a.backend.parse().map_err(usage)?;
+    if let Some(c) = a.clamp {
+        if !(c > 0.0 && c.is_finite()) {
+            return Err(usage(format!("--clamp {c}: must be a positive number")));
+        }
+    }
     if let Some(t) = a.time {
         if !(t > 0.0 && t.is_finite()) {
             return Err(usage(format!("--time {t}: must be a positive number of seconds")));
@@ -320,6 +328,7 @@ fn render_loaded(
         seed: desc.camera.seed,
         antialias: !a.no_aa,
         filter: desc.camera.filter,
+        clamp: a.clamp,
     };
     let (film, stats) = render(&scene, &mut make, &opts, Some(&tick));
     if let Some(b) = &bar {
@@ -355,6 +364,8 @@ fn render_loaded(
         rays: stats.rays,
         mrays_per_second: stats.rays as f64 / render_seconds.max(1e-9) / 1e6,
         nan_samples: stats.nan_samples,
+        max_sample: stats.max_sample,
+        clamped_samples: stats.clamped_samples,
         saturated_samples: film.saturated,
         threads,
         lights: light_summary(&scene),

@@ -46,6 +46,10 @@ pub struct Summary {
     pub mrays_per_second: f64,
     /// Samples dropped for a NaN or infinite value.
     pub nan_samples: u64,
+    /// Largest channel of any sample's value, before the clamp (the firefly gauge).
+    pub max_sample: f32,
+    /// Samples scaled down by `--clamp`.
+    pub clamped_samples: u64,
     /// Samples clamped to the film's fixed-point range.
     pub saturated_samples: u64,
     /// Threads used.
@@ -76,7 +80,10 @@ impl Summary {
             self.wall_seconds, self.load_seconds, self.accel_seconds, self.photon_seconds, self.render_seconds
         );
         s += &format!("rays: {} ({:.2} Mrays/s)\n", self.rays, self.mrays_per_second);
-        s += &format!("NaN/inf samples dropped: {}", self.nan_samples);
+        s += &format!("NaN/inf samples dropped: {}; largest sample {:.4e}", self.nan_samples, self.max_sample);
+        if self.clamped_samples > 0 {
+            s += &format!(", clamped: {}", self.clamped_samples);
+        }
         if self.saturated_samples > 0 {
             s += &format!(", samples clamped to the film range: {}", self.saturated_samples);
         }

@@ -28,8 +28,15 @@ pub fn integrator(desc: &SceneDesc) -> Arc<dyn Integrator> {
 pub fn render_range(desc: &SceneDesc, backend: Backend, first: u32, spp: u32, seed: u64, threads: usize) -> Film {
     let scene = RenderScene::build(desc, backend).expect("scene builds");
     let it = integrator(desc);
-    let opts =
-        RenderOptions { spp, first_sample: first, time_limit: None, seed, antialias: true, filter: desc.camera.filter };
+    let opts = RenderOptions {
+        spp,
+        first_sample: first,
+        time_limit: None,
+        seed,
+        antialias: true,
+        filter: desc.camera.filter,
+        clamp: None,
+    };
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool");
     pool.install(|| render(&scene, &mut |_| it.clone(), &opts, None).0)
 }
