@@ -52,11 +52,6 @@ fn fails(name: &str, xml: &[u8], obj: Option<&str>, extra: &[&str], expected: &s
     assert_eq!(err.trim().lines().count(), 1, "{name}: expected one error line, got\n{err}");
     assert!(!err.contains("panicked"), "{name}: {err}");
     assert!(err.contains(expected), "{name}: expected \"{expected}\" in {err}");
-    if expected == "film memory" {
-        // The size is known only after loading: the error names the scene file, without a line.
-        assert!(err.contains(&format!("{}: ", file.display())), "{name}: {err}");
-        return;
-    }
     // file:line:col of the scene file.
     let located = format!("{}:", file.display());
     let at = err.find(&located).unwrap_or_else(|| panic!("{name}: no location in {err}"));
@@ -103,7 +98,7 @@ fn bad_scene_files_through_the_binary() {
         ("cyclic", scene("<bsdf type=\"twosided\" id=\"a\"><ref id=\"b\"/></bsdf><bsdf type=\"twosided\" id=\"b\"><ref id=\"a\"/></bsdf>").into(), "cyclic reference"),
         ("deep", scene(&format!("{}{}", "<bsdf type=\"twosided\">".repeat(200), "</bsdf>".repeat(200))).into(), "nested more than"),
         ("huge_spp", scene("").replace("</sensor>", "<sampler type=\"independent\"><integer name=\"sample_count\" value=\"99999999999\"/></sampler></sensor>").into(), "sample_count"),
-        ("huge_film", scene("").replace("value=\"8\"", "value=\"65536\"").into(), "film memory"),
+        ("huge_film", scene("").replace("value=\"8\"", "value=\"65536\"").into(), "GiB of memory"),
     ];
     for (name, xml, expected) in cases {
         fails(name, &xml, None, &[], expected);

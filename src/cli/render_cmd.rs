@@ -3,7 +3,7 @@
 use super::summary::{LightSummary, Summary};
 use super::CliError;
 use crate::accel::Backend;
-use crate::film::{write_image, Film};
+use crate::film::write_image;
 use crate::integrator::{FiveTerm, Integrator, PathTracer};
 use crate::light::Light;
 use crate::photon::{CausticTotals, ProgressiveCaustics};
@@ -16,9 +16,6 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
-
-/// Largest film the renderer agrees to allocate.
-const MAX_FILM_BYTES: u128 = 8 << 30;
 
 /// Arguments of `caustic render`.
 #[derive(Args, Debug, Clone)]
@@ -236,18 +233,6 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
     let mut desc = crate::scene::load_scene(&a.scene, &defines)?;
     apply_overrides(&mut desc, a)?;
     let load_seconds = wall.elapsed().as_secs_f64();
-    let groups = if matches!(desc.integrator, IntegratorDesc::FiveTerm(_)) { 5 } else { 1 };
-    let bytes = Film::bytes_needed(desc.camera.width, desc.camera.height, groups);
-    if bytes > MAX_FILM_BYTES {
-        return Err(usage(format!(
-            "{}: {}x{} image would need {:.1} GiB of film memory (limit {} GiB)",
-            a.scene.display(),
-            desc.camera.width,
-            desc.camera.height,
-            bytes as f64 / (1u64 << 30) as f64,
-            MAX_FILM_BYTES >> 30
-        )));
-    }
     let pool = {
         let mut b = rayon::ThreadPoolBuilder::new();
         if let Some(n) = a.threads {

@@ -14,6 +14,9 @@ use crate::scene::desc::Rgb;
 /// Number of terms of the five-term split.
 pub const TERMS: usize = 5;
 
+/// Largest film the renderer agrees to allocate; the scene loader refuses larger images.
+pub const MAX_FILM_BYTES: u128 = 8 << 30;
+
 /// Largest magnitude of one sample, in units of the scene's reference radiance, before it is counted as
 /// saturated (keeps every per-pixel sum far from `i64` overflow).
 const MAX_SAMPLE: f64 = (1u64 << 20) as f64;

@@ -135,6 +135,17 @@ fn film(ctx: &Ctx, obj: Obj) -> Result<(u32, u32, FilterDesc)> {
         }
     };
     p.finish(&["width", "height"])?;
+    let bytes = crate::film::Film::bytes_needed(width, height, crate::film::TERMS);
+    if bytes > crate::film::MAX_FILM_BYTES {
+        return Err(ctx.err(
+            obj.at,
+            format!(
+                "a {width}x{height} film would need {:.1} GiB of memory (at most {} GiB)",
+                bytes as f64 / (1u64 << 30) as f64,
+                crate::film::MAX_FILM_BYTES >> 30
+            ),
+        ));
+    }
     Ok((width, height, filter))
 }
 
