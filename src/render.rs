@@ -156,42 +156,52 @@ fn render_pass(
     counts
 }
 
-/// Renders the scene; with a time limit, passes of growing size run until the budget is spent.
+/// Samples per photon pass: sample `s` of every pixel is always rendered with the integrator of pass
+/// `s / PASS_SAMPLES`, so which photon map a sample sees depends on its index only (not on timing or on
+/// how a render is split into sample ranges).
+pub const PASS_SAMPLES: u32 = 16;
+
+/// Renders the scene; with a time limit, chunks of growing size (never crossing a pass) run until the
+/// budget is spent.
 ///
-/// `integrator_for_pass(i)` gives the integrator of pass `i` (progressive photon mapping builds a new
-/// photon map with a smaller radius for every pass).
+/// `integrator_for_pass(i)` gives the integrator of pass `i`, which renders samples
+/// `[i PASS_SAMPLES, (i + 1) PASS_SAMPLES)` (progressive photon mapping builds a new photon map with a
+/// smaller radius for every pass).
 pub fn render(
     scene: &RenderScene,
     integrator_for_pass: &mut dyn FnMut(u32) -> std::sync::Arc<dyn Integrator>,
     opts: &RenderOptions,
     progress: Option<Progress>,
 ) -> (Film, RenderStats) {
-    let first = integrator_for_pass(0);
-    let mut film = Film::new(scene.camera.width, scene.camera.height, first.groups(), scene.radiance_scale());
-    let mut integrator = Some(first);
-    let mut stats = RenderStats::default();
+    let first_pass = opts.first_sample / PASS_SAMPLES;
+    let mut current = (first_pass, integrator_for_pass(first_pass));
+    let mut film = Film::new(scene.camera.width, scene.camera.height, current.1.groups(), scene.radiance_scale());
+    let mut stats = RenderStats { passes: 1, ..RenderStats::default() };
     let start = Instant::now();
-    let target = if opts.spp == 0 { u32::MAX } else { opts.spp };
-    let mut done = 0u32;
-    let mut pass_spp = if opts.time_limit.is_some() { 1 } else { target.min(16) };
-    while done < target {
-        let n = pass_spp.min(target - done);
-        let s0 = opts.first_sample + done;
-        let current = integrator.take().unwrap_or_else(|| integrator_for_pass(stats.passes));
-        let counts = render_pass(scene, current.as_ref(), &mut film, opts, s0, s0 + n, progress);
+    let end = opts.first_sample as u64 + if opts.spp == 0 { u32::MAX as u64 } else { opts.spp as u64 };
+    let end = end.min(u32::MAX as u64) as u32;
+    let mut s0 = opts.first_sample;
+    let mut chunk = if opts.time_limit.is_some() { 1 } else { PASS_SAMPLES };
+    while s0 < end {
+        let pass = s0 / PASS_SAMPLES;
+        let pass_end = ((pass as u64 + 1) * PASS_SAMPLES as u64).min(end as u64) as u32;
+        let s1 = pass_end.min(s0.saturating_add(chunk));
+        if current.0 != pass {
+            current = (pass, integrator_for_pass(pass));
+            stats.passes += 1;
+        }
+        let counts = render_pass(scene, current.1.as_ref(), &mut film, opts, s0, s1, progress);
         stats.add_counts(&counts);
-        done += n;
-        stats.passes += 1;
+        s0 = s1;
         if let Some(limit) = opts.time_limit {
             let elapsed = start.elapsed();
             if elapsed >= limit {
                 break;
             }
-            // Size the next pass to fit the remaining budget at the observed speed.
-            let per_sample = elapsed.as_secs_f64() / done as f64;
+            // Size the next chunk to fit the remaining budget at the observed speed.
+            let per_sample = elapsed.as_secs_f64() / (s0 - opts.first_sample) as f64;
             let left = (limit - elapsed).as_secs_f64();
-            // Passes stay small so that every progressive photon map weighs about the same in the average.
-            pass_spp = ((left / per_sample * 0.9) as u32).clamp(1, pass_spp.saturating_mul(2).min(16));
+            chunk = ((left / per_sample * 0.9) as u32).clamp(1, chunk.saturating_mul(2).min(PASS_SAMPLES));
         }
     }
     stats.render_time = start.elapsed();

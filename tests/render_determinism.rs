@@ -51,3 +51,43 @@ fn different_seeds_give_different_images() {
     let b = render_range(&desc, Backend::Brute, 0, 2, 2, 2);
     assert!((0..8).any(|y| (0..8).any(|x| a.mean(x, y) != b.mean(x, y))));
 }
+
+#[test]
+fn progressive_caustic_ranges_merge_into_the_full_render() {
+    use caustic::integrator::{FiveTerm, Integrator};
+    use caustic::photon::ProgressiveCaustics;
+    use caustic::render::{render, RenderOptions};
+    use caustic::scene::desc::IntegratorDesc;
+    use caustic::scene::render_scene::RenderScene;
+    use std::sync::Arc;
+
+    let mut desc = caustic::scene::builtin::glass_sphere_caustic(12, 12, 0);
+    let IntegratorDesc::FiveTerm(params) = &mut desc.integrator else { panic!("five-term scene") };
+    params.caustic_photons = 4000;
+    let params = params.clone();
+    let scene = RenderScene::build(&desc, Backend::Brute).expect("scene");
+    let caustics = ProgressiveCaustics::new(&scene, &params, 9).expect("the scene has caustics");
+    let run = |first: u32, spp: u32| {
+        let mut make = |pass: u32| -> Arc<dyn Integrator> {
+            let (map, _) = caustics.pass(&scene, pass);
+            Arc::new(FiveTerm { params: params.clone(), caustics: Some(Arc::new(map)) })
+        };
+        let opts = RenderOptions {
+            spp,
+            first_sample: first,
+            time_limit: None,
+            seed: 9,
+            antialias: true,
+            filter: desc.camera.filter,
+            clamp: None,
+        };
+        render(&scene, &mut make, &opts, None)
+    };
+    let (full, stats) = run(0, 40);
+    assert_eq!(stats.passes, 3, "40 samples span passes 0, 1 and 2");
+    // Split inside a pass: the second range must pick up pass 1's photon map where the full render did.
+    let (mut a, _) = run(0, 21);
+    let (b, _) = run(21, 19);
+    a.merge(&b);
+    assert_identical(&full, &a);
+}

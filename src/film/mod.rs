@@ -137,14 +137,19 @@ impl Film {
         self.to_rgb(&self.sums[i..i + 3])
     }
 
-    /// Mean of the beauty image (the sum of all groups) at `(x, y)`.
-    pub fn mean(&self, x: u32, y: u32) -> Rgb {
+    /// Fixed-point sums of the beauty value (all groups) at `(x, y)`.
+    fn beauty_sums(&self, x: u32, y: u32) -> [i64; 3] {
         let i = (y * self.width + x) as usize * self.groups * 3;
         let mut s = [0i64; 3];
         for group in self.sums[i..i + self.groups * 3].chunks_exact(3) {
             s.iter_mut().zip(group).for_each(|(a, b)| *a += b);
         }
-        self.to_rgb(&s)
+        s
+    }
+
+    /// Mean of the beauty image (the sum of all groups) at `(x, y)`.
+    pub fn mean(&self, x: u32, y: u32) -> Rgb {
+        self.to_rgb(&self.beauty_sums(x, y))
     }
 
     /// Unbiased sample variance of the beauty value at `(x, y)` (of one sample, not of the mean).
@@ -153,14 +158,14 @@ impl Film {
         if n < 2.0 {
             return Rgb::ZERO;
         }
-        let m = self.mean(x, y);
+        let sums = self.beauty_sums(x, y);
         let i = (y * self.width + x) as usize * 3;
-        let u2 = self.unit * self.unit;
-        let v = |c: usize, mean: f32| {
-            let sq = self.squares[i + c] as f64 * u2;
-            ((sq - n * (mean as f64).powi(2)) / (n - 1.0)).max(0.0) as f32
+        // (sum x^2 - (sum x)^2 / n) / (n - 1), from the exact fixed-point sums, in units^2.
+        let v = |c: usize| {
+            let s = sums[c] as f64;
+            ((self.squares[i + c] as f64 - s * s / n) / (n - 1.0)).max(0.0) * self.unit * self.unit
         };
-        Rgb::new(v(0, m.x), v(1, m.y), v(2, m.z))
+        Rgb::new(v(0) as f32, v(1) as f32, v(2) as f32)
     }
 
     /// The beauty image as rows of RGB.

@@ -100,10 +100,18 @@ impl FiveTerm {
     /// cosine-weighted direction (the diffuse BSDF's own sampling) and the specular chain behind it.
     /// `depth` counts the diffuse vertices on the path so far.
     fn indirect(&self, tr: &mut Tracer, v: &Vertex, rng: &mut SampleStream, depth: u32) -> Rgb {
-        // Termination: a fixed number of diffuse bounces, or unbiased Russian roulette.
+        // Termination: a fixed number of diffuse bounces, or unbiased Russian roulette. At the last allowed
+        // diffuse vertex only its caustic light is still traced (no further diffuse vertex), as the photon
+        // map supplies it at the first one.
         let mut scale = 1.0;
+        let mut caustic_only = false;
         match self.params.max_bounces {
-            Some(n) if depth >= n => return Rgb::ZERO,
+            Some(n) if depth >= n => {
+                if depth < 2 {
+                    return Rgb::ZERO;
+                }
+                caustic_only = true;
+            }
             Some(_) => {}
             None => {
                 let p = self.params.rr_termination;
@@ -126,7 +134,7 @@ impl FiveTerm {
                 result += throughput * tr.scene.emitted(&its, -ray.d);
             }
             let y = Vertex::new(tr, its, &ray);
-            if y.has(Lobes::DIFFUSE) {
+            if y.has(Lobes::DIFFUSE) && !caustic_only {
                 result += throughput * self.diffuse_reflected(tr, &y, rng, depth + 1);
             }
             match self.specular_step(&y, rng, &mut throughput, &mut specular) {
