@@ -224,11 +224,10 @@ fn spawned_rays_never_hit_their_own_triangle_any_backend() {
     }
 }
 
-/// Known limitation: Embree's own f32 triangle test has no conservative t bound, so on extreme slivers
-/// (a short edge 1e5 times away from the hit point) about 2% of spawned rays hit their own triangle again.
-/// Fix: an Embree intersection filter that re-runs the shared test. Run with `--ignored`.
+/// Embree over the full log-uniform range: without the wrapper's triangle filter (src/accel/embree/filter.rs)
+/// about 2% of these spawned rays hit their own triangle again, since Embree's own f32 test has no
+/// conservative t bound.
 #[test]
-#[ignore]
 #[cfg(feature = "embree")]
 fn embree_extreme_slivers() {
     check_triangles(Backend::Embree, 1e12);

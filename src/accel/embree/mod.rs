@@ -7,6 +7,7 @@
 //! geometry calling the shared analytic test.
 
 mod device;
+mod filter;
 mod query;
 mod scene;
 mod sphere;

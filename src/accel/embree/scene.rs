@@ -1,7 +1,7 @@
 //! Embree scenes: an editable [`Scene`] that a commit turns into the queryable [`CommittedScene`].
 
 use super::device::Device;
-use super::sphere;
+use super::{filter, sphere};
 use crate::accel::AccelError;
 use crate::geometry::{Hit, Quad, Ray, Sphere, TriangleMesh};
 use embree_sys as sys;
@@ -67,6 +67,9 @@ struct SceneInner {
     /// User data of the sphere geometries; freed only after the scene is released.
     #[allow(clippy::vec_box, reason = "each sphere's address is a callback's user pointer and must not move")]
     spheres: Vec<Box<Sphere>>,
+    /// User data of the mesh filters (see [`filter`]); freed only after the scene is released.
+    #[allow(clippy::vec_box, reason = "each mesh's address is a filter's user pointer and must not move")]
+    filtered_meshes: Vec<Box<TriangleMesh>>,
     /// Dropped last: the device outlives the scene.
     device: Device,
 }
@@ -92,7 +95,7 @@ impl Scene {
         if raw.is_null() {
             return Err(AccelError::Embree("could not create a scene".into()));
         }
-        let inner = SceneInner { raw, spheres: Vec::new(), device: device.clone() };
+        let inner = SceneInner { raw, spheres: Vec::new(), filtered_meshes: Vec::new(), device: device.clone() };
         // SAFETY: the scene is live and not yet committed.
         unsafe { sys::rtcSetSceneFlags(raw, sys::RTCSceneFlags::RTC_SCENE_FLAG_ROBUST) };
         Ok(Self { inner })
@@ -134,6 +137,16 @@ impl Scene {
             12,
             &mesh.indices,
         )?;
+        let data = Box::new(mesh.clone());
+        let user = &*data as *const TriangleMesh as *mut c_void;
+        // SAFETY: the geometry is live; `user` points to the boxed mesh, which `filtered_meshes` keeps at a
+        // fixed heap address until after the scene (and with it the geometry) is released.
+        unsafe {
+            sys::rtcSetGeometryUserData(g.0, user);
+            sys::rtcSetGeometryIntersectFilterFunction(g.0, Some(filter::triangle_filter));
+            sys::rtcSetGeometryOccludedFilterFunction(g.0, Some(filter::triangle_filter));
+        }
+        self.inner.filtered_meshes.push(data);
         self.attach(g, id)
     }
 
@@ -192,10 +205,10 @@ pub struct CommittedScene {
     inner: SceneInner,
 }
 
-// SAFETY: Embree scene handles are not tied to a thread, and the sphere data is owned and immutable.
+// SAFETY: Embree scene handles are not tied to a thread, and the sphere and mesh data is owned and immutable.
 unsafe impl Send for CommittedScene {}
 // SAFETY: rtcIntersect1/rtcOccluded1 on a committed scene are thread-safe (Embree API, "Scene Object");
-// `&self` allows no edits, the callbacks only read the spheres, and the device's error log is a Mutex.
+// `&self` allows no edits, the callbacks only read the spheres and meshes, and the device's error log is a Mutex.
 unsafe impl Sync for CommittedScene {}
 
 impl CommittedScene {
