@@ -50,6 +50,21 @@ impl GeometryHandle {
     }
 }
 
+impl GeometryHandle {
+    /// Fills the padded vertex buffer and an index buffer of `N` indices per primitive.
+    fn fill_indexed<const N: usize>(
+        &self,
+        device: &Device,
+        vertices: &[[f32; 4]],
+        index_format: sys::RTCFormat,
+        indices: &[[u32; N]],
+    ) -> Result<(), AccelError> {
+        let (vertex, index) = (sys::RTCBufferType::RTC_BUFFER_TYPE_VERTEX, sys::RTCBufferType::RTC_BUFFER_TYPE_INDEX);
+        self.fill(device, vertex, sys::RTCFormat::RTC_FORMAT_FLOAT3, VERTEX_STRIDE, vertices)?;
+        self.fill(device, index, index_format, 4 * N, indices)
+    }
+}
+
 impl Drop for GeometryHandle {
     fn drop(&mut self) {
         // SAFETY: we own one reference to the live geometry; an attached scene keeps its own.
@@ -123,20 +138,7 @@ impl Scene {
         let device = self.inner.device.clone();
         let g = GeometryHandle::new(&device, sys::RTCGeometryType::RTC_GEOMETRY_TYPE_TRIANGLE)?;
         let vertices: Vec<[f32; 4]> = mesh.positions.iter().map(|&p| padded(p)).collect();
-        g.fill(
-            &device,
-            sys::RTCBufferType::RTC_BUFFER_TYPE_VERTEX,
-            sys::RTCFormat::RTC_FORMAT_FLOAT3,
-            VERTEX_STRIDE,
-            &vertices,
-        )?;
-        g.fill(
-            &device,
-            sys::RTCBufferType::RTC_BUFFER_TYPE_INDEX,
-            sys::RTCFormat::RTC_FORMAT_UINT3,
-            12,
-            &mesh.indices,
-        )?;
+        g.fill_indexed(&device, &vertices, sys::RTCFormat::RTC_FORMAT_UINT3, &mesh.indices)?;
         let data = Box::new(mesh.clone());
         let user = &*data as *const TriangleMesh as *mut c_void;
         // SAFETY: the geometry is live; `user` points to the boxed mesh, which `filtered_meshes` keeps at a
@@ -155,20 +157,7 @@ impl Scene {
         let device = self.inner.device.clone();
         let g = GeometryHandle::new(&device, sys::RTCGeometryType::RTC_GEOMETRY_TYPE_QUAD)?;
         let vertices = quad.corners().map(padded);
-        g.fill(
-            &device,
-            sys::RTCBufferType::RTC_BUFFER_TYPE_VERTEX,
-            sys::RTCFormat::RTC_FORMAT_FLOAT3,
-            VERTEX_STRIDE,
-            &vertices,
-        )?;
-        g.fill(
-            &device,
-            sys::RTCBufferType::RTC_BUFFER_TYPE_INDEX,
-            sys::RTCFormat::RTC_FORMAT_UINT4,
-            16,
-            &[[0u32, 1, 2, 3]],
-        )?;
+        g.fill_indexed(&device, &vertices, sys::RTCFormat::RTC_FORMAT_UINT4, &[[0u32, 1, 2, 3]])?;
         self.attach(g, id)
     }
 
