@@ -4,6 +4,7 @@
 
 use super::PhotonError;
 use crate::scene::desc::Rgb;
+use crate::special::ln_gamma;
 
 /// The radius schedule r_i of probabilistic progressive photon mapping; passes count from 1 (r_1 = r0).
 ///
@@ -89,25 +90,4 @@ impl ProgressiveAverage {
     pub fn passes(&self) -> u32 {
         self.passes
     }
-}
-
-/// ln Gamma(x) for x >= 0.5 (Lanczos approximation, g = 7, n = 9; relative error ~1e-15).
-fn ln_gamma(x: f64) -> f64 {
-    const G: f64 = 7.0;
-    const C: [f64; 9] = [
-        0.999_999_999_999_809_9,
-        676.520_368_121_885_1,
-        -1_259.139_216_722_402_8,
-        771.323_428_777_653_1,
-        -176.615_029_162_140_6,
-        12.507_343_278_686_905,
-        -0.138_571_095_265_720_12,
-        9.984_369_578_019_572e-6,
-        1.505_632_735_149_311_6e-7,
-    ];
-    debug_assert!(x >= 0.5);
-    let x = x - 1.0;
-    let a = C[1..].iter().enumerate().fold(C[0], |a, (i, c)| a + c / (x + i as f64 + 1.0));
-    let t = x + G + 0.5;
-    0.5 * (2.0 * std::f64::consts::PI).ln() + (x + 0.5) * t.ln() - t + a.ln()
 }
