@@ -20,6 +20,24 @@ impl Lambertian {
     }
 }
 
+/// Pdf of the cosine-weighted sampling shared by the one-sided diffuse BSDFs: zero unless the mask holds
+/// the diffuse lobe and both directions lie on the front side.
+pub(super) fn diffuse_lobe_pdf(wo: Vec3, wi: Vec3, mask: Lobes) -> f32 {
+    if !mask.intersects(Lobes::DIFFUSE) || wo.z <= 0.0 || wi.z <= 0.0 {
+        return 0.0;
+    }
+    cosine_hemisphere_pdf(wi.z)
+}
+
+/// A cosine-weighted front-side direction and its pdf, for the one-sided diffuse BSDFs.
+pub(super) fn sample_diffuse_lobe(wo: Vec3, u: Vec2, mask: Lobes) -> Option<(Vec3, f32)> {
+    if !mask.intersects(Lobes::DIFFUSE) || wo.z <= 0.0 {
+        return None;
+    }
+    let wi = square_to_cosine_hemisphere(u);
+    (wi.z > 0.0).then(|| (wi, cosine_hemisphere_pdf(wi.z)))
+}
+
 impl Bsdf for Lambertian {
     fn lobes(&self) -> Lobes {
         Lobes::DIFFUSE
@@ -33,20 +51,11 @@ impl Bsdf for Lambertian {
     }
 
     fn pdf(&self, wo: Vec3, wi: Vec3, mask: Lobes) -> f32 {
-        if !mask.intersects(Lobes::DIFFUSE) || wo.z <= 0.0 || wi.z <= 0.0 {
-            return 0.0;
-        }
-        cosine_hemisphere_pdf(wi.z)
+        diffuse_lobe_pdf(wo, wi, mask)
     }
 
     fn sample(&self, wo: Vec3, _u_lobe: f32, u: Vec2, mask: Lobes, _mode: Transport) -> Option<BsdfSample> {
-        if !mask.intersects(Lobes::DIFFUSE) || wo.z <= 0.0 {
-            return None;
-        }
-        let wi = square_to_cosine_hemisphere(u);
-        if wi.z <= 0.0 {
-            return None;
-        }
-        Some(BsdfSample { wi, weight: self.reflectance, pdf: cosine_hemisphere_pdf(wi.z), lobe: Lobes::DIFFUSE })
+        let (wi, pdf) = sample_diffuse_lobe(wo, u, mask)?;
+        Some(BsdfSample { wi, weight: self.reflectance, pdf, lobe: Lobes::DIFFUSE })
     }
 }

@@ -1,7 +1,7 @@
 //! The Oren-Nayar rough diffuse BRDF, as Mitsuba 0.6's `roughdiffuse`.
 
+use super::lambertian::{diffuse_lobe_pdf, sample_diffuse_lobe};
 use super::{Bsdf, BsdfSample, Lobes, Transport};
-use crate::sampling::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
 use crate::scene::desc::Rgb;
 use glam::{Vec2, Vec3};
 use std::f32::consts::{FRAC_1_PI, FRAC_2_PI};
@@ -85,21 +85,11 @@ impl Bsdf for OrenNayar {
     }
 
     fn pdf(&self, wo: Vec3, wi: Vec3, mask: Lobes) -> f32 {
-        if !mask.intersects(Lobes::DIFFUSE) || wo.z <= 0.0 || wi.z <= 0.0 {
-            return 0.0;
-        }
-        cosine_hemisphere_pdf(wi.z)
+        diffuse_lobe_pdf(wo, wi, mask)
     }
 
     fn sample(&self, wo: Vec3, _u_lobe: f32, u: Vec2, mask: Lobes, _mode: Transport) -> Option<BsdfSample> {
-        if !mask.intersects(Lobes::DIFFUSE) || wo.z <= 0.0 {
-            return None;
-        }
-        let wi = square_to_cosine_hemisphere(u);
-        if wi.z <= 0.0 {
-            return None;
-        }
-        let pdf = cosine_hemisphere_pdf(wi.z);
+        let (wi, pdf) = sample_diffuse_lobe(wo, u, mask)?;
         let weight = self.f(wo, wi) * wi.z / pdf;
         weight.is_finite().then_some(BsdfSample { wi, weight, pdf, lobe: Lobes::DIFFUSE })
     }
