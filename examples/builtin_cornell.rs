@@ -24,6 +24,7 @@ fn main() {
         first_sample: 0,
         time_limit: None,
         seed: 1,
+        sampler: desc.camera.sampler,
         antialias: true,
         filter: FilterDesc::Box,
         clamp: None,

@@ -6,6 +6,7 @@ Units: the box spans [-1, 1]^3, floor at y = -1, open front at z = +1; the camer
 <scene version="3.0.0">
     <!-- fiveterm is caustic's own; Mitsuba 3 renders this file with -D integrator=path -->
     <default name="integrator" value="fiveterm"/>
+    <default name="sampler" value="independent"/>
     <default name="spp" value="400"/>
     <default name="res_x" value="256"/>
     <default name="res_y" value="192"/>
@@ -16,7 +17,7 @@ Units: the box spans [-1, 1]^3, floor at y = -1, open front at z = +1; the camer
         <transform name="to_world">
             <lookat origin="0, 0, 3.9" target="0, 0, 0" up="0, 1, 0"/>
         </transform>
-        <sampler type="independent">
+        <sampler type="$sampler">
             <integer name="sample_count" value="$spp"/>
         </sampler>
         <film type="hdrfilm">

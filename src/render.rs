@@ -2,7 +2,7 @@
 
 use crate::film::Film;
 use crate::integrator::{Integrator, Tracer};
-use crate::sampler::SampleStream;
+use crate::sampler::{SampleStream, SamplerKind};
 use crate::scene::desc::{FilterDesc, Rgb};
 use crate::scene::render_scene::RenderScene;
 use glam::Vec2;
@@ -24,6 +24,8 @@ pub struct RenderOptions {
     pub time_limit: Option<Duration>,
     /// Sampler seed.
     pub seed: u64,
+    /// How a pixel's samples are placed.
+    pub sampler: SamplerKind,
     /// Random positions inside the pixel (off: pixel centres).
     pub antialias: bool,
     /// Pixel filter.
@@ -114,7 +116,7 @@ fn render_pass(
                     let (x, y) = (x0 + px, y0 + py);
                     let pixel = y as u64 * w as u64 + x as u64;
                     for s in s0..s1 {
-                        let mut rng = SampleStream::new(opts.seed, pixel, s as u64);
+                        let mut rng = SampleStream::with_kind(opts.sampler, opts.seed, pixel, s as u64);
                         let centre = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
                         let pos = if opts.antialias { centre + filter_offset(opts.filter, &mut rng) } else { centre };
                         let (ray, t_max) = scene.camera.ray(pos);

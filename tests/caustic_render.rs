@@ -25,6 +25,7 @@ fn options(spp: u32, seed: u64) -> RenderOptions {
         first_sample: 0,
         time_limit: None,
         seed,
+        sampler: caustic::sampler::SamplerKind::Independent,
         antialias: true,
         filter: desc().camera.filter,
         clamp: None,

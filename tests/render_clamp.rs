@@ -18,6 +18,7 @@ fn clamp_bounds_samples_only_when_asked() {
         first_sample: 0,
         time_limit: None,
         seed: 3,
+        sampler: caustic::sampler::SamplerKind::Independent,
         antialias: true,
         filter: FilterDesc::Box,
         clamp,

@@ -77,6 +77,7 @@ fn progressive_caustic_ranges_merge_into_the_full_render() {
             first_sample: first,
             time_limit: None,
             seed: 9,
+            sampler: caustic::sampler::SamplerKind::Independent,
             antialias: true,
             filter: desc.camera.filter,
             clamp: None,

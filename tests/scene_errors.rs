@@ -104,7 +104,7 @@ fn malformed_inputs_give_located_errors() {
         ("<scene version=\"3.0.0\"><sensor type=\"perspective\"><film type=\"hdrfilm\"><integer name=\"width\" value=\"§2.5\"/></film></sensor></scene>".into(), "expected an integer"),
         ("<scene version=\"3.0.0\"><sensor type=\"perspective\"><film type=\"hdrfilm\"><integer name=\"height\" value=\"§0\"/></film></sensor></scene>".into(), "`height` must be in [1, 65536]"),
         ("<scene version=\"3.0.0\"><sensor type=\"perspective\"><film type=\"hdrfilm\"><rfilter type=\"gaussian\"><float name=\"§stddev\" value=\"1\"/></rfilter></film></sensor></scene>".into(), "`stddev` is not a parameter"),
-        ("<scene version=\"3.0.0\"><sensor type=\"perspective\"><sampler type=\"§stratified\"/></sensor></scene>".into(), "unsupported sampler type"),
+        ("<scene version=\"3.0.0\"><sensor type=\"perspective\"><sampler type=\"§halton\"/></sensor></scene>".into(), "unsupported sampler type"),
         (scene("<integrator type=\"fiveterm\"><float name=\"alpha\" value=\"§0\"/></integrator>"), "`alpha` must be in (0, 1]"),
         (scene("<integrator type=\"fiveterm\"><string name=\"terms\" value=\"§1,6\"/></integrator>"), "expected term numbers 1 to 5"),
         (scene("<integrator type=\"fiveterm\"><float name=\"rr_termination\" value=\"§1\"/></integrator>"), "in (0, 1)"),

@@ -57,6 +57,7 @@ fn render_checked(
         first_sample: 0,
         time_limit: None,
         seed,
+        sampler: caustic::sampler::SamplerKind::Independent,
         antialias: aa,
         filter: desc.camera.filter,
         clamp: None,

@@ -8,6 +8,7 @@ use crate::integrator::{FiveTerm, Integrator, PathTracer};
 use crate::light::Light;
 use crate::photon::{CausticTotals, ProgressiveCaustics};
 use crate::render::{render, RenderOptions};
+use crate::sampler::SamplerKind;
 use crate::scene::desc::{FiveTermDesc, IntegratorDesc, PhotonFilter, SceneDesc};
 use crate::scene::render_scene::RenderScene;
 use clap::Args;
@@ -34,6 +35,10 @@ pub struct RenderArgs {
     /// Sampler seed (overrides the file).
     #[arg(long)]
     pub seed: Option<u64>,
+    /// Sampler (overrides the file): independent numbers, or an Owen-scrambled Sobol sequence per pixel
+    /// (what the file's `ldsampler`, `stratified`, `multijitter` and `orthogonal` mean here).
+    #[arg(long, value_parser = ["independent", "sobol"])]
+    pub sampler: Option<String>,
     /// Intersection backend.
     #[arg(long, default_value = "embree", value_parser = ["embree", "octree"])]
     pub backend: String,
@@ -50,7 +55,8 @@ pub struct RenderArgs {
     /// Fixed number of diffuse bounces (five-term) or max path depth (path), instead of Russian roulette.
     #[arg(long, conflicts_with = "rr")]
     pub depth: Option<u32>,
-    /// Russian roulette termination probability (five-term; the report uses 0.2).
+    /// Five-term: end paths with this fixed probability at every diffuse vertex (the report's 0.2) instead
+    /// of the default roulette on the path throughput from the third diffuse vertex on.
     #[arg(long)]
     pub rr: Option<f32>,
     /// Scale down any sample brighter than this (a firefly clamp: biased, off by default).
@@ -106,6 +112,11 @@ fn apply_overrides(desc: &mut SceneDesc, a: &RenderArgs) -> Result<(), CliError>
         }
         desc.camera.spp = spp;
     }
+    match a.sampler.as_deref() {
+        Some("sobol") => desc.camera.sampler = SamplerKind::Sobol,
+        Some(_) => desc.camera.sampler = SamplerKind::Independent,
+        None => {}
+    }
     if let Some(seed) = a.seed {
         desc.camera.seed = seed;
     }
@@ -146,7 +157,7 @@ fn apply_overrides(desc: &mut SceneDesc, a: &RenderArgs) -> Result<(), CliError>
                 if !(rr > 0.0 && rr < 1.0) {
                     return Err(usage(format!("--rr {rr}: the termination probability must lie in (0, 1)")));
                 }
-                p.rr_termination = rr;
+                p.rr_termination = Some(rr);
                 p.max_bounces = None;
             }
             if let Some(n) = a.photons {
@@ -311,6 +322,7 @@ fn render_loaded(
         first_sample: 0,
         time_limit,
         seed: desc.camera.seed,
+        sampler: desc.camera.sampler,
         antialias: !a.no_aa,
         filter: desc.camera.filter,
         clamp: a.clamp,

@@ -33,6 +33,9 @@ use std::sync::Arc;
 /// Specular vertices after which Russian roulette may end a specular chain.
 const SPECULAR_RR_DEPTH: u32 = 8;
 
+/// Diffuse vertices after which throughput-based Russian roulette may end a path.
+const DIFFUSE_RR_DEPTH: u32 = 3;
+
 /// Caustic radiance at a diffuse point (term 5), from a photon map.
 pub trait CausticLookup: Send + Sync {
     /// Outgoing caustic radiance towards `wo` (local) at `its`, through the diffuse lobes of `bsdf`.
@@ -90,16 +93,17 @@ impl FiveTerm {
         self.caustics.as_ref().map_or(Rgb::ZERO, |c| c.radiance(&v.its, &v.frame, v.wo, v.bsdf))
     }
 
-    /// Everything reflected by the diffuse lobes at a vertex: direct, caustic and indirect light.
-    fn diffuse_reflected(&self, tr: &mut Tracer, v: &Vertex, rng: &mut SampleStream, depth: u32) -> Rgb {
+    /// Everything reflected by the diffuse lobes at a vertex: direct, caustic and indirect light. `beta` is
+    /// the throughput from the camera to `v` (for Russian roulette only: the result does not include it).
+    fn diffuse_reflected(&self, tr: &mut Tracer, v: &Vertex, rng: &mut SampleStream, depth: u32, beta: Rgb) -> Rgb {
         let caustic = if depth == 1 { self.caustic(v) } else { Rgb::ZERO };
-        self.direct(tr, v, rng) + caustic + self.indirect(tr, v, rng, depth)
+        self.direct(tr, v, rng) + caustic + self.indirect(tr, v, rng, depth, beta)
     }
 
     /// Term 3 at one vertex: light that has been diffusely reflected at least once more, by a
     /// cosine-weighted direction (the diffuse BSDF's own sampling) and the specular chain behind it.
-    /// `depth` counts the diffuse vertices on the path so far.
-    fn indirect(&self, tr: &mut Tracer, v: &Vertex, rng: &mut SampleStream, depth: u32) -> Rgb {
+    /// `depth` counts the diffuse vertices on the path so far; `beta` is the throughput from the camera to `v`.
+    fn indirect(&self, tr: &mut Tracer, v: &Vertex, rng: &mut SampleStream, depth: u32, beta: Rgb) -> Rgb {
         // Termination: a fixed number of diffuse bounces, or unbiased Russian roulette. At the last allowed
         // diffuse vertex only its caustic light is still traced (no further diffuse vertex), as the photon
         // map supplies it at the first one.
@@ -114,16 +118,25 @@ impl FiveTerm {
             }
             Some(_) => {}
             None => {
-                let p = self.params.rr_termination;
-                if rng.next_1d() < p {
-                    return Rgb::ZERO;
+                if let Some(p) = self.params.rr_termination {
+                    if rng.next_1d() < p {
+                        return Rgb::ZERO;
+                    }
+                    scale = 1.0 / (1.0 - p);
                 }
-                scale = 1.0 / (1.0 - p);
             }
         }
         let Some(bs) = v.bsdf.sample(v.wo, rng.next_1d(), rng.next_2d(), Lobes::DIFFUSE, Transport::Radiance) else {
             return Rgb::ZERO;
         };
+        if self.params.max_bounces.is_none() && self.params.rr_termination.is_none() && depth >= DIFFUSE_RR_DEPTH {
+            // Continue with the probability of the throughput the path would carry on (pbrt-v4, 14.1.4).
+            let q = (beta * bs.weight).max_element().min(0.95);
+            if !(rng.next_1d() < q) {
+                return Rgb::ZERO;
+            }
+            scale = 1.0 / q;
+        }
         let mut throughput = bs.weight * scale;
         let mut ray = v.its.sp.spawn(v.frame.to_world(bs.wi));
         let mut result = Rgb::ZERO;
@@ -135,7 +148,7 @@ impl FiveTerm {
             }
             let y = Vertex::new(tr, its, &ray);
             if y.has(Lobes::DIFFUSE) && !caustic_only {
-                result += throughput * self.diffuse_reflected(tr, &y, rng, depth + 1);
+                result += throughput * self.diffuse_reflected(tr, &y, rng, depth + 1, beta * throughput);
             }
             match self.specular_step(&y, rng, &mut throughput, &mut specular) {
                 Some(r) => ray = r,
@@ -191,10 +204,10 @@ impl Integrator for FiveTerm {
                         out[4] += throughput * self.caustic(&v);
                     }
                     if self.on(3) {
-                        out[2] += throughput * self.indirect(tr, &v, &mut vr.child(3), 1);
+                        out[2] += throughput * self.indirect(tr, &v, &mut vr.child(3), 1, throughput);
                     }
                 } else if self.on(4) {
-                    out[3] += throughput * self.diffuse_reflected(tr, &v, &mut vr.child(4), 1);
+                    out[3] += throughput * self.diffuse_reflected(tr, &v, &mut vr.child(4), 1, throughput);
                 }
             }
             if !need_chain && specular == 0 {

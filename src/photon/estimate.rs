@@ -89,13 +89,14 @@ impl PhotonMap {
                 self.within_radius(p, r, |ph, d2| sum += contribution(ph, d2 / r2, n, &f_d, params));
             }
             Gather::Nearest { k, max_radius } => {
-                self.k_nearest(p, k, max_radius, scratch);
+                // A max-heap: the farthest photon is first.
+                self.k_nearest_heap(p, k, max_radius, scratch);
                 let found = if scratch.len() < k && max_radius.is_finite() {
                     r2 = max_radius * max_radius;
                     &scratch[..]
                 } else {
-                    r2 = scratch.last().map_or(0.0, |&(d2, _)| d2);
-                    &scratch[..scratch.len().saturating_sub(1)]
+                    r2 = scratch.first().map_or(0.0, |&(d2, _)| d2);
+                    scratch.get(1..).unwrap_or(&[])
                 };
                 for &(d2, i) in found {
                     sum += contribution(&self.photons()[i as usize], d2 / r2, n, &f_d, params);

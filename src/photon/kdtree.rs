@@ -86,9 +86,19 @@ impl PhotonMap {
         if !p.is_finite() || k == 0 || max_radius.is_nan() || max_radius < 0.0 {
             return;
         }
+        self.k_nearest_heap(p, k, max_radius, out);
+        out.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    }
+
+    /// [`PhotonMap::k_nearest`] without the sort: `out` is a max-heap on distance, so `out[0]` is the
+    /// farthest photon found.
+    pub(crate) fn k_nearest_heap(&self, p: Vec3, k: usize, max_radius: f32, out: &mut Vec<(f32, u32)>) {
+        out.clear();
+        if !p.is_finite() || k == 0 || max_radius.is_nan() || max_radius < 0.0 {
+            return;
+        }
         let mut bound2 = max_radius * max_radius;
         self.knn(0, self.photons.len(), p, k, &mut bound2, out);
-        out.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     }
 
     /// Calls `f(photon, distance^2)` for every photon within `r` of `p` (inclusive). A non-finite `p` or a

@@ -34,6 +34,7 @@ pub fn camera(origin: Vec3, target: Vec3, fov: f32, width: u32, height: u32, spp
         filter: FilterDesc::Box,
         spp,
         seed: 0,
+        sampler: crate::sampler::SamplerKind::Independent,
     }
 }
 

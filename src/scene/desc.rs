@@ -156,6 +156,8 @@ pub struct CameraDesc {
     pub spp: u32,
     /// Sampler seed.
     pub seed: u64,
+    /// How a pixel's samples are placed.
+    pub sampler: crate::sampler::SamplerKind,
 }
 
 /// Pixel filter kernel for the photon radiance estimate.
@@ -175,8 +177,10 @@ pub enum PhotonFilter {
 pub struct FiveTermDesc {
     /// Fixed number of diffuse bounces; `None` uses Russian roulette.
     pub max_bounces: Option<u32>,
-    /// Russian roulette termination probability (the report's 0.2).
-    pub rr_termination: f32,
+    /// Russian roulette: a fixed termination probability at every diffuse vertex (the report's 0.2), or
+    /// `None` for roulette on the path throughput from the third diffuse vertex on (pbrt's and Mitsuba's
+    /// rule), which spends fewer rays on paths that carry little.
+    pub rr_termination: Option<f32>,
     /// Which of the five terms to render (bit `i` is term `i + 1`).
     pub terms: u8,
     /// Shadow rays per diffuse hit.
@@ -197,7 +201,7 @@ impl Default for FiveTermDesc {
     fn default() -> Self {
         Self {
             max_bounces: None,
-            rr_termination: 0.2,
+            rr_termination: None,
             terms: 0b11111,
             shadow_rays: 1,
             caustic_photons: 200_000,

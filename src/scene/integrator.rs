@@ -20,7 +20,10 @@ pub(crate) fn build_integrator(ctx: &Ctx, obj: Obj) -> Result<IntegratorDesc> {
         "fiveterm" => {
             let d = FiveTermDesc::default();
             let max_bounces = p.int_in("max_bounces", -1, -1, u32::MAX as i64)?;
-            let rr_termination = p.float_in("rr_termination", d.rr_termination, |v| v > 0.0 && v < 1.0, "in (0, 1)")?;
+            let rr_termination = match p.child("rr_termination") {
+                Some(_) => Some(p.float_in("rr_termination", 0.2, |v| v > 0.0 && v < 1.0, "in (0, 1)")?),
+                None => d.rr_termination,
+            };
             let terms = match p.string("terms")? {
                 None => d.terms,
                 Some((s, n)) => parse_terms(&s).map_err(|m| ctx.attr_err(n, "value", m))?,

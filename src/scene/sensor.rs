@@ -4,6 +4,7 @@ use super::desc::{CameraDesc, FilterDesc, FovAxis};
 use super::error::Result;
 use super::props::{Obj, Props};
 use super::xml::Ctx;
+use crate::sampler::SamplerKind;
 use glam::{Affine3A, DMat3, DMat4};
 
 /// Builds `<sensor type="perspective">`.
@@ -73,10 +74,10 @@ pub(crate) fn build_camera(ctx: &Ctx, obj: Obj) -> Result<CameraDesc> {
         // Mitsuba 3: hdrfilm 768 x 576 with a Gaussian filter.
         None => (768, 576, FilterDesc::Gaussian),
     };
-    let (spp, seed) = match p.object("sampler")? {
+    let (spp, seed, sampler) = match p.object("sampler")? {
         Some(s) => sampler(ctx, s)?,
         // Mitsuba 3 independent.cpp: 4 samples per pixel, seed 0.
-        None => (4, 0),
+        None => (4, 0, SamplerKind::Independent),
     };
     let accepted = if fov_given {
         &["fov", "fov_axis", "near_clip", "far_clip", "to_world"][..]
@@ -95,6 +96,7 @@ pub(crate) fn build_camera(ctx: &Ctx, obj: Obj) -> Result<CameraDesc> {
         filter,
         spp,
         seed,
+        sampler,
     })
 }
 
@@ -149,19 +151,31 @@ fn film(ctx: &Ctx, obj: Obj) -> Result<(u32, u32, FilterDesc)> {
     Ok((width, height, filter))
 }
 
-/// `<sampler type="independent">`: sample_count and seed.
-fn sampler(ctx: &Ctx, obj: Obj) -> Result<(u32, u64)> {
+/// `<sampler>`: sample_count and seed. `independent` draws independent numbers; Mitsuba's stratified
+/// samplers (`ldsampler`, `stratified`, `multijitter`, `orthogonal`) all become our padded Owen-scrambled
+/// Sobol sampler, which stratifies every dimension pair at any power-of-two sample count.
+fn sampler(ctx: &Ctx, obj: Obj) -> Result<(u32, u64, SamplerKind)> {
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
-    if p.ty != "independent" {
-        return Err(ctx.attr_err(
-            obj.node,
-            "type",
-            format!("unsupported sampler type \"{}\"; expected \"independent\"", p.ty),
-        ));
-    }
+    let kind = match p.ty.as_str() {
+        "independent" => SamplerKind::Independent,
+        "ldsampler" | "stratified" | "multijitter" | "orthogonal" => SamplerKind::Sobol,
+        other => {
+            return Err(ctx.attr_err(
+                obj.node,
+                "type",
+                format!(
+                    "unsupported sampler type \"{other}\"; expected \"independent\", \"ldsampler\", \
+                     \"stratified\", \"multijitter\" or \"orthogonal\""
+                ),
+            ))
+        }
+    };
     let spp = p.int_in("sample_count", 4, 1, u32::MAX as i64)? as u32;
     let seed = p.int_in("seed", 0, 0, i64::MAX)? as u64;
-    p.finish(&["sample_count", "seed"])?;
-    Ok((spp, seed))
+    // Mitsuba's jitter switch of `stratified` and `multijitter`; our points are always scrambled.
+    let accepted: &[&str] =
+        if kind == SamplerKind::Sobol { &["sample_count", "seed", "jitter"] } else { &["sample_count", "seed"] };
+    p.finish(accepted)?;
+    Ok((spp, seed, kind))
 }

@@ -33,6 +33,7 @@ pub fn render_range(desc: &SceneDesc, backend: Backend, first: u32, spp: u32, se
         first_sample: first,
         time_limit: None,
         seed,
+        sampler: desc.camera.sampler,
         antialias: true,
         filter: desc.camera.filter,
         clamp: None,
