@@ -1,6 +1,6 @@
 //! The `caustic` command.
 
-use caustic::bench::{accel_bench, format_markdown, AccelBenchOptions};
+use caustic::bench::{accel_bench, format_markdown, ray_bench, AccelBenchOptions, RayBenchOptions};
 use caustic::cli::{run_render, RenderArgs};
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
@@ -21,6 +21,51 @@ enum Command {
     /// Measure the intersection backends: build time and Mrays/s (closest hit and occlusion, coherent and
     /// incoherent rays, one thread and all threads), as a Markdown table.
     BenchAccel(BenchArgs),
+    /// Replay the rays of a path-traced pass over a scene through raw Embree (no filter), our Embree
+    /// backend and the octree, on one thread and all threads, as a Markdown table (and JSON).
+    BenchRays(BenchRaysArgs),
+}
+
+#[derive(Args)]
+struct BenchRaysArgs {
+    /// The scene file.
+    scene: PathBuf,
+    /// Override a `<default>` of the scene file.
+    #[arg(short = 'D', value_name = "NAME=VALUE")]
+    define: Vec<String>,
+    /// Samples per pixel of the recording pass.
+    #[arg(long, default_value_t = 1)]
+    spp: u32,
+    /// Most queries to record.
+    #[arg(long, default_value_t = 2_000_000)]
+    max_rays: usize,
+    /// Timed repetitions; the median is reported.
+    #[arg(long, default_value_t = 5)]
+    repetitions: usize,
+    /// Also write the result as JSON here.
+    #[arg(long, value_name = "FILE")]
+    json: Option<PathBuf>,
+}
+
+fn bench_rays(a: &BenchRaysArgs) -> Result<(), String> {
+    let defines = a
+        .define
+        .iter()
+        .map(|d| {
+            d.split_once('=').map(|(k, v)| (k.to_string(), v.to_string())).ok_or(format!("-D {d}: expected NAME=VALUE"))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let desc = caustic::scene::load_scene(&a.scene, &defines).map_err(|e| e.to_string())?;
+    if a.max_rays == 0 || a.repetitions == 0 {
+        return Err("--max-rays and --repetitions must be at least 1".into());
+    }
+    let opts = RayBenchOptions { spp: a.spp, max_rays: a.max_rays, repetitions: a.repetitions };
+    let report = ray_bench(&desc, &opts).map_err(|e| e.to_string())?;
+    print!("{}", report.markdown());
+    if let Some(path) = &a.json {
+        std::fs::write(path, report.json()).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    Ok(())
 }
 
 #[derive(Args)]
@@ -56,6 +101,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Render(a) => run_render(a).map(|_| ()).map_err(|e| e.to_string()),
         Command::BenchAccel(a) => bench(a),
+        Command::BenchRays(a) => bench_rays(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

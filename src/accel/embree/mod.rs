@@ -26,6 +26,16 @@ pub struct EmbreeAccel {
 impl EmbreeAccel {
     /// Builds Embree's BVH over `geometry`.
     pub fn new(geometry: &Geometry) -> Result<Self, AccelError> {
+        Self::build(geometry, true)
+    }
+
+    /// Builds the BVH with Embree's own triangle test and no filter: the raw single-ray rate that
+    /// `caustic bench-rays` reports beside the renderer's.
+    pub fn unfiltered(geometry: &Geometry) -> Result<Self, AccelError> {
+        Self::build(geometry, false)
+    }
+
+    fn build(geometry: &Geometry, filtered: bool) -> Result<Self, AccelError> {
         let device = Device::new()?;
         let mut scene = Scene::new(&device)?;
         for (i, shape) in geometry.shapes.iter().enumerate() {
@@ -34,7 +44,8 @@ impl EmbreeAccel {
                 .filter(|&id| id != embree_sys::RTC_INVALID_GEOMETRY_ID)
                 .ok_or_else(|| AccelError::Embree(format!("too many shapes ({})", geometry.shapes.len())))?;
             match shape {
-                Shape::Mesh(m) => scene.attach_mesh(id, m)?,
+                Shape::Mesh(m) if filtered => scene.attach_mesh(id, m)?,
+                Shape::Mesh(m) => scene.attach_mesh_unfiltered(id, m)?,
                 Shape::Sphere(s) => scene.attach_sphere(id, *s)?,
                 Shape::Quad(q) => scene.attach_quad(id, q)?,
             }

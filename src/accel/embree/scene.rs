@@ -126,8 +126,19 @@ impl Scene {
         self.inner.device.check(&format!("attaching shape {id}"))
     }
 
-    /// Attaches `mesh` as triangle geometry with geometry ID `id`.
+    /// Attaches `mesh` as triangle geometry with geometry ID `id`; a filter re-checks Embree's candidate
+    /// hits with the shared watertight test (see [`filter`]).
     pub fn attach_mesh(&mut self, id: u32, mesh: &TriangleMesh) -> Result<(), AccelError> {
+        self.attach_mesh_with(id, mesh, true)
+    }
+
+    /// Attaches `mesh` with Embree's own triangle test only: the raw rate `caustic bench-rays` compares
+    /// against. Not robust for rays spawned on extreme slivers.
+    pub fn attach_mesh_unfiltered(&mut self, id: u32, mesh: &TriangleMesh) -> Result<(), AccelError> {
+        self.attach_mesh_with(id, mesh, false)
+    }
+
+    fn attach_mesh_with(&mut self, id: u32, mesh: &TriangleMesh, filtered: bool) -> Result<(), AccelError> {
         if mesh.indices.is_empty() {
             return Ok(());
         }
@@ -139,6 +150,9 @@ impl Scene {
         let g = GeometryHandle::new(&device, sys::RTCGeometryType::RTC_GEOMETRY_TYPE_TRIANGLE)?;
         let vertices: Vec<[f32; 4]> = mesh.positions.iter().map(|&p| padded(p)).collect();
         g.fill_indexed(&device, &vertices, sys::RTCFormat::RTC_FORMAT_UINT3, &mesh.indices)?;
+        if !filtered {
+            return self.attach(g, id);
+        }
         let data = Box::new(mesh.clone());
         let user = &*data as *const TriangleMesh as *mut c_void;
         // SAFETY: the geometry is live; `user` points to the boxed mesh, which `filtered_meshes` keeps at a

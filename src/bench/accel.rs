@@ -1,14 +1,13 @@
 //! The accelerator benchmark behind `caustic bench-accel`: build time, memory, and Mrays/s of every
 //! available backend for closest hits and occlusion, on coherent and incoherent rays, on 1 and all threads.
 
+use super::{median, rate};
 use crate::accel::{build, Accel, Backend, Octree};
 use crate::geometry::{Aabb, Frame, Geometry, Ray, Shape, TriangleMesh};
 use crate::sampling::square_to_uniform_sphere;
 use glam::{Vec2, Vec3};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
-use rayon::prelude::*;
-use std::hint::black_box;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -80,6 +79,9 @@ pub enum BenchError {
         /// What went wrong.
         msg: String,
     },
+    /// An accelerator could not be built.
+    #[error(transparent)]
+    Accel(#[from] crate::accel::AccelError),
     /// A thread pool could not be created.
     #[error("thread pool: {0}")]
     Pool(#[from] rayon::ThreadPoolBuildError),
@@ -123,25 +125,6 @@ fn incoherent_rays(b: &Aabb, n: usize, seed: u64) -> Vec<Ray> {
             Ray::new(o, square_to_uniform_sphere(Vec2::new(rng.random(), rng.random())))
         })
         .collect()
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
-}
-
-/// Median Mrays/s of `f` over `rays` on the current pool, after one warm-up pass.
-fn rate(rays: &[Ray], reps: usize, f: impl Fn(&Ray) -> bool + Sync) -> f64 {
-    let pass = || black_box(rays.par_iter().with_min_len(256).filter(|r| f(r)).count());
-    pass();
-    let times = (0..reps.max(1))
-        .map(|_| {
-            let t = Instant::now();
-            pass();
-            t.elapsed().as_secs_f64()
-        })
-        .collect();
-    rays.len() as f64 / median(times).max(1e-12) / 1e6
 }
 
 /// Median build time (ms) and the last accelerator built, with its memory if known.

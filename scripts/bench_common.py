@@ -1,0 +1,72 @@
+"""What the benchmark scripts share: the scene list, Mitsuba and caustic renders, reference lookup."""
+import json, os, subprocess, sys, time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from imgcompare import np, mi  # noqa: E402
+
+BIN = os.path.join(ROOT, "target", "release", "caustic")
+REF_DIR = os.path.join(ROOT, "bench", "references")
+
+# name: (scene file, caustic region (x0, y0, x1, y1) in pixels of the 256x192 image, or None).
+# The region is the floor under the glass sphere, where its caustic lands.
+SCENES = {
+    "cornell_diffuse": ("scenes/cornell_diffuse.xml", None),
+    "cornell_glass": ("scenes/cornell_mitsuba.xml", (150, 166, 174, 180)),
+    "cubes": ("scenes/cornell_cubes.xml", None),
+    "suzanne": ("scenes/cornell_suzanne.xml", None),
+    "bunny": ("scenes/cornell_bunny.xml", None),
+    "dragon": ("scenes/cornell_dragon.xml", None),
+    "glass_bunny": ("scenes/glass_bunny.xml", (96, 150, 170, 190)),
+}
+# Scenes whose dielectrics make caustic (Schlick's Fresnel) and Mitsuba (exact Fresnel) converge to
+# slightly different images: each renderer is measured against its own reference there.
+DIELECTRIC = {"cornell_glass", "glass_bunny"}
+
+
+def scene_path(name):
+    return os.path.join(ROOT, SCENES[name][0])
+
+
+def mitsuba_params(name, spp, sampler):
+    text = open(scene_path(name)).read()
+    params = {"spp": spp, "sampler": sampler}
+    if '"$integrator"' in text:
+        params["integrator"] = "path"
+    return params
+
+
+def mitsuba_load(variant, name, spp, sampler="independent"):
+    mi.set_variant(variant)
+    return mi.load_file(scene_path(name), **mitsuba_params(name, spp, sampler))
+
+
+def mitsuba_render(scene, spp, seed):
+    """Renders an already loaded scene; returns (image, seconds). `np.array` waits for the result."""
+    t0 = time.perf_counter()
+    img = np.array(mi.render(scene, seed=seed, spp=spp))[..., :3].astype(np.float64)
+    return img, time.perf_counter() - t0
+
+
+def caustic_render(name, integrator, spp, seed, out, stats, sampler="independent", extra=()):
+    cmd = [BIN, "render", scene_path(name), "-o", out, "--integrator", integrator, "--spp", str(spp),
+           "--seed", str(seed), "--sampler", sampler, "--quiet", "--stats-json", stats, *extra]
+    t0 = time.perf_counter()
+    subprocess.check_call(cmd)
+    wall = time.perf_counter() - t0
+    return cmd, wall, json.load(open(stats))
+
+
+def write_exr(path, img):
+    """Writes an RGB image as a half-float EXR."""
+    bmp = mi.Bitmap(img.astype(np.float32), mi.Bitmap.PixelFormat.RGB)
+    bmp.convert(mi.Bitmap.PixelFormat.RGB, mi.Struct.Type.Float16, False).write(path)
+
+
+def reference(name, family):
+    """The stored reference of `name` for `family` ("caustic" or "mitsuba"), falling back to Mitsuba's
+    where the two renderers agree."""
+    from imgcompare import read_exr
+    own = os.path.join(REF_DIR, f"{name}.{family}.exr")
+    path = own if os.path.exists(own) else os.path.join(REF_DIR, f"{name}.mitsuba.exr")
+    return read_exr(path), os.path.relpath(path, ROOT)

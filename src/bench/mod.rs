@@ -1,0 +1,32 @@
+//! The benchmarks behind `caustic bench-accel` (backends on bare meshes) and `caustic bench-rays`
+//! (the renderer's own rays replayed through every backend and through raw Embree).
+
+mod accel;
+mod rays;
+
+pub use accel::{accel_bench, format_markdown, AccelBenchOptions, AccelBenchRow, BenchError};
+pub use rays::{ray_bench, RayBenchOptions, RayBenchReport, RayBenchRow};
+
+use rayon::prelude::*;
+use std::hint::black_box;
+use std::time::Instant;
+
+/// Median of a list (NaN when empty).
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+}
+
+/// Median Mrays/s of `f` over `rays` on the current pool, after one warm-up pass.
+fn rate<T: Sync>(rays: &[T], reps: usize, f: impl Fn(&T) -> bool + Sync) -> f64 {
+    let pass = || black_box(rays.par_iter().with_min_len(256).filter(|r| f(r)).count());
+    pass();
+    let times = (0..reps.max(1))
+        .map(|_| {
+            let t = Instant::now();
+            pass();
+            t.elapsed().as_secs_f64()
+        })
+        .collect();
+    rays.len() as f64 / median(times).max(1e-12) / 1e6
+}

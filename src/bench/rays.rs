@@ -1,0 +1,244 @@
+//! `caustic bench-rays`: how close the renderer gets to Embree's own single-ray rate.
+//!
+//! The rays are the renderer's: a path-traced pass over the scene's camera records every closest-hit and
+//! shadow query it makes, and those queries are then replayed through raw Embree (`rtcIntersect1` and
+//! `rtcOccluded1` on the scene's geometry, with Embree's own triangle test and no filter), through our
+//! Embree backend (with the robustness filter) and through the octree. The renderer's own rate, which
+//! includes shading, sampling and film work, is `rays / render time` of a full render.
+
+use super::{median, rate, BenchError};
+use crate::accel::{self, Accel, AccelError, Backend};
+use crate::geometry::{Hit, Ray};
+use crate::integrator::{Integrator, PathTracer};
+use crate::render::{render, RenderOptions};
+use crate::sampler::SamplerKind;
+use crate::scene::desc::SceneDesc;
+use crate::scene::render_scene::RenderScene;
+use std::sync::{Arc, Mutex};
+use std::time::Instant;
+
+/// What to measure.
+#[derive(Clone, Debug)]
+pub struct RayBenchOptions {
+    /// Samples per pixel of the recording pass.
+    pub spp: u32,
+    /// At most this many queries are recorded.
+    pub max_rays: usize,
+    /// Timed repetitions; the median is reported.
+    pub repetitions: usize,
+}
+
+impl Default for RayBenchOptions {
+    fn default() -> Self {
+        Self { spp: 1, max_rays: 2_000_000, repetitions: 5 }
+    }
+}
+
+/// One backend at one thread count.
+#[derive(Clone, Debug)]
+pub struct RayBenchRow {
+    /// `embree-raw`, `embree` or `octree`.
+    pub backend: String,
+    /// Threads used.
+    pub threads: usize,
+    /// Median build time with all threads, milliseconds.
+    pub build_ms: f64,
+    /// Closest-hit queries, Mrays/s.
+    pub closest: f64,
+    /// Shadow queries, Mrays/s.
+    pub occluded: f64,
+    /// Both, in the renderer's proportion, Mrays/s.
+    pub mixed: f64,
+}
+
+/// The measurement of one scene.
+#[derive(Clone, Debug)]
+pub struct RayBenchReport {
+    /// Closest-hit queries recorded.
+    pub closest_rays: usize,
+    /// Shadow queries recorded.
+    pub shadow_rays: usize,
+    /// One row per backend and thread count.
+    pub rows: Vec<RayBenchRow>,
+}
+
+/// A query the renderer made.
+#[derive(Clone, Copy)]
+struct Query {
+    ray: Ray,
+    t_max: f32,
+}
+
+/// Wraps an accelerator and keeps the first `cap` queries of each kind.
+struct Recorder {
+    inner: Box<dyn Accel>,
+    cap: usize,
+    closest: Mutex<Vec<Query>>,
+    shadow: Mutex<Vec<Query>>,
+}
+
+impl Recorder {
+    fn keep(&self, list: &Mutex<Vec<Query>>, ray: &Ray, t_max: f32) {
+        let mut l = list.lock().unwrap_or_else(|e| e.into_inner());
+        if l.len() < self.cap {
+            l.push(Query { ray: *ray, t_max });
+        }
+    }
+}
+
+impl Accel for Recorder {
+    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
+        self.keep(&self.closest, ray, t_max);
+        self.inner.intersect(ray, t_max)
+    }
+
+    fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+        self.keep(&self.shadow, ray, t_max);
+        self.inner.occluded(ray, t_max)
+    }
+
+    fn name(&self) -> &'static str {
+        self.inner.name()
+    }
+}
+
+/// Records the path tracer's queries on `desc` and replays them through every backend on 1 and all threads.
+pub fn ray_bench(desc: &SceneDesc, opts: &RayBenchOptions) -> Result<RayBenchReport, BenchError> {
+    let mut scene = RenderScene::build(desc, Backend::Octree).map_err(accel_err)?;
+    let geometry = scene.geometry.clone();
+    let recorder = Arc::new(Recorder {
+        inner: accel::build(Backend::Octree, &geometry).map_err(accel_err)?,
+        cap: opts.max_rays / 2,
+        closest: Mutex::new(Vec::new()),
+        shadow: Mutex::new(Vec::new()),
+    });
+    scene.accel = Box::new(Shared(recorder.clone()));
+    let integrator: Arc<dyn Integrator> = Arc::new(PathTracer { max_depth: -1, rr_depth: 5 });
+    let ropts = RenderOptions {
+        spp: opts.spp.max(1),
+        first_sample: 0,
+        time_limit: None,
+        seed: 1,
+        sampler: SamplerKind::Independent,
+        antialias: true,
+        filter: desc.camera.filter,
+        clamp: None,
+    };
+    render(&scene, &mut |_| integrator.clone(), &ropts, None);
+    drop(scene);
+    let take = |m: &Mutex<Vec<Query>>| std::mem::take(&mut *m.lock().unwrap_or_else(|e| e.into_inner()));
+    let (closest, shadow) = (take(&recorder.closest), take(&recorder.shadow));
+
+    let all = rayon::current_num_threads();
+    let pools: Vec<_> = [1, all]
+        .into_iter()
+        .take(if all > 1 { 2 } else { 1 })
+        .map(|n| rayon::ThreadPoolBuilder::new().num_threads(n).build().map(|p| (n, p)))
+        .collect::<Result<_, _>>()?;
+    let mut rows = Vec::new();
+    for name in ["embree-raw", "embree", "octree"] {
+        let mut times = Vec::new();
+        let mut built = None;
+        for _ in 0..opts.repetitions.max(1) {
+            let t = Instant::now();
+            let a = match name {
+                #[cfg(feature = "embree")]
+                "embree-raw" => {
+                    Some(Box::new(accel::embree::EmbreeAccel::unfiltered(&geometry).map_err(accel_err)?)
+                        as Box<dyn Accel>)
+                }
+                "embree" if cfg!(feature = "embree") => {
+                    Some(accel::build(Backend::Embree, &geometry).map_err(accel_err)?)
+                }
+                "octree" => Some(accel::build(Backend::Octree, &geometry).map_err(accel_err)?),
+                _ => None,
+            };
+            times.push(t.elapsed().as_secs_f64() * 1e3);
+            built = a;
+        }
+        let Some(a) = built else { continue };
+        let a = a.as_ref();
+        let build_ms = median(times);
+        for (threads, pool) in &pools {
+            let reps = opts.repetitions;
+            let row = pool.install(|| {
+                let c = rate(&closest, reps, |q| a.intersect(&q.ray, q.t_max).is_some());
+                let o = rate(&shadow, reps, |q| a.occluded(&q.ray, q.t_max));
+                let n = (closest.len() + shadow.len()) as f64;
+                // Harmonic mix: the time of both sets over their total count.
+                let secs = closest.len() as f64 / c.max(1e-12) + shadow.len() as f64 / o.max(1e-12);
+                RayBenchRow {
+                    backend: name.to_string(),
+                    threads: *threads,
+                    build_ms,
+                    closest: c,
+                    occluded: o,
+                    mixed: n / secs.max(1e-12),
+                }
+            });
+            rows.push(row);
+        }
+    }
+    Ok(RayBenchReport { closest_rays: closest.len(), shadow_rays: shadow.len(), rows })
+}
+
+/// Lets the render loop own a handle to the recorder the benchmark reads afterwards.
+struct Shared(Arc<Recorder>);
+
+impl Accel for Shared {
+    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
+        self.0.intersect(ray, t_max)
+    }
+
+    fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+        self.0.occluded(ray, t_max)
+    }
+
+    fn name(&self) -> &'static str {
+        self.0.name()
+    }
+}
+
+fn accel_err(e: AccelError) -> BenchError {
+    BenchError::Accel(e)
+}
+
+impl RayBenchReport {
+    /// The rows as a Markdown table.
+    pub fn markdown(&self) -> String {
+        let mut s = format!(
+            "{} closest-hit and {} shadow queries recorded from a path-traced pass.\n\n\
+             | backend | threads | build (ms) | closest Mrays/s | shadow Mrays/s | mixed Mrays/s |\n\
+             |---|---:|---:|---:|---:|---:|\n",
+            self.closest_rays, self.shadow_rays
+        );
+        for r in &self.rows {
+            s += &format!(
+                "| {} | {} | {:.1} | {:.2} | {:.2} | {:.2} |\n",
+                r.backend, r.threads, r.build_ms, r.closest, r.occluded, r.mixed
+            );
+        }
+        s
+    }
+
+    /// The report as JSON.
+    pub fn json(&self) -> String {
+        let rows: Vec<String> = self
+            .rows
+            .iter()
+            .map(|r| {
+                format!(
+                    "{{\"backend\": \"{}\", \"threads\": {}, \"build_ms\": {:.3}, \"closest_mrays\": {:.4}, \
+                     \"shadow_mrays\": {:.4}, \"mixed_mrays\": {:.4}}}",
+                    r.backend, r.threads, r.build_ms, r.closest, r.occluded, r.mixed
+                )
+            })
+            .collect();
+        format!(
+            "{{\"closest_rays\": {}, \"shadow_rays\": {}, \"rows\": [{}]}}\n",
+            self.closest_rays,
+            self.shadow_rays,
+            rows.join(", ")
+        )
+    }
+}
