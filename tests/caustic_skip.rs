@@ -1,5 +1,5 @@
-//! Scenes that need no caustic photons trace none: no specular surface, term 5 off, zero photons, no
-//! light, or casters that no light reaches.
+//! Scenes that need no caustic photons trace none: no specular surface, terms 4 and 5 off, zero photons,
+//! no light, or casters that no light reaches.
 
 use caustic::accel::Backend;
 use caustic::geometry::{Quad, Shape};
@@ -29,7 +29,9 @@ fn scenes_without_caustics_trace_no_photons() {
     assert_eq!(skip_of(&cornell_box(8, 8, 1), &params), Some(Skip::NoSpecular));
     let glass = glass_sphere_caustic(8, 8, 1);
     assert_eq!(skip_of(&glass, &params), None);
-    assert_eq!(skip_of(&glass, &FiveTermDesc { terms: 0b01111, ..params.clone() }), Some(Skip::TermOff));
+    assert_eq!(skip_of(&glass, &FiveTermDesc { terms: 0b00111, ..params.clone() }), Some(Skip::TermOff));
+    // Term 4 looks caustics up at diffuse surfaces seen through specular ones.
+    assert_eq!(skip_of(&glass, &FiveTermDesc { terms: 0b01000, ..params.clone() }), None);
     assert_eq!(skip_of(&glass, &FiveTermDesc { caustic_photons: 0, ..params.clone() }), Some(Skip::NoPhotons));
     let mut dark = glass.clone();
     dark.shapes[2].emitter = None;

@@ -53,7 +53,8 @@ pub struct CausticPass {
 /// Why a scene builds no caustic photon map.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Skip {
-    /// Term 5 is not rendered.
+    /// Neither term 5 nor term 4 (which looks caustics up where it sees diffuse surfaces through specular
+    /// ones) is rendered.
     TermOff,
     /// The photon count is zero.
     NoPhotons,
@@ -68,7 +69,7 @@ pub enum Skip {
 impl fmt::Display for Skip {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
-            Skip::TermOff => "skipped: term 5 not rendered",
+            Skip::TermOff => "skipped: terms 4 and 5 not rendered",
             Skip::NoPhotons => "skipped: zero caustic photons requested",
             Skip::NoLight => "skipped: no light",
             Skip::NoSpecular => "skipped: no specular or refractive surface",
@@ -95,7 +96,7 @@ impl Default for TraceOptions {
 
 /// Decides whether the scene needs caustic photons and finds the casters to aim at.
 pub fn plan(scene: &RenderScene, params: &FiveTermDesc, seed: u64) -> Result<Casters, Skip> {
-    if params.terms & (1 << 4) == 0 {
+    if params.terms & 0b11000 == 0 {
         return Err(Skip::TermOff);
     }
     if params.caustic_photons == 0 {
