@@ -7,9 +7,11 @@
 mod brute;
 #[cfg(feature = "embree")]
 pub mod embree;
+mod hints;
 mod octree;
 
 pub use brute::BruteForce;
+pub use hints::{BuildHints, BuildQuality, HIGH_RAYS_PER_PRIMITIVE, LOW_RAYS_PER_PRIMITIVE};
 pub use octree::Octree;
 
 use crate::geometry::{intersect, Geometry, Hit, Ray, Shape};
@@ -27,6 +29,14 @@ pub trait Accel: Send + Sync {
     fn occluded(&self, ray: &Ray, t_max: f32) -> bool;
     /// Short backend name for logs and summaries.
     fn name(&self) -> &'static str;
+    /// The BVH build quality, for backends that have one.
+    fn build_quality(&self) -> Option<BuildQuality> {
+        None
+    }
+    /// User geometries attached (Embree: one per sphere), for backends that have them.
+    fn user_geometries(&self) -> Option<usize> {
+        None
+    }
 }
 
 /// Which accelerator to build.
@@ -74,11 +84,18 @@ pub enum AccelError {
     Embree(String),
 }
 
-/// Builds the accelerator `backend` over `geometry`.
+/// Builds the accelerator `backend` over `geometry` with default hints.
 pub fn build(backend: Backend, geometry: &Geometry) -> Result<Box<dyn Accel>, AccelError> {
+    build_with(backend, geometry, &BuildHints::default())
+}
+
+/// Builds the accelerator `backend` over `geometry`, using what `hints` say about the render.
+pub fn build_with(backend: Backend, geometry: &Geometry, hints: &BuildHints) -> Result<Box<dyn Accel>, AccelError> {
+    #[cfg(not(feature = "embree"))]
+    let _ = hints;
     match backend {
         #[cfg(feature = "embree")]
-        Backend::Embree => Ok(Box::new(embree::EmbreeAccel::new(geometry)?)),
+        Backend::Embree => Ok(Box::new(embree::EmbreeAccel::with_hints(geometry, hints)?)),
         #[cfg(not(feature = "embree"))]
         Backend::Embree => Err(AccelError::EmbreeUnavailable),
         Backend::Octree => Ok(Box::new(Octree::new(geometry))),

@@ -4,9 +4,10 @@
 //! [`Scene::commit`] into a [`CommittedScene`], the only type that answers queries. Geometry ID is the
 //! shape's index in [`Geometry::shapes`], so hits mean the same as in every other backend: meshes are
 //! triangle geometry, quads quad geometry (whose u, v are the parallelogram coordinates), spheres user
-//! geometry calling the shared analytic test.
+//! geometry calling the shared analytic test. A scene without spheres has no user geometry.
 
 mod device;
+mod empty;
 mod filter;
 mod query;
 mod scene;
@@ -15,8 +16,9 @@ mod sphere;
 pub use device::Device;
 pub use scene::{CommittedScene, Scene};
 
-use super::{Accel, AccelError};
-use crate::geometry::{Geometry, Hit, Ray, Shape};
+use super::{Accel, AccelError, BuildHints, BuildQuality};
+use crate::geometry::{Aabb, Geometry, Hit, Ray, Shape};
+use glam::Vec3;
 
 /// The Embree accelerator over one [`Geometry`].
 pub struct EmbreeAccel {
@@ -24,22 +26,51 @@ pub struct EmbreeAccel {
 }
 
 impl EmbreeAccel {
-    /// Builds Embree's BVH over `geometry`.
+    /// Builds Embree's BVH over `geometry` with Embree's default build quality, medium.
     pub fn new(geometry: &Geometry) -> Result<Self, AccelError> {
+        Self::with_hints(geometry, &BuildHints::default())
+    }
+
+    /// Builds Embree's BVH over `geometry` with the build quality `hints` choose for its primitive count.
+    pub fn with_hints(geometry: &Geometry, hints: &BuildHints) -> Result<Self, AccelError> {
         let device = Device::new()?;
         let mut scene = Scene::new(&device)?;
-        for (i, shape) in geometry.shapes.iter().enumerate() {
-            let id = u32::try_from(i)
+        scene.set_build_quality(hints.quality_for(geometry.prim_count() as u64))?;
+        let id_of = |i: usize| {
+            u32::try_from(i)
                 .ok()
                 .filter(|&id| id != embree_sys::RTC_INVALID_GEOMETRY_ID)
-                .ok_or_else(|| AccelError::Embree(format!("too many shapes ({})", geometry.shapes.len())))?;
+                .ok_or_else(|| AccelError::Embree(format!("too many shapes ({})", geometry.shapes.len())))
+        };
+        for (i, shape) in geometry.shapes.iter().enumerate() {
+            let id = id_of(i)?;
             match shape {
                 Shape::Mesh(m) => scene.attach_mesh(id, m)?,
                 Shape::Sphere(s) => scene.attach_sphere(id, *s)?,
                 Shape::Quad(q) => scene.attach_quad(id, q)?,
             }
         }
+        let has_sphere = geometry.shapes.iter().any(|s| matches!(s, Shape::Sphere(_)));
+        if hints.force_user_geometry && !has_sphere {
+            let b = geometry.bounds();
+            let b = if b.min.cmple(b.max).all() && b.min.is_finite() && b.max.is_finite() {
+                b
+            } else {
+                Aabb::new(Vec3::NEG_ONE, Vec3::ONE)
+            };
+            scene.attach_empty_user(id_of(geometry.shapes.len())?, b)?;
+        }
         Ok(Self { scene: scene.commit()? })
+    }
+
+    /// The build quality the BVH was built with.
+    pub fn build_quality(&self) -> BuildQuality {
+        self.scene.build_quality()
+    }
+
+    /// User geometries attached: one per sphere, plus the empty one `force_user_geometry` may add.
+    pub fn user_geometries(&self) -> usize {
+        self.scene.user_geometries()
     }
 }
 
@@ -54,5 +85,13 @@ impl Accel for EmbreeAccel {
 
     fn name(&self) -> &'static str {
         "embree"
+    }
+
+    fn build_quality(&self) -> Option<BuildQuality> {
+        Some(self.scene.build_quality())
+    }
+
+    fn user_geometries(&self) -> Option<usize> {
+        Some(self.scene.user_geometries())
     }
 }

@@ -1,9 +1,9 @@
 //! Embree scenes: an editable [`Scene`] that a commit turns into the queryable [`CommittedScene`].
 
 use super::device::Device;
-use super::{filter, sphere};
-use crate::accel::AccelError;
-use crate::geometry::{Hit, Quad, Ray, Sphere, TriangleMesh};
+use super::{empty, filter, sphere};
+use crate::accel::{AccelError, BuildQuality};
+use crate::geometry::{Aabb, Hit, Quad, Ray, Sphere, TriangleMesh};
 use embree_sys as sys;
 use embree_sys::RTC_INVALID_GEOMETRY_ID;
 use glam::Vec3;
@@ -12,6 +12,9 @@ use std::ffi::c_void;
 /// Vertex stride in bytes: a float3 padded to 16, so every vertex (the last one included) can be read
 /// with one 16-byte SSE load, as Embree requires of vertex buffers.
 const VERTEX_STRIDE: usize = 16;
+
+/// Bounds, closest-hit and occlusion callbacks of a user geometry.
+type UserCallbacks = (sys::RTCBoundsFunction, sys::RTCIntersectFunctionN, sys::RTCOccludedFunctionN);
 
 /// Owns a geometry handle until it is attached (the scene then holds its own reference).
 struct GeometryHandle(sys::RTCGeometry);
@@ -85,6 +88,11 @@ struct SceneInner {
     /// User data of the mesh filters (see [`filter`]); freed only after the scene is released.
     #[allow(clippy::vec_box, reason = "each mesh's address is a filter's user pointer and must not move")]
     filtered_meshes: Vec<Box<TriangleMesh>>,
+    /// User data of the empty user geometries (see [`empty`]); freed only after the scene is released.
+    #[allow(clippy::vec_box, reason = "each box's address is a callback's user pointer and must not move")]
+    empty_boxes: Vec<Box<Aabb>>,
+    /// Build quality of the scene and of each geometry attached after it was set.
+    quality: BuildQuality,
     /// Dropped last: the device outlives the scene.
     device: Device,
 }
@@ -102,7 +110,7 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// A new empty scene on `device`, robust traversal, medium build quality.
+    /// A new empty scene on `device`, robust traversal, medium build quality (see [`Scene::set_build_quality`]).
     pub fn new(device: &Device) -> Result<Self, AccelError> {
         // SAFETY: the device is live.
         let raw = unsafe { sys::rtcNewScene(device.raw()) };
@@ -110,16 +118,33 @@ impl Scene {
         if raw.is_null() {
             return Err(AccelError::Embree("could not create a scene".into()));
         }
-        let inner = SceneInner { raw, spheres: Vec::new(), filtered_meshes: Vec::new(), device: device.clone() };
+        let inner = SceneInner {
+            raw,
+            spheres: Vec::new(),
+            filtered_meshes: Vec::new(),
+            empty_boxes: Vec::new(),
+            quality: BuildQuality::Medium,
+            device: device.clone(),
+        };
         // SAFETY: the scene is live and not yet committed.
         unsafe { sys::rtcSetSceneFlags(raw, sys::RTCSceneFlags::RTC_SCENE_FLAG_ROBUST) };
         Ok(Self { inner })
+    }
+
+    /// Sets the build quality of the scene and of the geometries attached from now on (Embree uses the
+    /// latter only in the two-level structure of a low-quality scene).
+    pub fn set_build_quality(&mut self, quality: BuildQuality) -> Result<(), AccelError> {
+        self.inner.quality = quality;
+        // SAFETY: the scene is live and not yet committed.
+        unsafe { sys::rtcSetSceneBuildQuality(self.inner.raw, rtc_quality(quality)) };
+        self.inner.device.check("setting the build quality")
     }
 
     fn attach(&mut self, geometry: GeometryHandle, id: u32) -> Result<(), AccelError> {
         debug_assert!(id != RTC_INVALID_GEOMETRY_ID);
         // SAFETY: scene and geometry are live; `id` is unused in this scene (one id per shape index).
         unsafe {
+            sys::rtcSetGeometryBuildQuality(geometry.0, rtc_quality(self.inner.quality));
             sys::rtcCommitGeometry(geometry.0);
             sys::rtcAttachGeometryByID(self.inner.raw, geometry.0, id);
         }
@@ -161,22 +186,49 @@ impl Scene {
         self.attach(g, id)
     }
 
-    /// Attaches `sphere` as one-primitive user geometry with geometry ID `id`.
-    pub fn attach_sphere(&mut self, id: u32, sphere: Sphere) -> Result<(), AccelError> {
-        let device = self.inner.device.clone();
-        let g = GeometryHandle::new(&device, sys::RTCGeometryType::RTC_GEOMETRY_TYPE_USER)?;
-        let data = Box::new(sphere);
-        let user = &*data as *const Sphere as *mut c_void;
-        // SAFETY: the geometry is live; `user` points to the boxed sphere, which `self.inner.spheres` keeps
-        // at a fixed heap address until after the scene (and with it the geometry) is released.
+    /// A one-primitive user geometry whose callbacks receive `user`.
+    ///
+    /// # Safety
+    /// `user` must point to data the callbacks can read, kept at a fixed address until after the scene (and
+    /// with it the geometry) is released.
+    unsafe fn new_user_geometry(
+        &self,
+        user: *mut c_void,
+        callbacks: UserCallbacks,
+    ) -> Result<GeometryHandle, AccelError> {
+        let g = GeometryHandle::new(&self.inner.device, sys::RTCGeometryType::RTC_GEOMETRY_TYPE_USER)?;
+        let (bounds, intersect, occluded) = callbacks;
+        // SAFETY: the geometry is live; the caller keeps `user` valid for as long as the geometry.
         unsafe {
             sys::rtcSetGeometryUserPrimitiveCount(g.0, 1);
             sys::rtcSetGeometryUserData(g.0, user);
-            sys::rtcSetGeometryBoundsFunction(g.0, Some(sphere::bounds), std::ptr::null_mut());
-            sys::rtcSetGeometryIntersectFunction(g.0, Some(sphere::intersect));
-            sys::rtcSetGeometryOccludedFunction(g.0, Some(sphere::occluded));
+            sys::rtcSetGeometryBoundsFunction(g.0, bounds, std::ptr::null_mut());
+            sys::rtcSetGeometryIntersectFunction(g.0, intersect);
+            sys::rtcSetGeometryOccludedFunction(g.0, occluded);
         }
+        Ok(g)
+    }
+
+    /// Attaches `sphere` as one-primitive user geometry with geometry ID `id`.
+    pub fn attach_sphere(&mut self, id: u32, sphere: Sphere) -> Result<(), AccelError> {
+        let data = Box::new(sphere);
+        let callbacks = (Some(sphere::bounds as _), Some(sphere::intersect as _), Some(sphere::occluded as _));
+        // SAFETY: `user` is the boxed sphere, which `self.inner.spheres` keeps at a fixed heap address until
+        // after the scene is released.
+        let g = unsafe { self.new_user_geometry(&*data as *const Sphere as *mut c_void, callbacks)? };
         self.inner.spheres.push(data);
+        self.attach(g, id)
+    }
+
+    /// Attaches, with geometry ID `id`, a one-primitive user geometry covering `bounds` that never reports
+    /// a hit (see [`empty`]).
+    pub fn attach_empty_user(&mut self, id: u32, bounds: Aabb) -> Result<(), AccelError> {
+        let data = Box::new(bounds);
+        let callbacks = (Some(empty::bounds as _), Some(empty::intersect as _), Some(empty::occluded as _));
+        // SAFETY: `user` is the boxed box, which `self.inner.empty_boxes` keeps at a fixed heap address until
+        // after the scene is released.
+        let g = unsafe { self.new_user_geometry(&*data as *const Aabb as *mut c_void, callbacks)? };
+        self.inner.empty_boxes.push(data);
         self.attach(g, id)
     }
 
@@ -201,6 +253,16 @@ unsafe impl Send for CommittedScene {}
 unsafe impl Sync for CommittedScene {}
 
 impl CommittedScene {
+    /// The build quality the BVH was built with.
+    pub fn build_quality(&self) -> BuildQuality {
+        self.inner.quality
+    }
+
+    /// User geometries attached: the spheres and any empty one.
+    pub fn user_geometries(&self) -> usize {
+        self.inner.spheres.len() + self.inner.empty_boxes.len()
+    }
+
     /// The closest hit on `(0, t_max)`; `None` for invalid rays (non-finite or zero direction), which
     /// Embree must never see.
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
@@ -227,6 +289,14 @@ impl CommittedScene {
         let mut r = rtc_ray(ray, t_max);
         super::query::occluded1(self.inner.raw, &mut r);
         r.tfar == f32::NEG_INFINITY
+    }
+}
+
+fn rtc_quality(q: BuildQuality) -> sys::RTCBuildQuality {
+    match q {
+        BuildQuality::Low => sys::RTCBuildQuality::RTC_BUILD_QUALITY_LOW,
+        BuildQuality::Medium => sys::RTCBuildQuality::RTC_BUILD_QUALITY_MEDIUM,
+        BuildQuality::High => sys::RTCBuildQuality::RTC_BUILD_QUALITY_HIGH,
     }
 }
 
