@@ -87,6 +87,8 @@ pub struct LightSet {
     pub lights: Vec<Light>,
     cdf: Vec<f32>,
     pmf: Vec<f32>,
+    /// The only light with power, which [`LightSet::pick`] returns without searching the CDF.
+    single: Option<usize>,
 }
 
 /// Scalar power used for light selection: the mean over the RGB channels.
@@ -112,7 +114,19 @@ impl LightSet {
                 acc
             })
             .collect();
-        Self { lights, cdf, pmf }
+        let mut with_power = (0..pmf.len()).filter(|&i| pmf[i] > 0.0);
+        let single = with_power.next().filter(|_| with_power.next().is_none());
+        Self { lights, cdf, pmf, single }
+    }
+
+    /// The same set, always picking by the CDF (`--no-skip light-pick`).
+    pub fn without_shortcut(self) -> Self {
+        Self { single: None, ..self }
+    }
+
+    /// The light [`LightSet::pick`] returns without a search, when only one light has power.
+    pub fn single(&self) -> Option<usize> {
+        self.single
     }
 
     /// True when no light can contribute.
@@ -122,7 +136,13 @@ impl LightSet {
 
     /// Picks a light with probability proportional to its power; returns its index, probability and the
     /// remapped uniform number.
+    ///
+    /// With one light of positive power the search is skipped: its pmf is `p / p = 1` and the lights
+    /// before it have CDF 0, so the CDF would return it with `u` itself, clamped as here.
     pub fn pick(&self, u: f32) -> Option<(usize, f32, f32)> {
+        if let Some(i) = self.single {
+            return Some((i, self.pmf[i], u.clamp(0.0, 1.0 - f32::EPSILON)));
+        }
         if self.is_empty() {
             return None;
         }
