@@ -15,9 +15,9 @@ fn main() {
     let desc = cornell_box(128, 128, spp);
     let scene = RenderScene::build(&desc, Backend::Brute).expect("scene");
     let it: Arc<dyn Integrator> = if which == "path" {
-        Arc::new(PathTracer { max_depth: -1, rr_depth: 5 })
+        Arc::new(PathTracer::new(-1, 5))
     } else {
-        Arc::new(FiveTerm { params: FiveTermDesc::default(), caustics: None })
+        Arc::new(FiveTerm::new(FiveTermDesc::default(), None))
     };
     let opts = RenderOptions {
         spp,

@@ -23,4 +23,5 @@ pub mod render;
 pub mod sampler;
 pub mod sampling;
 pub mod scene;
+pub mod skip;
 pub mod special;

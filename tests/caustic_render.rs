@@ -37,7 +37,7 @@ fn five_term(scene: &RenderScene, params: Option<&FiveTermDesc>, passes: u32, se
     let caustics = params.map(|p| ProgressiveCaustics::new(scene, p, seed).expect("the scene needs photons"));
     let mut make = |pass: u32| -> Arc<dyn Integrator> {
         let map = caustics.as_ref().map(|c| Arc::new(c.pass(scene, pass).0) as Arc<dyn CausticLookup>);
-        Arc::new(FiveTerm { params: base.clone(), caustics: map })
+        Arc::new(FiveTerm::new(base.clone(), map))
     };
     render(scene, &mut make, &options(passes * PASS_SPP, seed), None).0
 }
@@ -51,7 +51,7 @@ fn reference() -> &'static Reference {
     static REF: OnceLock<Reference> = OnceLock::new();
     REF.get_or_init(|| {
         let scene = RenderScene::build(&desc(), Backend::Brute).expect("scene");
-        let path: Arc<dyn Integrator> = Arc::new(PathTracer { max_depth: -1, rr_depth: 5 });
+        let path: Arc<dyn Integrator> = Arc::new(PathTracer::new(-1, 5));
         let film = render(&scene, &mut |_| path.clone(), &options(16384, 100), None).0;
         let sharp = FiveTermDesc { caustic_photons: 200_000, radius: Some(0.01), k_nearest: 0, ..Default::default() };
         let five = five_term(&scene, Some(&sharp), 1, 101);

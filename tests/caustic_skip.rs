@@ -1,13 +1,18 @@
 //! Scenes that need no caustic photons trace none: no specular surface, terms 4 and 5 off, zero photons,
-//! no light, or casters that no light reaches.
+//! no light, or casters that no light reaches. Forced (`--no-skip photons`), the pass is traced and the
+//! image is bit-identical; term 4 alone still gets the photon map it shares with term 5.
 
 use caustic::accel::Backend;
 use caustic::geometry::{Quad, Shape};
-use caustic::photon::{plan, trace_caustic_photons, ProgressiveCaustics, Skip};
+use caustic::integrator::{CausticLookup, FiveTerm, Integrator};
+use caustic::photon::{plan, plan_with, trace_caustic_photons, ProgressiveCaustics, Skip};
+use caustic::render::{render, RenderOptions};
 use caustic::scene::builtin::{cornell_box, glass_sphere_caustic};
-use caustic::scene::desc::{FiveTermDesc, SceneDesc, ShapeDesc};
+use caustic::scene::desc::{FiveTermDesc, IntegratorDesc, SceneDesc, ShapeDesc};
 use caustic::scene::render_scene::RenderScene;
 use glam::Vec3;
+use std::path::Path;
+use std::sync::Arc;
 
 fn skip_of(desc: &SceneDesc, params: &FiveTermDesc) -> Option<Skip> {
     let scene = RenderScene::build(desc, Backend::Brute).expect("scene");
@@ -36,7 +41,11 @@ fn scenes_without_caustics_trace_no_photons() {
     let mut dark = glass.clone();
     dark.shapes[2].emitter = None;
     assert_eq!(skip_of(&dark, &params), Some(Skip::NoLight));
-    // A diffuse wall between the light and the sphere: the sphere is unreachable.
+    assert_eq!(skip_of(&walled(&glass), &params), Some(Skip::Unreachable));
+}
+
+/// The glass sphere scene with a diffuse wall between the light and the sphere: a caster no light reaches.
+fn walled(glass: &SceneDesc) -> SceneDesc {
     let mut walled = glass.clone();
     let wall = Shape::Quad(Quad {
         origin: Vec3::new(-1.0, 0.0, -3.0),
@@ -44,5 +53,86 @@ fn scenes_without_caustics_trace_no_photons() {
         edge_v: Vec3::new(0.0, 0.0, 6.0),
     });
     walled.shapes.push(ShapeDesc { shape: wall, emitter: None, ..walled.shapes[0].clone() });
-    assert_eq!(skip_of(&walled, &params), Some(Skip::Unreachable));
+    walled
+}
+
+#[test]
+fn a_forced_photon_pass_is_traced_where_it_can_be() {
+    let params = FiveTermDesc { caustic_photons: 4_000, ..Default::default() };
+    let glass = glass_sphere_caustic(8, 8, 1);
+    let plan_of = |desc: &SceneDesc, p: &FiveTermDesc| {
+        let scene = RenderScene::build(desc, Backend::Brute).expect("scene");
+        plan_with(&scene, p, 1, true).map(|(casters, aim)| (casters.shapes, aim))
+    };
+    assert_eq!(plan_of(&cornell_box(8, 8, 1), &params), Ok((vec![], false)), "no caster: the whole lobe");
+    assert_eq!(plan_of(&walled(&glass), &params), Ok((vec![1], true)), "unreachable casters are aimed at");
+    assert_eq!(plan_of(&glass, &FiveTermDesc { terms: 0b00011, ..params.clone() }), Ok((vec![1], true)));
+    assert_eq!(plan_of(&glass, &FiveTermDesc { caustic_photons: 0, ..params.clone() }), Err(Skip::NoPhotons));
+    // Without a caster the forced pass emits photons and stores none.
+    let scene = RenderScene::build(&cornell_box(8, 8, 1), Backend::Brute).expect("scene");
+    let forced = ProgressiveCaustics::with_force(&scene, &params, 1, true).expect("forced");
+    let (map, traced) = forced.pass(&scene, 0);
+    assert_eq!((traced.emitted, traced.stored, map.map.len()), (4_000, 0, 0));
+}
+
+/// Renders `spp` samples with one photon map per pass when `caustics` has a plan.
+fn render_caustics(
+    scene: &RenderScene,
+    params: &FiveTermDesc,
+    caustics: Option<ProgressiveCaustics>,
+    spp: u32,
+) -> caustic::film::Film {
+    let mut make = |pass: u32| -> Arc<dyn Integrator> {
+        let map = caustics.as_ref().map(|c| Arc::new(c.pass(scene, pass).0) as Arc<dyn CausticLookup>);
+        Arc::new(FiveTerm::new(params.clone(), map))
+    };
+    let opts = RenderOptions {
+        spp,
+        first_sample: 0,
+        time_limit: None,
+        seed: 5,
+        antialias: true,
+        filter: caustic::scene::desc::FilterDesc::Box,
+        clamp: None,
+    };
+    render(scene, &mut make, &opts, None).0
+}
+
+#[test]
+fn a_forced_photon_pass_without_casters_leaves_the_image_bit_identical() {
+    let desc = cornell_box(12, 12, 1);
+    let params = FiveTermDesc { caustic_photons: 4_000, ..Default::default() };
+    let scene = RenderScene::build(&desc, Backend::Brute).expect("scene");
+    assert_eq!(ProgressiveCaustics::new(&scene, &params, 5).err(), Some(Skip::NoSpecular));
+    let skipped = render_caustics(&scene, &params, None, 20);
+    let forced = render_caustics(&scene, &params, ProgressiveCaustics::with_force(&scene, &params, 5, true).ok(), 20);
+    for y in 0..12 {
+        for x in 0..12 {
+            for g in 0..5 {
+                assert_eq!(skipped.group_mean(x, y, g), forced.group_mean(x, y, g), "({x}, {y}) term {}", g + 1);
+            }
+        }
+    }
+}
+
+#[test]
+fn term_4_alone_equals_term_4_of_the_full_render() {
+    // scenes/cornell.xml: the mirror sphere shows the caustic of the glass sphere, a term-4 path E S D S L.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/cornell.xml");
+    let defines = [("res_x", "16"), ("res_y", "12")].map(|(k, v)| (k.to_string(), v.to_string()));
+    let desc = caustic::scene::load_scene(&path, &defines).expect("cornell.xml");
+    let scene = RenderScene::build(&desc, Backend::Brute).expect("scene");
+    let IntegratorDesc::FiveTerm(base) = &desc.integrator else { panic!("a five-term scene") };
+    let full = FiveTermDesc { caustic_photons: 20_000, ..base.clone() };
+    let alone = FiveTermDesc { terms: 0b01000, ..full.clone() };
+    let a = render_caustics(&scene, &full, ProgressiveCaustics::new(&scene, &full, 5).ok(), 16);
+    let b = render_caustics(&scene, &alone, ProgressiveCaustics::new(&scene, &alone, 5).ok(), 16);
+    let mut caustic_pixels = 0;
+    for y in 0..12 {
+        for x in 0..12 {
+            assert_eq!(a.group_mean(x, y, 3), b.group_mean(x, y, 3), "term 4 at ({x}, {y})");
+            caustic_pixels += (a.group_mean(x, y, 3) != Default::default()) as u32;
+        }
+    }
+    assert!(caustic_pixels > 0, "term 4 is empty: the comparison would prove nothing");
 }

@@ -12,7 +12,7 @@ use std::sync::Arc;
 fn clamp_bounds_samples_only_when_asked() {
     let desc = cornell_box(16, 16, 0);
     let scene = RenderScene::build(&desc, Backend::Brute).expect("scene");
-    let it: Arc<dyn Integrator> = Arc::new(FiveTerm { params: FiveTermDesc::default(), caustics: None });
+    let it: Arc<dyn Integrator> = Arc::new(FiveTerm::new(FiveTermDesc::default(), None));
     let opts = |clamp| RenderOptions {
         spp: 8,
         first_sample: 0,

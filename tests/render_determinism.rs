@@ -70,7 +70,7 @@ fn progressive_caustic_ranges_merge_into_the_full_render() {
     let run = |first: u32, spp: u32| {
         let mut make = |pass: u32| -> Arc<dyn Integrator> {
             let (map, _) = caustics.pass(&scene, pass);
-            Arc::new(FiveTerm { params: params.clone(), caustics: Some(Arc::new(map)) })
+            Arc::new(FiveTerm::new(params.clone(), Some(Arc::new(map))))
         };
         let opts = RenderOptions {
             spp,

@@ -10,6 +10,7 @@ use crate::photon::{CausticTotals, ProgressiveCaustics};
 use crate::render::{render, RenderOptions};
 use crate::scene::desc::{FiveTermDesc, IntegratorDesc, PhotonFilter, SceneDesc};
 use crate::scene::render_scene::RenderScene;
+use crate::skip::{SkipKind, SkipSet};
 use clap::Args;
 use std::cell::{Cell, RefCell};
 use std::path::{Path, PathBuf};
@@ -83,6 +84,10 @@ pub struct RenderArgs {
     /// No progress bar and no summary.
     #[arg(short, long)]
     pub quiet: bool,
+    /// Turn skips off, for benchmarks: `all` or a comma list of photons, specular-shadow, light-pick,
+    /// user-geometry, terms, bvh-quality.
+    #[arg(long, value_name = "LIST", hide = true)]
+    pub no_skip: Option<String>,
 }
 
 fn usage(msg: impl Into<String>) -> CliError {
@@ -229,6 +234,7 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
         .clone()
         .unwrap_or_else(|| PathBuf::from(a.scene.file_stem().unwrap_or_default()).with_extension("exr"));
     check_output(&output)?;
+    let no_skip: SkipSet = a.no_skip.as_deref().map_or(Ok(SkipSet::NONE), str::parse).map_err(usage)?;
     let defines = parse_defines(&a.define)?;
     let mut desc = crate::scene::load_scene(&a.scene, &defines)?;
     apply_overrides(&mut desc, a)?;
@@ -243,36 +249,48 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
         }
         b.build().map_err(|e| usage(format!("cannot start threads: {e}")))?
     };
-    pool.install(|| render_loaded(a, &desc, backend, &output, wall, load_seconds, pool.current_num_threads()))
+    let threads = pool.current_num_threads();
+    pool.install(|| render_loaded(a, &desc, (backend, no_skip), &output, wall, load_seconds, threads))
 }
 
 #[allow(clippy::too_many_arguments)]
 fn render_loaded(
     a: &RenderArgs,
     desc: &SceneDesc,
-    backend: Backend,
+    (backend, no_skip): (Backend, SkipSet),
     output: &Path,
     wall: Instant,
     load_seconds: f64,
     threads: usize,
 ) -> Result<Summary, CliError> {
-    let scene = RenderScene::build(desc, backend)?;
+    let known_spp = (a.time.is_none() || a.spp.is_some()).then_some(desc.camera.spp);
+    let hints = crate::skip::build_hints(desc, known_spp);
+    let scene = RenderScene::build_with(desc, backend, &hints, no_skip)?;
     let totals = RefCell::new(CausticTotals::default());
     // Photon time spent inside the render loop (passes after the first), which its clock also counts.
     let in_loop = Cell::new(Duration::ZERO);
     let photons_note: Option<String>;
+    let mut photon_skip = None;
     let mut make: Box<dyn FnMut(u32) -> Arc<dyn Integrator> + '_> = match &desc.integrator {
         IntegratorDesc::Path { max_depth, rr_depth } => {
             photons_note = Some("not used by the path integrator".into());
-            let it: Arc<dyn Integrator> = Arc::new(PathTracer { max_depth: *max_depth, rr_depth: *rr_depth });
+            let it: Arc<dyn Integrator> = Arc::new(PathTracer { no_skip, ..PathTracer::new(*max_depth, *rr_depth) });
             Box::new(move |_| it.clone())
         }
         IntegratorDesc::FiveTerm(p) => {
             let start = Instant::now();
-            match ProgressiveCaustics::new(&scene, p, desc.camera.seed) {
+            // Terms computed despite not being asked for need the photon map too.
+            let computed = if no_skip.contains(SkipKind::Terms) {
+                FiveTermDesc { terms: 0b11111, ..p.clone() }
+            } else {
+                p.clone()
+            };
+            let force = no_skip.contains(SkipKind::PhotonPass);
+            match ProgressiveCaustics::with_force(&scene, &computed, desc.camera.seed, force) {
                 Err(skip) => {
                     photons_note = Some(skip.to_string());
-                    let it: Arc<dyn Integrator> = Arc::new(FiveTerm { params: p.clone(), caustics: None });
+                    photon_skip = Some(skip);
+                    let it: Arc<dyn Integrator> = Arc::new(FiveTerm { no_skip, ..FiveTerm::new(p.clone(), None) });
                     Box::new(move |_| it.clone())
                 }
                 Ok(caustics) => {
@@ -285,7 +303,7 @@ fn render_loaded(
                         if pass > 0 {
                             in_loop.set(in_loop.get() + traced.time);
                         }
-                        Arc::new(FiveTerm { params: params.clone(), caustics: Some(Arc::new(map)) })
+                        Arc::new(FiveTerm { no_skip, ..FiveTerm::new(params.clone(), Some(Arc::new(map))) })
                     })
                 }
             }
@@ -359,6 +377,13 @@ fn render_loaded(
         photons_stored: totals.stored,
         photons_wasted: totals.wasted,
         photon_passes: totals.passes,
+        skipped: crate::skip::record(&scene, &desc.integrator, photon_skip, no_skip)
+            .iter()
+            .map(|s| s.to_string())
+            .collect(),
+        bvh_quality: scene.accel.build_quality(),
+        primitives: scene.geometry.prim_count() as u64,
+        expected_rays: hints.expected_rays,
     };
     if let Some(path) = &a.stats_json {
         let json = serde_json::to_string_pretty(&summary)

@@ -1,5 +1,6 @@
 //! The end-of-render summary, printed for people and written as JSON for scripts.
 
+use crate::accel::BuildQuality;
 use serde::Serialize;
 
 /// One light in the summary.
@@ -66,6 +67,14 @@ pub struct Summary {
     pub photons_wasted: u64,
     /// Caustic photon passes traced.
     pub photon_passes: u32,
+    /// Work the scene did not need and the render left out, with why (`photon pass (no light)`, ...).
+    pub skipped: Vec<String>,
+    /// Embree's BVH build quality (`low`, `medium`, `high`); null for the octree.
+    pub bvh_quality: Option<BuildQuality>,
+    /// Primitives the accelerator was built over.
+    pub primitives: u64,
+    /// Rays the BVH choice expected the render to trace; null when unknown (a time budget).
+    pub expected_rays: Option<u64>,
 }
 
 impl Summary {
@@ -95,6 +104,12 @@ impl Summary {
             );
         }
         s += &format!("caustic photons: {}\n", self.photons);
+        let skipped = if self.skipped.is_empty() { "nothing".to_string() } else { self.skipped.join(", ") };
+        s += &format!("skipped: {skipped}\n");
+        if let Some(q) = self.bvh_quality {
+            let rays = self.expected_rays.map_or("an unknown number of".to_string(), |r| format!("{r:.1e}"));
+            s += &format!("bvh: {q} build quality ({} primitives, {rays} rays expected)\n", self.primitives);
+        }
         s
     }
 }

@@ -7,6 +7,10 @@ use crate::scene::desc::Rgb;
 use crate::scene::render_scene::Intersection;
 use glam::Vec3;
 
+/// Random-stream tag of the shadow rays forced at vertices without a diffuse lobe
+/// (`--no-skip specular-shadow`).
+pub(super) const FORCED_SHADOW: u64 = 0x5bec_5a0d;
+
 /// Light arriving at a point from one sampled point on a light.
 #[derive(Clone, Copy, Debug)]
 pub struct LightSample {

@@ -19,14 +19,18 @@
 //! Emission found after a diffuse vertex is never added: direct light is counted by the shadow rays,
 //! light through specular chains by the photon map. Each sub-estimator draws from its own random stream,
 //! so a term rendered alone is bit-identical to that term of a full render.
+//!
+//! Work the scene cannot use is skipped (see [`crate::skip`]): the estimators of terms not asked for, with
+//! the rays only they trace, and shadow rays from vertices without a diffuse lobe. `no_skip` forces both.
 
-use super::direct::sample_light;
+use super::direct::{sample_light, FORCED_SHADOW};
 use super::{Integrator, Tracer};
 use crate::bsdf::{Bsdf, Lobes, Transport};
 use crate::geometry::{Frame, Ray};
 use crate::sampler::SampleStream;
 use crate::scene::desc::{FiveTermDesc, Rgb};
 use crate::scene::render_scene::Intersection;
+use crate::skip::{SkipKind, SkipSet};
 use glam::Vec3;
 use std::sync::Arc;
 
@@ -46,6 +50,9 @@ pub struct FiveTerm {
     pub params: FiveTermDesc,
     /// The caustic photon map, when the scene has one.
     pub caustics: Option<Arc<dyn CausticLookup>>,
+    /// Skips turned off: [`SkipKind::Terms`] computes all five terms (those not asked for are then zeroed),
+    /// [`SkipKind::SpecularShadowRays`] traces shadow rays from specular vertices too.
+    pub no_skip: SkipSet,
 }
 
 /// A scattering point: the intersection with its shading frame, outgoing direction and BSDF.
@@ -69,8 +76,27 @@ impl<'a> Vertex<'a> {
 }
 
 impl FiveTerm {
-    fn on(&self, term: u8) -> bool {
+    /// The integrator for `params` with the photon map `caustics`, skipping all it can.
+    pub fn new(params: FiveTermDesc, caustics: Option<Arc<dyn CausticLookup>>) -> Self {
+        Self { params, caustics, no_skip: SkipSet::NONE }
+    }
+
+    fn asked(&self, term: u8) -> bool {
         self.params.terms & (1 << (term - 1)) != 0
+    }
+
+    /// True when term `term` is computed.
+    fn on(&self, term: u8) -> bool {
+        self.asked(term) || self.no_skip.contains(SkipKind::Terms)
+    }
+
+    /// With [`SkipKind::SpecularShadowRays`] off, the shadow rays of a vertex without a diffuse lobe: their
+    /// light meets the zero BSDF. They draw from a stream of their own, so the image is unchanged.
+    fn forced_shadow_rays(&self, tr: &mut Tracer, v: &Vertex, rng: &SampleStream) {
+        if self.no_skip.contains(SkipKind::SpecularShadowRays) {
+            let zero = self.direct(tr, v, &mut rng.child(FORCED_SHADOW));
+            debug_assert!(!(zero.max_element() > 0.0), "a vertex without a diffuse lobe reflected direct light");
+        }
     }
 
     /// Term 2 at one vertex: `shadow_rays` light samples through the diffuse lobes.
@@ -136,6 +162,8 @@ impl FiveTerm {
             let y = Vertex::new(tr, its, &ray);
             if y.has(Lobes::DIFFUSE) && !caustic_only {
                 result += throughput * self.diffuse_reflected(tr, &y, rng, depth + 1);
+            } else if !y.has(Lobes::DIFFUSE) {
+                self.forced_shadow_rays(tr, &y, rng);
             }
             match self.specular_step(&y, rng, &mut throughput, &mut specular) {
                 Some(r) => ray = r,
@@ -196,6 +224,8 @@ impl Integrator for FiveTerm {
                 } else if self.on(4) {
                     out[3] += throughput * self.diffuse_reflected(tr, &v, &mut vr.child(4), 1);
                 }
+            } else {
+                self.forced_shadow_rays(tr, &v, &vr);
             }
             if !need_chain && specular == 0 {
                 break;
@@ -203,6 +233,12 @@ impl Integrator for FiveTerm {
             match self.specular_step(&v, &mut vr.child(1), &mut throughput, &mut specular) {
                 Some(r) => ray = r,
                 None => break,
+            }
+        }
+        // Terms computed only because the skip was turned off are not part of the image.
+        if self.no_skip.contains(SkipKind::Terms) {
+            for term in (1..=5).filter(|&t| !self.asked(t)) {
+                out[term as usize - 1] = Rgb::ZERO;
             }
         }
     }

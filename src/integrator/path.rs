@@ -1,13 +1,16 @@
 //! Unbiased path tracing with next-event estimation and multiple importance sampling (Veach's thesis,
 //! chapter 9), with Mitsuba 3's `max_depth` / `rr_depth` meaning: the reference for the five-term split.
+//! Vertices without a diffuse lobe trace no shadow ray (their BSDF is zero for any light direction).
 
-use super::direct::{light_pdf, sample_light};
+use super::direct::{light_pdf, sample_light, FORCED_SHADOW};
 use super::{Integrator, Tracer};
-use crate::bsdf::{Lobes, Transport};
-use crate::geometry::Ray;
+use crate::bsdf::{Bsdf, Lobes, Transport};
+use crate::geometry::{Frame, Ray};
 use crate::sampler::SampleStream;
 use crate::sampling::power_heuristic;
 use crate::scene::desc::Rgb;
+use crate::scene::render_scene::Intersection;
+use crate::skip::{SkipKind, SkipSet};
 use glam::Vec3;
 
 /// Mitsuba's `path` integrator.
@@ -17,6 +20,34 @@ pub struct PathTracer {
     pub max_depth: i32,
     /// Depth from which Russian roulette may end paths.
     pub rr_depth: i32,
+    /// Skips turned off: [`SkipKind::SpecularShadowRays`] traces shadow rays from specular vertices too.
+    pub no_skip: SkipSet,
+}
+
+impl PathTracer {
+    /// Mitsuba's `path` with `max_depth` and `rr_depth`, skipping all it can.
+    pub fn new(max_depth: i32, rr_depth: i32) -> Self {
+        Self { max_depth, rr_depth, no_skip: SkipSet::NONE }
+    }
+
+    /// Next-event estimation at one vertex, weighted against BSDF sampling and scaled by `throughput`;
+    /// `None` when no light sample arrives or the BSDF is zero for it.
+    fn nee(
+        tracer: &mut Tracer,
+        v: (&Intersection, &Frame, Vec3, &dyn Bsdf),
+        throughput: Rgb,
+        rng: &mut SampleStream,
+    ) -> Option<Rgb> {
+        let (its, frame, wo, bsdf) = v;
+        let ls = sample_light(tracer, its, rng)?;
+        let wi = frame.to_local(ls.wi);
+        let f = bsdf.eval(wo, wi, Lobes::ALL);
+        if f == Rgb::ZERO {
+            return None;
+        }
+        let mis = if ls.delta { 1.0 } else { power_heuristic(ls.pdf, bsdf.pdf(wo, wi, Lobes::ALL)) };
+        Some(throughput * f * wi.z.abs() * ls.weight * mis)
+    }
 }
 
 impl Integrator for PathTracer {
@@ -52,16 +83,16 @@ impl Integrator for PathTracer {
             let bsdf = scene.bsdf(&its);
             let frame = its.sp.frame();
             let wo = frame.to_local(wo_world);
-            // Next-event estimation.
+            // Next-event estimation; forced at a vertex without a diffuse lobe, it meets the zero BSDF on a
+            // stream of its own.
+            let vertex = (&its, &frame, wo, bsdf);
             if bsdf.lobes().intersects(Lobes::DIFFUSE) {
-                if let Some(ls) = sample_light(tracer, &its, rng) {
-                    let wi = frame.to_local(ls.wi);
-                    let f = bsdf.eval(wo, wi, Lobes::ALL);
-                    if f != Rgb::ZERO {
-                        let mis = if ls.delta { 1.0 } else { power_heuristic(ls.pdf, bsdf.pdf(wo, wi, Lobes::ALL)) };
-                        result += throughput * f * wi.z.abs() * ls.weight * mis;
-                    }
+                if let Some(l) = Self::nee(tracer, vertex, throughput, rng) {
+                    result += l;
                 }
+            } else if self.no_skip.contains(SkipKind::SpecularShadowRays) {
+                let zero = Self::nee(tracer, vertex, throughput, &mut rng.child(FORCED_SHADOW));
+                debug_assert!(zero.is_none(), "a vertex without a diffuse lobe reflected direct light");
             }
             // BSDF sampling.
             let Some(bs) = bsdf.sample(wo, rng.next_1d(), rng.next_2d(), Lobes::ALL, Transport::Radiance) else {

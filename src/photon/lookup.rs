@@ -2,7 +2,7 @@
 //! lobes of the BSDF at the query point, one progressive pass at a time.
 
 use super::emit::Casters;
-use super::trace::{plan, trace_photons_with, CausticPass, Skip, TraceOptions};
+use super::trace::{plan_with, trace_photons_with, CausticPass, Skip, TraceOptions};
 use super::{EstimateParams, Gather, PhotonMap, ProgressiveRadius};
 use crate::bsdf::{Bsdf, Lobes};
 use crate::geometry::Frame;
@@ -52,6 +52,8 @@ impl CausticLookup for CausticMap {
 #[derive(Clone, Debug)]
 pub struct ProgressiveCaustics {
     casters: Casters,
+    /// Aim the photons at the casters (false for a forced pass without casters).
+    aim: bool,
     params: FiveTermDesc,
     r0: f32,
     seed: u64,
@@ -64,7 +66,13 @@ impl ProgressiveCaustics {
     /// casters' bounds (a caustic has the scale of its caster), capped at [`AUTO_RADIUS_SCENE`] of the
     /// scene's diagonal.
     pub fn new(scene: &RenderScene, params: &FiveTermDesc, seed: u64) -> Result<Self, Skip> {
-        let casters = plan(scene, params, seed)?;
+        Self::with_force(scene, params, seed, false)
+    }
+
+    /// [`ProgressiveCaustics::new`], with `force` even where the scene needs no photons (see
+    /// [`super::plan_with`]).
+    pub fn with_force(scene: &RenderScene, params: &FiveTermDesc, seed: u64, force: bool) -> Result<Self, Skip> {
+        let (casters, aim) = plan_with(scene, params, seed, force)?;
         let r0 = params.radius.filter(|r| *r > 0.0 && r.is_finite()).unwrap_or_else(|| {
             let b = casters
                 .shapes
@@ -73,7 +81,7 @@ impl ProgressiveCaustics {
             let scene_cap = AUTO_RADIUS_SCENE * scene.bounds.extent().length();
             (AUTO_RADIUS_CASTERS * b.extent().length()).min(scene_cap).max(f32::MIN_POSITIVE)
         });
-        Ok(Self { casters, params: params.clone(), r0, seed })
+        Ok(Self { casters, aim, params: params.clone(), r0, seed })
     }
 
     /// Radius of render pass `pass` (from 0): r_{pass + 1} of the progressive schedule (Knaus and Zwicker
@@ -102,7 +110,8 @@ impl ProgressiveCaustics {
     pub fn pass(&self, scene: &RenderScene, pass: u32) -> (CausticMap, CausticPass) {
         let start = Instant::now();
         let n = self.params.caustic_photons as u64;
-        let mut traced = trace_photons_with(scene, &self.casters, n, pass, self.seed, TraceOptions::default());
+        let opts = TraceOptions { aim: self.aim, ..TraceOptions::default() };
+        let mut traced = trace_photons_with(scene, &self.casters, n, pass, self.seed, opts);
         let map = CausticMap { map: std::mem::take(&mut traced.map), params: self.gather(pass) };
         traced.map = PhotonMap::default();
         traced.time = start.elapsed();

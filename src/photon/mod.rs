@@ -19,7 +19,7 @@ pub use estimate::{kernel, EstimateParams, Gather};
 pub use kdtree::{PhotonMap, PhotonMapStats};
 pub use lookup::{CausticMap, CausticTotals, ProgressiveCaustics, AUTO_RADIUS_CASTERS, AUTO_RADIUS_SCENE};
 pub use progressive::{ProgressiveAverage, ProgressiveRadius};
-pub use trace::{plan, trace_caustic_photons, CausticPass, Skip, DOMAIN_CAUSTIC, REACH_TRIES};
+pub use trace::{plan, plan_with, trace_caustic_photons, CausticPass, Skip, DOMAIN_CAUSTIC, REACH_TRIES};
 #[doc(hidden)]
 pub use trace::{trace_photons_with, TraceOptions};
 

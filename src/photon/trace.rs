@@ -66,15 +66,22 @@ pub enum Skip {
     Unreachable,
 }
 
+impl Skip {
+    /// Why, in a few words.
+    pub fn reason(self) -> &'static str {
+        match self {
+            Skip::TermOff => "terms 4 and 5 not rendered",
+            Skip::NoPhotons => "zero caustic photons requested",
+            Skip::NoLight => "no light",
+            Skip::NoSpecular => "no specular or refractive surface",
+            Skip::Unreachable => "no specular surface is reached by a light",
+        }
+    }
+}
+
 impl fmt::Display for Skip {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Skip::TermOff => "skipped: terms 4 and 5 not rendered",
-            Skip::NoPhotons => "skipped: zero caustic photons requested",
-            Skip::NoLight => "skipped: no light",
-            Skip::NoSpecular => "skipped: no specular or refractive surface",
-            Skip::Unreachable => "skipped: no specular surface is reached by a light",
-        })
+        write!(f, "skipped: {}", self.reason())
     }
 }
 
@@ -96,7 +103,16 @@ impl Default for TraceOptions {
 
 /// Decides whether the scene needs caustic photons and finds the casters to aim at.
 pub fn plan(scene: &RenderScene, params: &FiveTermDesc, seed: u64) -> Result<Casters, Skip> {
-    if params.terms & 0b11000 == 0 {
+    plan_with(scene, params, seed, false).map(|(casters, _)| casters)
+}
+
+/// [`plan`], or with `force` the photon pass even where the scene needs none (`--no-skip photons`): for
+/// unused terms, to every specular surface whether a light reaches it or not, and without any caster over
+/// the whole emission lobe. Zero photons and no light still skip: there is nothing to trace.
+///
+/// Returns the casters and whether to aim at them (see [`TraceOptions::aim`]).
+pub fn plan_with(scene: &RenderScene, params: &FiveTermDesc, seed: u64, force: bool) -> Result<(Casters, bool), Skip> {
+    if params.terms & 0b11000 == 0 && !force {
         return Err(Skip::TermOff);
     }
     if params.caustic_photons == 0 {
@@ -105,15 +121,15 @@ pub fn plan(scene: &RenderScene, params: &FiveTermDesc, seed: u64) -> Result<Cas
     if scene.lights.is_empty() {
         return Err(Skip::NoLight);
     }
-    let casters = Casters::all(scene);
-    if casters.shapes.is_empty() {
-        return Err(Skip::NoSpecular);
+    let all = Casters::all(scene);
+    if all.shapes.is_empty() {
+        return if force { Ok((all, false)) } else { Err(Skip::NoSpecular) };
     }
-    let casters = casters.reachable(scene, REACH_TRIES, seed);
+    let casters = all.clone().reachable(scene, REACH_TRIES, seed);
     if casters.is_empty() {
-        return Err(Skip::Unreachable);
+        return if force { Ok((all, true)) } else { Err(Skip::Unreachable) };
     }
-    Ok(casters)
+    Ok((casters, true))
 }
 
 /// One caustic photon pass of `params.caustic_photons` photons for render pass `pass`; an empty pass when

@@ -1,11 +1,12 @@
 //! The render-ready scene: built once from a [`SceneDesc`], immutable, shared by all threads.
 
 use super::desc::{Rgb, SceneDesc};
-use crate::accel::{self, Accel, AccelError, Backend};
+use crate::accel::{self, Accel, AccelError, Backend, BuildHints, BuildQuality};
 use crate::bsdf::{build_bsdf, Bsdf, Lobes};
 use crate::camera::Camera;
 use crate::geometry::{Aabb, Geometry, Hit, Ray, SurfacePoint};
 use crate::light::{Light, LightSet};
+use crate::skip::{SkipKind, SkipSet};
 use std::time::{Duration, Instant};
 
 /// Per-shape render data.
@@ -53,9 +54,25 @@ pub struct Intersection {
 impl RenderScene {
     /// Builds the scene with the chosen intersection backend.
     pub fn build(desc: &SceneDesc, backend: Backend) -> Result<Self, AccelError> {
+        Self::build_with(desc, backend, &BuildHints::default(), SkipSet::NONE)
+    }
+
+    /// Builds the scene with accelerator hints, and with the skips in `no_skip` that concern the scene
+    /// (light selection, user geometry, BVH quality) turned off.
+    pub fn build_with(
+        desc: &SceneDesc,
+        backend: Backend,
+        hints: &BuildHints,
+        no_skip: SkipSet,
+    ) -> Result<Self, AccelError> {
         let geometry = Geometry { shapes: desc.shapes.iter().map(|s| s.shape.clone()).collect() };
+        let mut hints = *hints;
+        if no_skip.contains(SkipKind::BvhQuality) {
+            hints.quality = Some(BuildQuality::Medium);
+        }
+        hints.force_user_geometry |= no_skip.contains(SkipKind::UserGeometry);
         let start = Instant::now();
-        let accel = accel::build(backend, &geometry)?;
+        let accel = accel::build_with(backend, &geometry, &hints)?;
         let accel_build_time = start.elapsed();
         let bsdfs = desc.bsdfs.iter().map(build_bsdf).collect();
         let mut lights = Vec::new();
@@ -73,17 +90,10 @@ impl RenderScene {
             shapes.push(ShapeInfo { bsdf: s.bsdf as u32, light, flip: s.flip_normals });
         }
         lights.extend(desc.point_lights.iter().map(|p| Light::Point { position: p.position, intensity: p.intensity }));
+        let lights = LightSet::new(lights);
+        let lights = if no_skip.contains(SkipKind::LightSelection) { lights.without_shortcut() } else { lights };
         let bounds = geometry.bounds();
-        Ok(Self {
-            geometry,
-            accel,
-            bsdfs,
-            shapes,
-            lights: LightSet::new(lights),
-            camera: Camera::new(&desc.camera),
-            bounds,
-            accel_build_time,
-        })
+        Ok(Self { geometry, accel, bsdfs, shapes, lights, camera: Camera::new(&desc.camera), bounds, accel_build_time })
     }
 
     /// The closest intersection along `ray` before `t_max`.
@@ -114,6 +124,11 @@ impl RenderScene {
     /// True when some shape has a specular lobe (a potential caustic caster).
     pub fn has_specular(&self) -> bool {
         self.shapes.iter().any(|s| self.bsdfs[s.bsdf as usize].lobes().intersects(Lobes::SPECULAR))
+    }
+
+    /// Shapes whose BSDF has no diffuse lobe: shadow rays from them could only meet a zero BSDF.
+    pub fn purely_specular_shapes(&self) -> usize {
+        self.shapes.iter().filter(|s| !self.bsdfs[s.bsdf as usize].lobes().intersects(Lobes::DIFFUSE)).count()
     }
 
     /// The brightest emitted radiance or point intensity over the scene's size squared: the film's

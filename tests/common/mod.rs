@@ -17,10 +17,8 @@ use std::sync::Arc;
 /// The integrator a description asks for (term 5 without a photon map).
 pub fn integrator(desc: &SceneDesc) -> Arc<dyn Integrator> {
     match &desc.integrator {
-        IntegratorDesc::Path { max_depth, rr_depth } => {
-            Arc::new(PathTracer { max_depth: *max_depth, rr_depth: *rr_depth })
-        }
-        IntegratorDesc::FiveTerm(p) => Arc::new(FiveTerm { params: p.clone(), caustics: None }),
+        IntegratorDesc::Path { max_depth, rr_depth } => Arc::new(PathTracer::new(*max_depth, *rr_depth)),
+        IntegratorDesc::FiveTerm(p) => Arc::new(FiveTerm::new(p.clone(), None)),
     }
 }
 

@@ -1,0 +1,120 @@
+//! Embree's build quality is chosen from the expected rays per primitive, every quality answers like brute
+//! force and renders the same image (Z-test), and a sphere-less scene gets no user geometry unless one is
+//! forced, which then changes no hit.
+#![cfg(feature = "embree")]
+
+mod common;
+mod embree_common;
+
+use caustic::accel::embree::EmbreeAccel;
+use caustic::accel::{Accel, Backend, BruteForce, BuildHints, BuildQuality};
+use caustic::geometry::{Geometry, Shape};
+use caustic::render::{render, RenderOptions};
+use caustic::scene::render_scene::RenderScene;
+use caustic::skip::{SkipKind, SkipSet};
+use common::{integrator, z_test};
+use embree_common::{compare, load_mesh, mixed_scene, random_rays};
+use rand::SeedableRng;
+use rand_pcg::Pcg64;
+use std::path::Path;
+
+const QUALITIES: [BuildQuality; 3] = [BuildQuality::Low, BuildQuality::Medium, BuildQuality::High];
+
+#[test]
+fn every_build_quality_agrees_with_brute_force() {
+    let mut rng = Pcg64::seed_from_u64(0x5eed_0b1d);
+    let g = mixed_scene(&mut rng);
+    let brute = BruteForce::new(&g);
+    let rays = random_rays(&g, &mut rng, 40_000);
+    for q in QUALITIES {
+        let e =
+            EmbreeAccel::with_hints(&g, &BuildHints { quality: Some(q), ..Default::default() }).expect("embree builds");
+        assert_eq!(e.build_quality(), q);
+        let (bad, excused, hits) = compare(&g, &e, &brute, &rays);
+        println!("{q}: {hits} hits, {excused} excused near edges, {bad} disagreements");
+        assert!(hits > rays.len() / 5);
+        assert_eq!(bad, 0, "{q}");
+    }
+}
+
+#[test]
+fn the_quality_follows_the_expected_rays() {
+    let g = Geometry { shapes: vec![Shape::Mesh(load_mesh("bunny.obj"))] };
+    let n = g.prim_count() as u64;
+    let built = |rays: Option<u64>| {
+        let hints = BuildHints { expected_rays: rays, ..Default::default() };
+        EmbreeAccel::with_hints(&g, &hints).expect("embree builds").build_quality()
+    };
+    assert_eq!(built(None), BuildQuality::Medium);
+    assert_eq!(built(Some(n)), BuildQuality::Low);
+    assert_eq!(built(Some(50 * n)), BuildQuality::Medium);
+    assert_eq!(built(Some(1000 * n)), BuildQuality::High);
+    // `--no-skip bvh-quality` keeps Embree's default whatever the ray count.
+    let desc = caustic::scene::builtin::cornell_box(8, 8, 1);
+    let hints = BuildHints { expected_rays: Some(u64::MAX), ..Default::default() };
+    let chosen = RenderScene::build_with(&desc, Backend::Embree, &hints, SkipSet::NONE).expect("scene");
+    assert_eq!(chosen.accel.build_quality(), Some(BuildQuality::High));
+    let forced = RenderScene::build_with(&desc, Backend::Embree, &hints, SkipSet::NONE.with(SkipKind::BvhQuality));
+    assert_eq!(forced.expect("scene").accel.build_quality(), Some(BuildQuality::Medium));
+}
+
+#[test]
+fn low_and_high_quality_render_the_same_image() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/cornell_suzanne.xml");
+    let defines = [("res_x", "16"), ("res_y", "12")].map(|(k, v)| (k.to_string(), v.to_string()));
+    let desc = caustic::scene::load_scene(&path, &defines).expect("scene file");
+    let it = integrator(&desc);
+    let film = |q: BuildQuality| {
+        let hints = BuildHints { quality: Some(q), ..Default::default() };
+        let scene = RenderScene::build_with(&desc, Backend::Embree, &hints, SkipSet::NONE).expect("scene");
+        let opts = RenderOptions {
+            spp: 256,
+            first_sample: 0,
+            time_limit: None,
+            seed: 3,
+            antialias: true,
+            filter: desc.camera.filter,
+            clamp: None,
+        };
+        render(&scene, &mut |_| it.clone(), &opts, None).0
+    };
+    let (low, high) = (film(BuildQuality::Low), film(BuildQuality::High));
+    // Same seed: the images differ only where a tie between triangles broke the other way.
+    let differing =
+        (0..12).flat_map(|y| (0..16).map(move |x| (x, y))).filter(|&(x, y)| low.mean(x, y) != high.mean(x, y));
+    println!("pixels differing between low and high quality: {}", differing.count());
+    let z = z_test(&low, &high, 0.01);
+    assert_eq!(z.rejected, 0, "{z:?}");
+}
+
+#[test]
+fn sphere_less_scenes_have_no_user_geometry_unless_forced() {
+    let mut rng = Pcg64::seed_from_u64(0x5eed_0a5e);
+    let mixed = mixed_scene(&mut rng);
+    let spheres = mixed.shapes.iter().filter(|s| matches!(s, Shape::Sphere(_))).count();
+    assert_eq!(EmbreeAccel::new(&mixed).expect("embree").user_geometries(), spheres);
+    let g = Geometry { shapes: mixed.shapes.into_iter().filter(|s| !matches!(s, Shape::Sphere(_))).collect() };
+    let plain = EmbreeAccel::new(&g).expect("embree");
+    assert_eq!(plain.user_geometries(), 0);
+    let forced =
+        EmbreeAccel::with_hints(&g, &BuildHints { force_user_geometry: true, ..Default::default() }).expect("embree");
+    assert_eq!(forced.user_geometries(), 1);
+    // The forced user geometry covers the scene and changes no answer.
+    let rays = random_rays(&g, &mut rng, 50_000);
+    let mut hits = 0;
+    for (ray, t_max) in &rays {
+        let h = plain.intersect(ray, *t_max);
+        assert_eq!(h, forced.intersect(ray, *t_max), "{ray:?}");
+        assert_eq!(plain.occluded(ray, *t_max), forced.occluded(ray, *t_max), "{ray:?}");
+        hits += h.is_some() as usize;
+    }
+    println!("{hits} of {} rays hit", rays.len());
+    assert!(hits > rays.len() / 10);
+    // The scene-level switch: the record lists the skip only when nothing was attached.
+    let desc = caustic::scene::load_scene(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/cornell_cubes.xml"), &[])
+        .expect("scene file");
+    let built =
+        |no_skip| RenderScene::build_with(&desc, Backend::Embree, &BuildHints::default(), no_skip).expect("scene");
+    assert_eq!(built(SkipSet::NONE).accel.user_geometries(), Some(0));
+    assert_eq!(built(SkipSet::NONE.with(SkipKind::UserGeometry)).accel.user_geometries(), Some(1));
+}
