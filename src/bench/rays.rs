@@ -7,7 +7,7 @@
 //! includes shading, sampling and film work, is `rays / render time` of a full render.
 
 use super::{median, rate, BenchError};
-use crate::accel::{self, Accel, AccelError, Backend};
+use crate::accel::{self, Accel, AccelError, Backend, BuildHints};
 use crate::geometry::{Hit, Ray};
 use crate::integrator::{Integrator, PathTracer};
 use crate::render::{render, RenderOptions};
@@ -113,7 +113,7 @@ pub fn ray_bench(desc: &SceneDesc, opts: &RayBenchOptions) -> Result<RayBenchRep
         shadow: Mutex::new(Vec::new()),
     });
     scene.accel = Box::new(Shared(recorder.clone()));
-    let integrator: Arc<dyn Integrator> = Arc::new(PathTracer { max_depth: -1, rr_depth: 5 });
+    let integrator: Arc<dyn Integrator> = Arc::new(PathTracer::new(-1, 5));
     let ropts = RenderOptions {
         spp: opts.spp.max(1),
         first_sample: 0,
@@ -129,6 +129,12 @@ pub fn ray_bench(desc: &SceneDesc, opts: &RayBenchOptions) -> Result<RayBenchRep
     let take = |m: &Mutex<Vec<Query>>| std::mem::take(&mut *m.lock().unwrap_or_else(|e| e.into_inner()));
     let (closest, shadow) = (take(&recorder.closest), take(&recorder.shadow));
 
+    // The build quality the renderer would choose for the scene file's own sample count (path tracing).
+    let c = &desc.camera;
+    let hints = BuildHints {
+        expected_rays: Some(c.width as u64 * c.height as u64 * c.spp.max(1) as u64 * 6),
+        ..BuildHints::default()
+    };
     let all = rayon::current_num_threads();
     let pools: Vec<_> = [1, all]
         .into_iter()
@@ -144,11 +150,11 @@ pub fn ray_bench(desc: &SceneDesc, opts: &RayBenchOptions) -> Result<RayBenchRep
             let a = match name {
                 #[cfg(feature = "embree")]
                 "embree-raw" => {
-                    Some(Box::new(accel::embree::EmbreeAccel::unfiltered(&geometry).map_err(accel_err)?)
+                    Some(Box::new(accel::embree::EmbreeAccel::unfiltered(&geometry, &hints).map_err(accel_err)?)
                         as Box<dyn Accel>)
                 }
                 "embree" if cfg!(feature = "embree") => {
-                    Some(accel::build(Backend::Embree, &geometry).map_err(accel_err)?)
+                    Some(accel::build_with(Backend::Embree, &geometry, &hints).map_err(accel_err)?)
                 }
                 "octree" => Some(accel::build(Backend::Octree, &geometry).map_err(accel_err)?),
                 _ => None,

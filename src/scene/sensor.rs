@@ -152,8 +152,8 @@ fn film(ctx: &Ctx, obj: Obj) -> Result<(u32, u32, FilterDesc)> {
 }
 
 /// `<sampler>`: sample_count and seed. `independent` draws independent numbers; Mitsuba's stratified
-/// samplers (`ldsampler`, `stratified`, `multijitter`, `orthogonal`) all become our padded Owen-scrambled
-/// Sobol sampler, which stratifies every dimension pair at any power-of-two sample count.
+/// samplers (`ldsampler`, `stratified`, `multijitter`, `orthogonal`) all become our Owen-scrambled
+/// Sobol sampler, which stratifies every dimension at any power-of-two sample count.
 fn sampler(ctx: &Ctx, obj: Obj) -> Result<(u32, u64, SamplerKind)> {
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
