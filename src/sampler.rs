@@ -42,7 +42,7 @@ pub const SOBOL_DIMS: u32 = 32;
 pub struct SampleStream {
     /// Independent: the key of this sample. Sobol: the key of the scrambles of this stream's dimensions.
     key: u64,
-    /// Sobol: the sample's index, shuffled once per pixel.
+    /// Sobol: the sample's index in its pixel.
     index: u32,
     dim: u32,
     kind: SamplerKind,
@@ -59,11 +59,8 @@ impl SampleStream {
         let key = hash2(seed, pixel);
         match kind {
             SamplerKind::Independent => Self { key: hash2(key, sample), index: 0, dim: 0, kind },
-            // Owen-scrambling the index shuffles the pixel's samples while keeping every aligned block of
-            // 2^k of them a net (Burley 2020, section 4).
-            SamplerKind::Sobol => {
-                Self { key, index: nested_uniform_scramble(sample as u32, (key >> 32) as u32), dim: 0, kind }
-            }
+            // Pixels differ by the scrambles of their dimensions, which are seeded by the pixel's key.
+            SamplerKind::Sobol => Self { key, index: sample as u32, dim: 0, kind },
         }
     }
 
@@ -97,6 +94,8 @@ impl SampleStream {
                 unit_u32(nested_uniform_scramble(sobol(d as usize, self.index), h as u32))
             }
             SamplerKind::Sobol => {
+                // Padding: Owen-scrambling the index shuffles the samples (keeping every aligned block of 2^k
+                // of them a net, Burley 2020, section 4) apart from every other padded dimension's order.
                 let i = nested_uniform_scramble(self.index, (h >> 32) as u32);
                 unit_u32(nested_uniform_scramble(i.reverse_bits(), h as u32))
             }
@@ -203,13 +202,9 @@ const fn sobol_matrices() -> [[u32; 32]; SOBOL_DIMS as usize] {
 fn sobol(d: usize, mut index: u32) -> u32 {
     let cols = &SOBOL_MATRICES[d];
     let mut x = 0;
-    let mut j = 0;
     while index != 0 {
-        if index & 1 != 0 {
-            x ^= cols[j];
-        }
-        index >>= 1;
-        j += 1;
+        x ^= cols[index.trailing_zeros() as usize];
+        index &= index - 1;
     }
     x
 }
