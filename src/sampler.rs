@@ -87,17 +87,14 @@ impl SampleStream {
     pub fn next_1d(&mut self) -> f32 {
         let d = self.dim;
         self.dim += 1;
-        let h = hash2(self.key, d as u64);
+        let h = dim_hash(self.key, d);
         match self.kind {
             SamplerKind::Independent => unit(h),
-            SamplerKind::Sobol if d < SOBOL_DIMS => {
-                unit_u32(nested_uniform_scramble(sobol(d as usize, self.index), h as u32))
-            }
+            SamplerKind::Sobol if d < SOBOL_DIMS => unit_u32(owen(sobol_reversed(d as usize, self.index), h as u32)),
             SamplerKind::Sobol => {
                 // Padding: Owen-scrambling the index shuffles the samples (keeping every aligned block of 2^k
                 // of them a net, Burley 2020, section 4) apart from every other padded dimension's order.
-                let i = nested_uniform_scramble(self.index, (h >> 32) as u32);
-                unit_u32(nested_uniform_scramble(i.reverse_bits(), h as u32))
+                unit_u32(owen(nested_uniform_scramble(self.index, (h >> 32) as u32), h as u32))
             }
         }
     }
@@ -107,14 +104,11 @@ impl SampleStream {
     pub fn next_2d(&mut self) -> Vec2 {
         if self.kind == SamplerKind::Sobol && self.dim >= SOBOL_DIMS {
             // Padding: a 2D Sobol point whose index is shuffled apart from every other pair's.
-            let h = hash2(self.key, self.dim as u64);
+            let h = dim_hash(self.key, self.dim);
             let h2 = fmix64(h);
             self.dim += 2;
             let i = nested_uniform_scramble(self.index, (h >> 32) as u32);
-            return Vec2::new(
-                unit_u32(nested_uniform_scramble(i.reverse_bits(), h as u32)),
-                unit_u32(nested_uniform_scramble(sobol(1, i), h2 as u32)),
-            );
+            return Vec2::new(unit_u32(owen(i, h as u32)), unit_u32(owen(sobol_reversed(1, i), h2 as u32)));
         }
         let x = self.next_1d();
         Vec2::new(x, self.next_1d())
@@ -157,9 +151,30 @@ const JOE_KUO: [(u32, u32, [u32; 7]); 31] = [
     (7, 42, [1, 3, 7, 3, 13, 59, 17]),
 ];
 
-/// The generator matrices: column j of dimension d is `SOBOL_MATRICES[d][j]`, a 0.32 fixed-point fraction.
-static SOBOL_MATRICES: [[u32; 32]; SOBOL_DIMS as usize] = sobol_matrices();
+/// The generator matrices with their columns bit-reversed (column j of dimension d is
+/// `SOBOL_REVERSED[d][j]`): Owen scrambling works on reversed digits, so points are made reversed.
+static SOBOL_REVERSED: [[u32; 32]; SOBOL_DIMS as usize] = reversed(sobol_matrices());
 
+const fn reversed(mut m: [[u32; 32]; SOBOL_DIMS as usize]) -> [[u32; 32]; SOBOL_DIMS as usize] {
+    let mut d = 0;
+    while d < SOBOL_DIMS as usize {
+        let mut j = 0;
+        while j < 32 {
+            m[d][j] = m[d][j].reverse_bits();
+            j += 1;
+        }
+        d += 1;
+    }
+    m
+}
+
+/// The hash of dimension `d` of a stream.
+#[inline]
+fn dim_hash(key: u64, d: u32) -> u64 {
+    fmix64(key ^ (d as u64 + 1).wrapping_mul(0x9e37_79b9_7f4a_7c15))
+}
+
+/// The generator matrices: column j of dimension d is `sobol_matrices()[d][j]`, a 0.32 fixed-point fraction.
 const fn sobol_matrices() -> [[u32; 32]; SOBOL_DIMS as usize] {
     let mut v = [[0u32; 32]; SOBOL_DIMS as usize];
     let mut j = 0;
@@ -198,9 +213,15 @@ const fn sobol_matrices() -> [[u32; 32]; SOBOL_DIMS as usize] {
 }
 
 /// Coordinate `d` of Sobol point `index`, as a 0.32 fixed-point fraction.
+#[cfg(test)]
+fn sobol(d: usize, index: u32) -> u32 {
+    sobol_reversed(d, index).reverse_bits()
+}
+
+/// Coordinate `d` of Sobol point `index` with its bits reversed.
 #[inline]
-fn sobol(d: usize, mut index: u32) -> u32 {
-    let cols = &SOBOL_MATRICES[d];
+fn sobol_reversed(d: usize, mut index: u32) -> u32 {
+    let cols = &SOBOL_REVERSED[d];
     let mut x = 0;
     while index != 0 {
         x ^= cols[index.trailing_zeros() as usize];
@@ -232,12 +253,18 @@ fn laine_karras(mut x: u32, seed: u32) -> u32 {
     x ^ x.wrapping_mul(0x8d22_f6e6)
 }
 
+/// Owen scrambling of a 0.32 fixed-point fraction given with its bits reversed; returns it unreversed.
+#[inline]
+fn owen(reversed: u32, seed: u32) -> u32 {
+    laine_karras(reversed, seed).reverse_bits()
+}
+
 /// Owen scrambling of a 0.32 fixed-point fraction (Burley 2020, listing 3). Applied to a sample index, it
 /// is a shuffle that maps each aligned block of 2^k indices' low k bits onto all 2^k values, which keeps
 /// every power-of-two prefix of a Sobol sequence a net.
 #[inline]
 fn nested_uniform_scramble(x: u32, seed: u32) -> u32 {
-    laine_karras(x.reverse_bits(), seed).reverse_bits()
+    owen(x.reverse_bits(), seed)
 }
 
 #[cfg(test)]
@@ -319,7 +346,7 @@ mod tests {
         assert_eq!(p(2), [0.25, 0.75, 0.75]);
         assert_eq!(p(3), [0.75, 0.25, 0.25]);
         // Direction numbers are odd multiples of their bit: every generator matrix is non-singular.
-        for (d, cols) in SOBOL_MATRICES.iter().enumerate() {
+        for (d, cols) in sobol_matrices().iter().enumerate() {
             for (j, &c) in cols.iter().enumerate() {
                 assert_eq!(c.trailing_zeros(), 31 - j as u32, "dimension {d} column {j}");
             }
