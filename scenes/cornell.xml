@@ -6,7 +6,7 @@ a Lambertian cube mesh, an Oren-Nayar sphere (roughdiffuse, alpha 1), a mirror s
 Units: the box spans [-1, 1]^3, floor at y = -1, open front at z = +1; the camera looks along -z.
 -->
 <scene version="3.0.0">
-    <default name="sampler" value="independent"/>
+    <default name="sampler" value="multijitter"/>
     <default name="spp" value="400"/>
     <default name="res_x" value="256"/>
     <default name="res_y" value="192"/>

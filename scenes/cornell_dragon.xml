@@ -7,7 +7,7 @@ Units: the box spans [-1, 1]^3, floor at y = -1, open front at z = +1; the camer
 <scene version="3.0.0">
     <!-- fiveterm is caustic's own; Mitsuba 3 renders this file with -D integrator=path -->
     <default name="integrator" value="fiveterm"/>
-    <default name="sampler" value="independent"/>
+    <default name="sampler" value="multijitter"/>
     <default name="spp" value="400"/>
     <default name="res_x" value="256"/>
     <default name="res_y" value="192"/>

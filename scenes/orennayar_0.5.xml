@@ -16,7 +16,7 @@ Units: the box spans [-1, 1]^3, floor at y = -1, open front at z = +1; the camer
         <transform name="to_world">
             <lookat origin="0, 0, 3.9" target="0, 0, 0" up="0, 1, 0"/>
         </transform>
-        <sampler type="independent">
+        <sampler type="multijitter">
             <integer name="sample_count" value="$spp"/>
         </sampler>
         <film type="hdrfilm">

@@ -17,7 +17,7 @@ SCENES = {
     "suzanne": ("scenes/cornell_suzanne.xml", None),
     "bunny": ("scenes/cornell_bunny.xml", None),
     "dragon": ("scenes/cornell_dragon.xml", None),
-    "glass_bunny": ("scenes/glass_bunny.xml", (96, 150, 170, 190)),
+    "glass_bunny": ("scenes/glass_bunny.xml", None),
 }
 # Scenes whose dielectrics make caustic (Schlick's Fresnel) and Mitsuba (exact Fresnel) converge to
 # slightly different images: each renderer is measured against its own reference there.
