@@ -5,6 +5,7 @@ mod common;
 mod stress_common;
 
 use caustic::accel::Backend;
+use caustic::film::Film;
 use caustic::scene::builtin::cornell_box;
 use common::{image_mean, render_desc, z_test};
 use stress_common::{backends, scale};
@@ -25,8 +26,23 @@ fn cornell_box_renders_the_same_at_every_scale() {
             let m = image_mean(&film);
             println!("{backend} x{k:e}: mean {m} (reference {m_ref}), min p {:.3e}, {} rejected", z.min_p, z.rejected);
             assert_eq!(z.rejected, 0, "{backend} at scale {k}: {z:?}");
-            let rel = ((m - m_ref) / m_ref).abs().max_element();
-            assert!(rel < 0.05, "{backend} at scale {k}: image mean {m} vs {m_ref}");
+            // The image means agree within 4.5 standard errors (from the films' own variance estimates).
+            let bound = 4.5 * (mean_variance(&reference) + mean_variance(&film)).map(f32::sqrt);
+            assert!(
+                (m - m_ref).abs().cmple(bound).all(),
+                "{backend} at scale {k}: image mean {m} vs {m_ref} (bound {bound})"
+            );
         }
     }
+}
+
+/// Variance of a film's image mean: the sum of its pixels' variances of the mean over the pixel count squared.
+fn mean_variance(f: &Film) -> glam::Vec3 {
+    let mut v = glam::DVec3::ZERO;
+    for y in 0..f.height {
+        for x in 0..f.width {
+            v += f.variance(x, y).as_dvec3() / f.spp as f64;
+        }
+    }
+    (v / ((f.width * f.height) as f64).powi(2)).as_vec3()
 }

@@ -24,11 +24,19 @@ pub struct LightSample {
     pub delta: bool,
 }
 
-/// Picks a light in proportion to its power and a point uniformly on it, and traces the shadow ray.
+/// Picks a light in proportion to its power and a point uniformly on it, and traces the shadow ray unless
+/// `f(wi)` (the BSDF times the cosine, say) is zero for the light's direction and `force` is false.
+/// Returns the sample and `f(wi)`.
 ///
 /// The solid angle of the area element is `dA cos(alpha) / d^2` (the report's equation 14), so
 /// `weight = L / pdf = L A cos(alpha) / (d^2 p_light)` as in its equation 15.
-pub fn sample_light(tracer: &mut Tracer, its: &Intersection, rng: &mut SampleStream) -> Option<LightSample> {
+pub fn sample_light(
+    tracer: &mut Tracer,
+    its: &Intersection,
+    rng: &mut SampleStream,
+    f: impl FnOnce(Vec3) -> Rgb,
+    force: bool,
+) -> Option<(LightSample, Rgb)> {
     let scene = tracer.scene;
     let (index, pmf, u_pick) = scene.lights.pick(rng.next_1d())?;
     let light = &scene.lights.lights[index];
@@ -53,7 +61,11 @@ pub fn sample_light(tracer: &mut Tracer, its: &Intersection, rng: &mut SampleStr
     if !(pdf > 0.0) || !pdf.is_finite() || weight == Rgb::ZERO {
         return None;
     }
-    tracer.unoccluded(&its.sp, lp.p, lp.p_err, lp.n).then_some(LightSample { wi, weight, pdf, delta })
+    let value = f(wi);
+    if value == Rgb::ZERO && !force {
+        return None;
+    }
+    tracer.unoccluded(&its.sp, lp.p, lp.p_err, lp.n).then_some((LightSample { wi, weight, pdf, delta }, value))
 }
 
 /// Solid-angle pdf with which [`sample_light`] would choose the point `its` on an area light, seen from

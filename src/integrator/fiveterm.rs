@@ -97,19 +97,23 @@ impl FiveTerm {
     /// light meets the zero BSDF. They draw from a stream of their own, so the image is unchanged.
     fn forced_shadow_rays(&self, tr: &mut Tracer, v: &Vertex, rng: &SampleStream) {
         if self.no_skip.contains(SkipKind::SpecularShadowRays) {
-            let zero = self.direct(tr, v, &mut rng.child(FORCED_SHADOW));
+            let zero = self.direct(tr, v, &mut rng.child(FORCED_SHADOW), true);
             debug_assert!(!(zero.max_element() > 0.0), "a vertex without a diffuse lobe reflected direct light");
         }
     }
 
-    /// Term 2 at one vertex: `shadow_rays` light samples through the diffuse lobes.
-    fn direct(&self, tr: &mut Tracer, v: &Vertex, rng: &mut SampleStream) -> Rgb {
+    /// Term 2 at one vertex: `shadow_rays` light samples through the diffuse lobes; shadow rays towards
+    /// directions those lobes do not reflect are traced only when `force` is set.
+    fn direct(&self, tr: &mut Tracer, v: &Vertex, rng: &mut SampleStream, force: bool) -> Rgb {
         let n = self.params.shadow_rays.max(1);
         let mut sum = Rgb::ZERO;
         for _ in 0..n {
-            if let Some(ls) = sample_light(tr, &v.its, rng) {
-                let wi = v.frame.to_local(ls.wi);
-                sum += v.bsdf.eval(v.wo, wi, Lobes::DIFFUSE) * wi.z.abs() * ls.weight;
+            let f = |wi: Vec3| {
+                let wi = v.frame.to_local(wi);
+                v.bsdf.eval(v.wo, wi, Lobes::DIFFUSE) * wi.z.abs()
+            };
+            if let Some((ls, f)) = sample_light(tr, &v.its, rng, f, force) {
+                sum += f * ls.weight;
             }
         }
         sum / n as f32
@@ -123,7 +127,7 @@ impl FiveTerm {
     /// the throughput from the camera to `v` (for Russian roulette only: the result does not include it).
     fn diffuse_reflected(&self, tr: &mut Tracer, v: &Vertex, rng: &mut SampleStream, depth: u32, beta: Rgb) -> Rgb {
         let caustic = if depth == 1 { self.caustic(v) } else { Rgb::ZERO };
-        self.direct(tr, v, rng) + caustic + self.indirect(tr, v, rng, depth, beta)
+        self.direct(tr, v, rng, false) + caustic + self.indirect(tr, v, rng, depth, beta)
     }
 
     /// Term 3 at one vertex: light that has been diffusely reflected at least once more, by a
@@ -226,7 +230,7 @@ impl Integrator for FiveTerm {
             if v.has(Lobes::DIFFUSE) {
                 if specular == 0 {
                     if self.on(2) {
-                        out[1] += throughput * self.direct(tr, &v, &mut vr.child(2));
+                        out[1] += throughput * self.direct(tr, &v, &mut vr.child(2), false);
                     }
                     if self.on(5) {
                         out[4] += throughput * self.caustic(&v);

@@ -37,14 +37,11 @@ impl PathTracer {
         v: (&Intersection, &Frame, Vec3, &dyn Bsdf),
         throughput: Rgb,
         rng: &mut SampleStream,
+        force: bool,
     ) -> Option<Rgb> {
         let (its, frame, wo, bsdf) = v;
-        let ls = sample_light(tracer, its, rng)?;
+        let (ls, f) = sample_light(tracer, its, rng, |wi| bsdf.eval(wo, frame.to_local(wi), Lobes::ALL), force)?;
         let wi = frame.to_local(ls.wi);
-        let f = bsdf.eval(wo, wi, Lobes::ALL);
-        if f == Rgb::ZERO {
-            return None;
-        }
         let mis = if ls.delta { 1.0 } else { power_heuristic(ls.pdf, bsdf.pdf(wo, wi, Lobes::ALL)) };
         Some(throughput * f * wi.z.abs() * ls.weight * mis)
     }
@@ -87,11 +84,11 @@ impl Integrator for PathTracer {
             // stream of its own.
             let vertex = (&its, &frame, wo, bsdf);
             if bsdf.lobes().intersects(Lobes::DIFFUSE) {
-                if let Some(l) = Self::nee(tracer, vertex, throughput, rng) {
+                if let Some(l) = Self::nee(tracer, vertex, throughput, rng, false) {
                     result += l;
                 }
             } else if self.no_skip.contains(SkipKind::SpecularShadowRays) {
-                let zero = Self::nee(tracer, vertex, throughput, &mut rng.child(FORCED_SHADOW));
+                let zero = Self::nee(tracer, vertex, throughput, &mut rng.child(FORCED_SHADOW), true);
                 debug_assert!(zero.is_none(), "a vertex without a diffuse lobe reflected direct light");
             }
             // BSDF sampling.
