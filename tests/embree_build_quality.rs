@@ -48,7 +48,8 @@ fn the_quality_follows_the_expected_rays() {
     assert_eq!(built(None), BuildQuality::Medium);
     assert_eq!(built(Some(n)), BuildQuality::Low);
     assert_eq!(built(Some(50 * n)), BuildQuality::Medium);
-    assert_eq!(built(Some(1000 * n)), BuildQuality::High);
+    assert_eq!(built(Some(1000 * n)), BuildQuality::Medium);
+    assert_eq!(built(Some(200_000 * n)), BuildQuality::High);
     // `--no-skip bvh-quality` keeps Embree's default whatever the ray count.
     let desc = caustic::scene::builtin::cornell_box(8, 8, 1);
     let hints = BuildHints { expected_rays: Some(u64::MAX), ..Default::default() };

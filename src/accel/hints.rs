@@ -16,13 +16,15 @@ pub enum BuildQuality {
     High,
 }
 
-/// Expected rays per primitive from which a high-quality build pays for itself.
+/// Expected rays per primitive from which a high-quality build is chosen.
 ///
-/// Issue 7 measured Embree HIGH at 7x MEDIUM's build time on 100k triangles for 10-30% faster tracing;
-/// MEDIUM builds about 0.2 us per triangle here (`caustic bench-accel`: the dragon's 202,520 triangles in
-/// 42.5 ms) and traces about 50 ns per ray on two threads. HIGH then costs 6 x 0.2 = 1.2 us more per
-/// primitive and saves at least 10% of 50 ns = 5 ns per ray: it pays from about 250 rays per primitive.
-pub const HIGH_RAYS_PER_PRIMITIVE: f64 = 250.0;
+/// Issue 7 quoted Embree HIGH at 7x MEDIUM's build time on 100k triangles for 10-30% faster tracing, which
+/// would pay from about 250 rays per primitive (MEDIUM builds about 0.2 us per triangle and traces about
+/// 50 ns per ray here). Measured in the renderer it did not: the 400-spp path-traced dragon (580 expected
+/// rays per triangle) took 22.3 and 21.8 s with HIGH against 21.3 and 20.8 s with MEDIUM, alternating
+/// runs. So HIGH is kept for scenes of very few primitives traced by very many rays, where either build
+/// costs nothing.
+pub const HIGH_RAYS_PER_PRIMITIVE: f64 = 100_000.0;
 
 /// Expected rays per primitive below which a low-quality build is chosen.
 ///
@@ -90,8 +92,9 @@ mod tests {
         assert_eq!(BuildQuality::choose(100_000, None), BuildQuality::Medium);
         assert_eq!(BuildQuality::choose(100_000, Some(100_000)), BuildQuality::Low);
         assert_eq!(BuildQuality::choose(100_000, Some(5_000_000)), BuildQuality::Medium);
-        assert_eq!(BuildQuality::choose(100_000, Some(100_000_000)), BuildQuality::High);
-        assert_eq!(BuildQuality::choose(0, Some(1_000)), BuildQuality::High);
+        assert_eq!(BuildQuality::choose(100_000, Some(100_000_000)), BuildQuality::Medium);
+        assert_eq!(BuildQuality::choose(100, Some(100_000_000)), BuildQuality::High);
+        assert_eq!(BuildQuality::choose(0, Some(1_000_000)), BuildQuality::High);
         let forced = BuildHints { quality: Some(BuildQuality::Medium), ..BuildHints::default() };
         assert_eq!(forced.quality_for(1), BuildQuality::Medium);
     }
