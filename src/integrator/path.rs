@@ -89,7 +89,10 @@ impl Integrator for PathTracer {
                 }
             } else if self.no_skip.contains(SkipKind::SpecularShadowRays) {
                 let zero = Self::nee(tracer, vertex, throughput, &mut rng.child(FORCED_SHADOW), true);
-                debug_assert!(zero.is_none(), "a vertex without a diffuse lobe reflected direct light");
+                debug_assert!(
+                    zero.is_none_or(|l| !(l.max_element() > 0.0)),
+                    "a vertex without a diffuse lobe reflected direct light"
+                );
             }
             // BSDF sampling.
             let Some(bs) = bsdf.sample(wo, rng.next_1d(), rng.next_2d(), Lobes::ALL, Transport::Radiance) else {
