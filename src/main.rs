@@ -63,7 +63,8 @@ fn bench_rays(a: &BenchRaysArgs) -> Result<(), String> {
     let report = ray_bench(&desc, &opts).map_err(|e| e.to_string())?;
     print!("{}", report.markdown());
     if let Some(path) = &a.json {
-        std::fs::write(path, report.json()).map_err(|e| format!("{}: {e}", path.display()))?;
+        let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
+        std::fs::write(path, json + "\n").map_err(|e| format!("{}: {e}", path.display()))?;
     }
     Ok(())
 }

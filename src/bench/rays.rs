@@ -7,13 +7,14 @@
 //! includes shading, sampling and film work, is `rays / render time` of a full render.
 
 use super::{median, rate, BenchError};
-use crate::accel::{self, Accel, AccelError, Backend, BuildHints};
-use crate::geometry::{Hit, Ray};
+use crate::accel::{self, Accel, Backend, BruteForce, BuildHints};
+use crate::geometry::{Geometry, Hit, Ray};
 use crate::integrator::{Integrator, PathTracer};
 use crate::render::{render, RenderOptions};
 use crate::sampler::SamplerKind;
 use crate::scene::desc::SceneDesc;
 use crate::scene::render_scene::RenderScene;
+use serde::Serialize;
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
@@ -35,7 +36,7 @@ impl Default for RayBenchOptions {
 }
 
 /// One backend at one thread count.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize)]
 pub struct RayBenchRow {
     /// `embree-raw`, `embree` or `octree`.
     pub backend: String,
@@ -44,15 +45,18 @@ pub struct RayBenchRow {
     /// Median build time with all threads, milliseconds.
     pub build_ms: f64,
     /// Closest-hit queries, Mrays/s.
+    #[serde(rename = "closest_mrays")]
     pub closest: f64,
     /// Shadow queries, Mrays/s.
+    #[serde(rename = "shadow_mrays")]
     pub occluded: f64,
     /// Both, in the renderer's proportion, Mrays/s.
+    #[serde(rename = "mixed_mrays")]
     pub mixed: f64,
 }
 
-/// The measurement of one scene.
-#[derive(Clone, Debug)]
+/// The measurement of one scene (serialised as `caustic bench-rays --json` writes it).
+#[derive(Clone, Debug, Serialize)]
 pub struct RayBenchReport {
     /// Closest-hit queries recorded.
     pub closest_rays: usize,
@@ -69,31 +73,41 @@ struct Query {
     t_max: f32,
 }
 
-/// Wraps an accelerator and keeps the first `cap` queries of each kind.
-struct Recorder {
-    inner: Box<dyn Accel>,
+/// The first `cap` queries of each kind.
+#[derive(Default)]
+struct QueryLog {
     cap: usize,
     closest: Mutex<Vec<Query>>,
     shadow: Mutex<Vec<Query>>,
 }
 
-impl Recorder {
+impl QueryLog {
     fn keep(&self, list: &Mutex<Vec<Query>>, ray: &Ray, t_max: f32) {
         let mut l = list.lock().unwrap_or_else(|e| e.into_inner());
         if l.len() < self.cap {
             l.push(Query { ray: *ray, t_max });
         }
     }
+
+    fn take(list: &Mutex<Vec<Query>>) -> Vec<Query> {
+        std::mem::take(&mut *list.lock().unwrap_or_else(|e| e.into_inner()))
+    }
+}
+
+/// Wraps an accelerator and logs its queries into a log the benchmark reads after the render.
+struct Recorder {
+    inner: Box<dyn Accel>,
+    log: Arc<QueryLog>,
 }
 
 impl Accel for Recorder {
     fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
-        self.keep(&self.closest, ray, t_max);
+        self.log.keep(&self.log.closest, ray, t_max);
         self.inner.intersect(ray, t_max)
     }
 
     fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
-        self.keep(&self.shadow, ray, t_max);
+        self.log.keep(&self.log.shadow, ray, t_max);
         self.inner.occluded(ray, t_max)
     }
 
@@ -104,15 +118,11 @@ impl Accel for Recorder {
 
 /// Records the path tracer's queries on `desc` and replays them through every backend on 1 and all threads.
 pub fn ray_bench(desc: &SceneDesc, opts: &RayBenchOptions) -> Result<RayBenchReport, BenchError> {
-    let mut scene = RenderScene::build(desc, Backend::Octree).map_err(accel_err)?;
-    let geometry = scene.geometry.clone();
-    let recorder = Arc::new(Recorder {
-        inner: accel::build(Backend::Octree, &geometry).map_err(accel_err)?,
-        cap: opts.max_rays / 2,
-        closest: Mutex::new(Vec::new()),
-        shadow: Mutex::new(Vec::new()),
-    });
-    scene.accel = Box::new(Shared(recorder.clone()));
+    let mut scene = RenderScene::build(desc, Backend::Octree)?;
+    let log = Arc::new(QueryLog { cap: opts.max_rays / 2, ..QueryLog::default() });
+    // The scene's own octree answers the recorded queries; an empty placeholder stands in while it moves.
+    let inner = std::mem::replace(&mut scene.accel, Box::new(BruteForce::new(&Geometry::default())));
+    scene.accel = Box::new(Recorder { inner, log: log.clone() });
     let integrator: Arc<dyn Integrator> = Arc::new(PathTracer::new(-1, 5));
     let ropts = RenderOptions {
         spp: opts.spp.max(1),
@@ -125,9 +135,8 @@ pub fn ray_bench(desc: &SceneDesc, opts: &RayBenchOptions) -> Result<RayBenchRep
         clamp: None,
     };
     render(&scene, &mut |_| integrator.clone(), &ropts, None);
-    drop(scene);
-    let take = |m: &Mutex<Vec<Query>>| std::mem::take(&mut *m.lock().unwrap_or_else(|e| e.into_inner()));
-    let (closest, shadow) = (take(&recorder.closest), take(&recorder.shadow));
+    let (closest, shadow) = (QueryLog::take(&log.closest), QueryLog::take(&log.shadow));
+    let geometry = &scene.geometry;
 
     // The build quality the renderer would choose for the scene file's own sample count (path tracing).
     let c = &desc.camera;
@@ -150,13 +159,10 @@ pub fn ray_bench(desc: &SceneDesc, opts: &RayBenchOptions) -> Result<RayBenchRep
             let a = match name {
                 #[cfg(feature = "embree")]
                 "embree-raw" => {
-                    Some(Box::new(accel::embree::EmbreeAccel::unfiltered(&geometry, &hints).map_err(accel_err)?)
-                        as Box<dyn Accel>)
+                    Some(Box::new(accel::embree::EmbreeAccel::unfiltered(geometry, &hints)?) as Box<dyn Accel>)
                 }
-                "embree" if cfg!(feature = "embree") => {
-                    Some(accel::build_with(Backend::Embree, &geometry, &hints).map_err(accel_err)?)
-                }
-                "octree" => Some(accel::build(Backend::Octree, &geometry).map_err(accel_err)?),
+                "embree" if cfg!(feature = "embree") => Some(accel::build_with(Backend::Embree, geometry, &hints)?),
+                "octree" => Some(accel::build(Backend::Octree, geometry)?),
                 _ => None,
             };
             times.push(t.elapsed().as_secs_f64() * 1e3);
@@ -188,27 +194,6 @@ pub fn ray_bench(desc: &SceneDesc, opts: &RayBenchOptions) -> Result<RayBenchRep
     Ok(RayBenchReport { closest_rays: closest.len(), shadow_rays: shadow.len(), rows })
 }
 
-/// Lets the render loop own a handle to the recorder the benchmark reads afterwards.
-struct Shared(Arc<Recorder>);
-
-impl Accel for Shared {
-    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
-        self.0.intersect(ray, t_max)
-    }
-
-    fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
-        self.0.occluded(ray, t_max)
-    }
-
-    fn name(&self) -> &'static str {
-        self.0.name()
-    }
-}
-
-fn accel_err(e: AccelError) -> BenchError {
-    BenchError::Accel(e)
-}
-
 impl RayBenchReport {
     /// The rows as a Markdown table.
     pub fn markdown(&self) -> String {
@@ -225,26 +210,5 @@ impl RayBenchReport {
             );
         }
         s
-    }
-
-    /// The report as JSON.
-    pub fn json(&self) -> String {
-        let rows: Vec<String> = self
-            .rows
-            .iter()
-            .map(|r| {
-                format!(
-                    "{{\"backend\": \"{}\", \"threads\": {}, \"build_ms\": {:.3}, \"closest_mrays\": {:.4}, \
-                     \"shadow_mrays\": {:.4}, \"mixed_mrays\": {:.4}}}",
-                    r.backend, r.threads, r.build_ms, r.closest, r.occluded, r.mixed
-                )
-            })
-            .collect();
-        format!(
-            "{{\"closest_rays\": {}, \"shadow_rays\": {}, \"rows\": [{}]}}\n",
-            self.closest_rays,
-            self.shadow_rays,
-            rows.join(", ")
-        )
     }
 }
