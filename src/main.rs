@@ -1,7 +1,7 @@
 //! The `caustic` command.
 
 use caustic::bench::{accel_bench, format_markdown, ray_bench, AccelBenchOptions, RayBenchOptions};
-use caustic::cli::{run_render, RenderArgs};
+use caustic::cli::{parse_defines, run_render, RenderArgs};
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -48,13 +48,7 @@ struct BenchRaysArgs {
 }
 
 fn bench_rays(a: &BenchRaysArgs) -> Result<(), String> {
-    let defines = a
-        .define
-        .iter()
-        .map(|d| {
-            d.split_once('=').map(|(k, v)| (k.to_string(), v.to_string())).ok_or(format!("-D {d}: expected NAME=VALUE"))
-        })
-        .collect::<Result<Vec<_>, _>>()?;
+    let defines = parse_defines(&a.define).map_err(|e| e.to_string())?;
     let desc = caustic::scene::load_scene(&a.scene, &defines).map_err(|e| e.to_string())?;
     if a.max_rays == 0 || a.repetitions == 0 {
         return Err("--max-rays and --repetitions must be at least 1".into());

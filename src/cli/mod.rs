@@ -3,7 +3,7 @@
 mod render_cmd;
 mod summary;
 
-pub use render_cmd::{run_render, RenderArgs};
+pub use render_cmd::{parse_defines, run_render, RenderArgs};
 pub use summary::Summary;
 
 /// Errors the command line reports (one line each, exit code 1).

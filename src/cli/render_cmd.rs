@@ -100,7 +100,8 @@ fn usage(msg: impl Into<String>) -> CliError {
     CliError::Usage(msg.into())
 }
 
-fn parse_defines(defs: &[String]) -> Result<Vec<(String, String)>, CliError> {
+/// The `-D NAME=VALUE` overrides as pairs.
+pub fn parse_defines(defs: &[String]) -> Result<Vec<(String, String)>, CliError> {
     defs.iter()
         .map(|d| match d.split_once('=') {
             Some((k, v)) if !k.is_empty() => Ok((k.to_string(), v.to_string())),
