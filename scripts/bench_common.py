@@ -24,6 +24,14 @@ SCENES = {
 DIELECTRIC = {"cornell_glass", "glass_bunny"}
 
 
+def region_rmse(img, ref, region):
+    """RMSE over the pixels `region` = (x0, y0, x1, y1), or None without a region."""
+    if region is None:
+        return None
+    x0, y0, x1, y1 = region
+    return float(np.sqrt(((img[y0:y1, x0:x1] - ref[y0:y1, x0:x1]) ** 2).mean()))
+
+
 def scene_path(name):
     return os.path.join(ROOT, SCENES[name][0])
 
