@@ -134,32 +134,35 @@ impl FiveTerm {
     /// cosine-weighted direction (the diffuse BSDF's own sampling) and the specular chain behind it.
     /// `depth` counts the diffuse vertices on the path so far; `beta` is the throughput from the camera to `v`.
     fn indirect(&self, tr: &mut Tracer, v: &Vertex, rng: &mut SampleStream, depth: u32, beta: Rgb) -> Rgb {
-        // Termination: a fixed number of diffuse bounces, or unbiased Russian roulette. At the last allowed
-        // diffuse vertex only its caustic light is still traced (no further diffuse vertex), as the photon
-        // map supplies it at the first one.
+        // Termination: a fixed number of diffuse bounces, the report's fixed-probability roulette before
+        // sampling, or roulette on the throughput after it. At the last allowed diffuse vertex only its
+        // caustic light is still traced (no further diffuse vertex), as the photon map supplies it at the
+        // first one.
         let mut scale = 1.0;
         let mut caustic_only = false;
-        match self.params.max_bounces {
-            Some(n) if depth >= n => {
-                if depth < 2 {
-                    return Rgb::ZERO;
-                }
-                caustic_only = true;
-            }
-            Some(_) => {}
-            None => {
-                if let Some(p) = self.params.rr_termination {
-                    if rng.next_1d() < p {
+        let throughput_roulette = match (self.params.max_bounces, self.params.rr_termination) {
+            (Some(n), _) => {
+                if depth >= n {
+                    if depth < 2 {
                         return Rgb::ZERO;
                     }
-                    scale = 1.0 / (1.0 - p);
+                    caustic_only = true;
                 }
+                false
             }
-        }
+            (None, Some(p)) => {
+                if rng.next_1d() < p {
+                    return Rgb::ZERO;
+                }
+                scale = 1.0 / (1.0 - p);
+                false
+            }
+            (None, None) => depth >= DIFFUSE_RR_DEPTH,
+        };
         let Some(bs) = v.bsdf.sample(v.wo, rng.next_1d(), rng.next_2d(), Lobes::DIFFUSE, Transport::Radiance) else {
             return Rgb::ZERO;
         };
-        if self.params.max_bounces.is_none() && self.params.rr_termination.is_none() && depth >= DIFFUSE_RR_DEPTH {
+        if throughput_roulette {
             // Continue with the probability of the throughput the path would carry on (pbrt-v4, 14.1.4).
             let q = (beta * bs.weight).max_element().min(0.95);
             if !(rng.next_1d() < q) {
