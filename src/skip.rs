@@ -10,7 +10,7 @@
 //! judged unreachable stores nothing unless the test missed a gap (see `Casters::reachable`).
 
 use crate::accel::BuildHints;
-use crate::scene::desc::{IntegratorDesc, SceneDesc};
+use crate::scene::desc::{CameraDesc, IntegratorDesc};
 use crate::scene::render_scene::RenderScene;
 use std::fmt;
 use std::str::FromStr;
@@ -143,14 +143,14 @@ impl fmt::Display for Skipped {
     }
 }
 
-/// The accelerator hints of a render of `desc` with `spp` samples per pixel (`None`: unknown, a time
-/// budget): pixels x spp x a rays-per-sample guess.
-pub fn build_hints(desc: &SceneDesc, spp: Option<u32>) -> BuildHints {
-    let per_sample = match desc.integrator {
+/// The accelerator hints of a render by `integrator` through `camera` with `spp` samples per pixel
+/// (`None`: unknown, a time budget): pixels x spp x a rays-per-sample guess.
+pub fn build_hints(camera: &CameraDesc, integrator: &IntegratorDesc, spp: Option<u32>) -> BuildHints {
+    let per_sample = match integrator {
         IntegratorDesc::FiveTerm(_) => FIVETERM_RAYS_PER_SAMPLE,
         IntegratorDesc::Path { .. } => PATH_RAYS_PER_SAMPLE,
     };
-    let pixels = desc.camera.width as u64 * desc.camera.height as u64;
+    let pixels = camera.width as u64 * camera.height as u64;
     let expected_rays = spp.map(|spp| pixels.saturating_mul(spp as u64).saturating_mul(per_sample));
     BuildHints { expected_rays, ..BuildHints::default() }
 }

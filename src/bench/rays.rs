@@ -7,13 +7,14 @@
 //! includes shading, sampling and film work, is `rays / render time` of a full render.
 
 use super::{median, rate, BenchError};
-use crate::accel::{self, Accel, Backend, BruteForce, BuildHints};
+use crate::accel::{self, Accel, Backend, BruteForce};
 use crate::geometry::{Geometry, Hit, Ray};
 use crate::integrator::{Integrator, PathTracer};
 use crate::render::{render, RenderOptions};
 use crate::sampler::SamplerKind;
-use crate::scene::desc::SceneDesc;
+use crate::scene::desc::{IntegratorDesc, SceneDesc};
 use crate::scene::render_scene::RenderScene;
+use crate::skip::build_hints;
 use serde::Serialize;
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
@@ -138,12 +139,9 @@ pub fn ray_bench(desc: &SceneDesc, opts: &RayBenchOptions) -> Result<RayBenchRep
     let (closest, shadow) = (QueryLog::take(&log.closest), QueryLog::take(&log.shadow));
     let geometry = &scene.geometry;
 
-    // The build quality the renderer would choose for the scene file's own sample count (path tracing).
-    let c = &desc.camera;
-    let hints = BuildHints {
-        expected_rays: Some(c.width as u64 * c.height as u64 * c.spp.max(1) as u64 * 6),
-        ..BuildHints::default()
-    };
+    // The build quality the renderer would choose for path tracing the scene file's own sample count.
+    let path = IntegratorDesc::Path { max_depth: -1, rr_depth: 5 };
+    let hints = build_hints(&desc.camera, &path, Some(desc.camera.spp.max(1)));
     let all = rayon::current_num_threads();
     let pools: Vec<_> = [1, all]
         .into_iter()

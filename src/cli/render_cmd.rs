@@ -276,7 +276,7 @@ fn render_loaded(
     threads: usize,
 ) -> Result<Summary, CliError> {
     let known_spp = (a.time.is_none() || a.spp.is_some()).then_some(desc.camera.spp);
-    let hints = crate::skip::build_hints(desc, known_spp);
+    let hints = crate::skip::build_hints(&desc.camera, &desc.integrator, known_spp);
     let scene = RenderScene::build_with(desc, backend, &hints, no_skip)?;
     let totals = RefCell::new(CausticTotals::default());
     // Photon time spent inside the render loop (passes after the first), which its clock also counts.
