@@ -1,37 +1,24 @@
-//! Renders the built-in Cornell box with the brute-force backend (a smoke test without scene files).
+//! Renders the built-in Cornell box with the brute-force backend (a smoke test without scene files):
+//! `cargo run --example builtin_cornell -- [fiveterm|path] [SPP]` writes /tmp/builtin_*.png and .exr.
 use caustic::accel::Backend;
 use caustic::film::write_image;
-use caustic::integrator::{FiveTerm, Integrator, PathTracer};
-use caustic::render::{render, RenderOptions};
+use caustic::pipeline::{render, RenderSettings};
 use caustic::scene::builtin::cornell_box;
-use caustic::scene::desc::{FilterDesc, FiveTermDesc};
-use caustic::scene::render_scene::RenderScene;
-use std::sync::Arc;
+use caustic::scene::desc::IntegratorDesc;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let which = args.get(1).map(String::as_str).unwrap_or("fiveterm");
     let spp: u32 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(16);
-    let desc = cornell_box(128, 128, spp);
-    let scene = RenderScene::build(&desc, Backend::Brute).expect("scene");
-    let it: Arc<dyn Integrator> = if which == "path" {
-        Arc::new(PathTracer::new(-1, 5))
-    } else {
-        Arc::new(FiveTerm::new(FiveTermDesc::default(), None))
-    };
-    let opts = RenderOptions {
-        spp,
-        first_sample: 0,
-        time_limit: None,
-        seed: 1,
-        sampler: desc.camera.sampler,
-        antialias: true,
-        filter: FilterDesc::Box,
-        clamp: None,
-    };
+    let mut desc = cornell_box(128, 128, spp);
+    desc.camera.seed = 1;
+    if which == "path" {
+        desc.integrator = IntegratorDesc::Path { max_depth: -1, rr_depth: 5 };
+    }
     let t = std::time::Instant::now();
-    let (film, stats) = render(&scene, &mut |_| it.clone(), &opts, None);
-    eprintln!("{which}: {:.2}s rays {} nan {}", t.elapsed().as_secs_f64(), stats.rays, stats.nan_samples);
-    write_image(&film, std::path::Path::new(&format!("/tmp/builtin_{which}.png")), 0b11111).expect("write");
-    write_image(&film, std::path::Path::new(&format!("/tmp/builtin_{which}.exr")), 0b11111).expect("write");
+    let r = render(&desc, &RenderSettings::on(Backend::Brute), None).expect("render");
+    eprintln!("{which}: {:.2}s rays {} nan {}", t.elapsed().as_secs_f64(), r.stats.rays, r.stats.nan_samples);
+    for ext in ["png", "exr"] {
+        write_image(&r.film, std::path::Path::new(&format!("/tmp/builtin_{which}.{ext}")), 0b11111).expect("write");
+    }
 }

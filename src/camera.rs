@@ -1,7 +1,8 @@
-//! The pinhole camera with Mitsuba 3's `perspective` conventions.
+//! The pinhole camera with Mitsuba 3's `perspective` conventions, with its film's filter and its sampler.
 
 use crate::geometry::Ray;
-use crate::scene::desc::{CameraDesc, FovAxis};
+use crate::sampler::SamplerKind;
+use crate::scene::desc::{CameraDesc, FilterDesc, FovAxis};
 use glam::{Affine3A, Vec2, Vec3};
 
 /// A pinhole camera. Local frame: looks along +z, +y up, +x to the image's left (Mitsuba's `lookat`).
@@ -15,6 +16,14 @@ pub struct Camera {
     pub width: u32,
     /// Image height.
     pub height: u32,
+    /// The pixel filter (Mitsuba's `rfilter` of the film).
+    pub filter: FilterDesc,
+    /// Samples per pixel (the sensor's `<sampler>`).
+    pub spp: u32,
+    /// Sampler seed.
+    pub seed: u64,
+    /// How a pixel's samples are placed.
+    pub sampler: SamplerKind,
 }
 
 /// Horizontal field of view in degrees from Mitsuba's `fov` and `fov_axis` (Mitsuba 3, `parse_fov`).
@@ -46,6 +55,10 @@ impl Camera {
             far: d.far_clip,
             width: d.width,
             height: d.height,
+            filter: d.filter,
+            spp: d.spp,
+            seed: d.seed,
+            sampler: d.sampler,
         }
     }
 

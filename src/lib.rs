@@ -19,6 +19,7 @@ pub mod geometry;
 pub mod integrator;
 pub mod light;
 pub mod photon;
+pub mod pipeline;
 pub mod render;
 pub mod sampler;
 pub mod sampling;

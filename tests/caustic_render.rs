@@ -2,15 +2,13 @@
 //! five-term image (all five terms, term 5 from the photon map) agrees with the `path` reference on the
 //! caustic, and progressive photon mapping's error falls with the passes where a fixed radius stays biased.
 
+mod common;
 use caustic::accel::Backend;
 use caustic::film::Film;
-use caustic::integrator::{CausticLookup, FiveTerm, Integrator, PathTracer};
-use caustic::photon::ProgressiveCaustics;
-use caustic::render::{render, RenderOptions};
 use caustic::scene::builtin::glass_sphere_caustic;
-use caustic::scene::desc::{FiveTermDesc, SceneDesc};
-use caustic::scene::render_scene::RenderScene;
-use std::sync::{Arc, OnceLock};
+use caustic::scene::desc::{FiveTermDesc, IntegratorDesc, SceneDesc};
+use common::render_desc;
+use std::sync::OnceLock;
 
 const SIZE: u32 = 24;
 const PASS_SPP: u32 = 16;
@@ -19,55 +17,40 @@ fn desc() -> SceneDesc {
     glass_sphere_caustic(SIZE, SIZE, 1)
 }
 
-fn options(spp: u32, seed: u64) -> RenderOptions {
-    RenderOptions {
-        spp,
-        first_sample: 0,
-        time_limit: None,
-        seed,
-        sampler: caustic::sampler::SamplerKind::Independent,
-        antialias: true,
-        filter: desc().camera.filter,
-        clamp: None,
-    }
+/// `passes` render passes of 16 spp, each with a new photon map of the pass's radius (`None`: terms 1-4
+/// only, no caustic from the map).
+fn five_term(params: Option<&FiveTermDesc>, passes: u32, seed: u64) -> Film {
+    let mut d = desc();
+    let no_caustic = FiveTermDesc { terms: 0b01111, ..FiveTermDesc::default() };
+    d.integrator = IntegratorDesc::FiveTerm(params.cloned().unwrap_or(no_caustic));
+    render_desc(&d, Backend::Brute, passes * PASS_SPP, seed)
 }
 
-/// `passes` render passes of 16 spp, each with a new photon map of the pass's radius (`None`: no term 5).
-fn five_term(scene: &RenderScene, params: Option<&FiveTermDesc>, passes: u32, seed: u64) -> Film {
-    let base = params.cloned().unwrap_or_default();
-    let caustics = params.map(|p| ProgressiveCaustics::new(scene, p, seed).expect("the scene needs photons"));
-    let mut make = |pass: u32| -> Arc<dyn Integrator> {
-        let map = caustics.as_ref().map(|c| Arc::new(c.pass(scene, pass).0) as Arc<dyn CausticLookup>);
-        Arc::new(FiveTerm::new(base.clone(), map))
-    };
-    render(scene, &mut make, &options(passes * PASS_SPP, seed), None).0
-}
-
-/// The scene, the path-traced reference and the caustic region's pixels.
-type Reference = (RenderScene, Film, Vec<(u32, u32)>);
+/// The path-traced reference and the caustic region's pixels.
+type Reference = (Film, Vec<(u32, u32)>);
 
 /// The path-traced reference and the caustic region: pixels where a sharp photon-map caustic exceeds a
 /// tenth of its peak.
 fn reference() -> &'static Reference {
     static REF: OnceLock<Reference> = OnceLock::new();
     REF.get_or_init(|| {
-        let scene = RenderScene::build(&desc(), Backend::Brute).expect("scene");
-        let path: Arc<dyn Integrator> = Arc::new(PathTracer::new(-1, 5));
-        let film = render(&scene, &mut |_| path.clone(), &options(16384, 100), None).0;
+        let mut path = desc();
+        path.integrator = IntegratorDesc::Path { max_depth: -1, rr_depth: 5 };
+        let film = render_desc(&path, Backend::Brute, 16384, 100);
         let sharp = FiveTermDesc { caustic_photons: 200_000, radius: Some(0.01), k_nearest: 0, ..Default::default() };
-        let five = five_term(&scene, Some(&sharp), 1, 101);
+        let five = five_term(Some(&sharp), 1, 101);
         let peak = (0..SIZE * SIZE).map(|i| five.group_mean(i % SIZE, i / SIZE, 4).x).fold(0.0, f32::max);
         let region = (0..SIZE * SIZE)
             .map(|i| (i % SIZE, i / SIZE))
             .filter(|&(x, y)| five.group_mean(x, y, 4).x > 0.1 * peak)
             .collect();
-        (scene, film, region)
+        (film, region)
     })
 }
 
 /// RMSE against the reference over the caustic region, the mean signed difference, and the region's mean.
 fn errors(film: &Film) -> (f64, f64, f64) {
-    let (_, reference, region) = reference();
+    let (reference, region) = reference();
     let (mut se, mut diff, mut mean) = (0.0, 0.0, 0.0);
     for &(x, y) in region {
         let d = (film.mean(x, y) - reference.mean(x, y)).as_dvec3();
@@ -81,9 +64,9 @@ fn errors(film: &Film) -> (f64, f64, f64) {
 
 #[test]
 fn five_terms_with_photon_map_match_the_path_tracer_on_the_caustic() {
-    let (scene, reference, region) = reference();
+    let (reference, region) = reference();
     let params = FiveTermDesc { caustic_photons: 100_000, ..Default::default() };
-    let five = five_term(scene, Some(&params), 4, 1);
+    let five = five_term(Some(&params), 4, 1);
     let (rmse, diff, mean) = errors(&five);
     // Sampling noise of both images over the region (the photon map's own noise comes on top).
     let noise = (region
@@ -103,20 +86,19 @@ fn five_terms_with_photon_map_match_the_path_tracer_on_the_caustic() {
     assert!(diff.abs() < 0.03 * mean + 4.0 * noise / (region.len() as f64).sqrt(), "biased caustic");
     assert!(rmse < 0.05 * mean + 2.0 * noise, "RMSE {rmse}");
     // The bound has power: without term 5 the caustic is missing.
-    let (rmse_none, diff_none, _) = errors(&five_term(scene, None, 4, 1));
+    let (rmse_none, diff_none, _) = errors(&five_term(None, 4, 1));
     println!("without term 5: RMSE {rmse_none:.4}, mean difference {diff_none:+.4}");
     assert!(rmse_none > 0.05 * mean + 2.0 * noise);
 }
 
 #[test]
 fn progressive_error_falls_with_the_passes() {
-    let (scene, _, _) = reference();
     // A deliberately large first radius, so the bias of the blurred caustic dominates.
     let prog =
         FiveTermDesc { caustic_photons: 20_000, radius: Some(0.15), k_nearest: 0, alpha: 0.5, ..Default::default() };
     let fixed = FiveTermDesc { alpha: 1.0, ..prog.clone() };
-    let e: Vec<f64> = [1, 4, 16].iter().map(|&p| errors(&five_term(scene, Some(&prog), p, 7)).0).collect();
-    let e_fixed = errors(&five_term(scene, Some(&fixed), 16, 7)).0;
+    let e: Vec<f64> = [1, 4, 16].iter().map(|&p| errors(&five_term(Some(&prog), p, 7)).0).collect();
+    let e_fixed = errors(&five_term(Some(&fixed), 16, 7)).0;
     println!("progressive RMSE after 1, 4, 16 passes: {e:.4?}; fixed radius after 16: {e_fixed:.4}");
     assert!(e[1] < e[0] && e[2] < e[1], "error does not fall: {e:?}");
     assert!(e[2] < 0.75 * e_fixed, "progressive {} vs fixed {e_fixed}", e[2]);

@@ -2,17 +2,17 @@
 //! no light, or casters that no light reaches. Forced (`--no-skip photons`), the pass is traced and the
 //! image is bit-identical; term 4 alone still gets the photon map it shares with term 5.
 
+mod common;
 use caustic::accel::Backend;
 use caustic::geometry::{Quad, Shape};
-use caustic::integrator::{CausticLookup, FiveTerm, Integrator};
 use caustic::photon::{plan, plan_with, trace_caustic_photons, ProgressiveCaustics, Skip};
-use caustic::render::{render, RenderOptions};
+use caustic::pipeline::RenderSettings;
 use caustic::scene::builtin::{cornell_box, glass_sphere_caustic};
 use caustic::scene::desc::{FiveTermDesc, IntegratorDesc, SceneDesc, ShapeDesc};
 use caustic::scene::render_scene::RenderScene;
+use caustic::skip::{SkipKind, SkipSet};
 use glam::Vec3;
 use std::path::Path;
-use std::sync::Arc;
 
 fn skip_of(desc: &SceneDesc, params: &FiveTermDesc) -> Option<Skip> {
     let scene = RenderScene::build(desc, Backend::Brute).expect("scene");
@@ -75,28 +75,14 @@ fn a_forced_photon_pass_is_traced_where_it_can_be() {
     assert_eq!((traced.emitted, traced.stored, map.map.len()), (4_000, 0, 0));
 }
 
-/// Renders `spp` samples with one photon map per pass when `caustics` has a plan.
-fn render_caustics(
-    scene: &RenderScene,
-    params: &FiveTermDesc,
-    caustics: Option<ProgressiveCaustics>,
-    spp: u32,
-) -> caustic::film::Film {
-    let mut make = |pass: u32| -> Arc<dyn Integrator> {
-        let map = caustics.as_ref().map(|c| Arc::new(c.pass(scene, pass).0) as Arc<dyn CausticLookup>);
-        Arc::new(FiveTerm::new(params.clone(), map))
-    };
-    let opts = RenderOptions {
-        spp,
-        first_sample: 0,
-        time_limit: None,
-        seed: 5,
-        sampler: caustic::sampler::SamplerKind::Independent,
-        antialias: true,
-        filter: caustic::scene::desc::FilterDesc::Box,
-        clamp: None,
-    };
-    render(scene, &mut make, &opts, None).0
+/// Renders `spp` samples of `desc` with the five-term `params`, the photon pass forced when `force`.
+fn render_caustics(desc: &SceneDesc, params: &FiveTermDesc, force: bool, spp: u32) -> caustic::film::Film {
+    let mut desc = desc.clone();
+    desc.integrator = IntegratorDesc::FiveTerm(params.clone());
+    desc.camera.seed = 5;
+    let no_skip = if force { SkipSet::NONE.with(SkipKind::PhotonPass) } else { SkipSet::NONE };
+    let settings = RenderSettings::on(Backend::Brute).spp(spp).no_skip(no_skip);
+    common::render_with(&desc, &settings).film
 }
 
 #[test]
@@ -105,8 +91,9 @@ fn a_forced_photon_pass_without_casters_leaves_the_image_bit_identical() {
     let params = FiveTermDesc { caustic_photons: 4_000, ..Default::default() };
     let scene = RenderScene::build(&desc, Backend::Brute).expect("scene");
     assert_eq!(ProgressiveCaustics::new(&scene, &params, 5).err(), Some(Skip::NoSpecular));
-    let skipped = render_caustics(&scene, &params, None, 20);
-    let forced = render_caustics(&scene, &params, ProgressiveCaustics::with_force(&scene, &params, 5, true).ok(), 20);
+    assert!(ProgressiveCaustics::with_force(&scene, &params, 5, true).is_ok(), "the forced pass runs");
+    let skipped = render_caustics(&desc, &params, false, 20);
+    let forced = render_caustics(&desc, &params, true, 20);
     for y in 0..12 {
         for x in 0..12 {
             for g in 0..5 {
@@ -122,12 +109,11 @@ fn term_4_alone_equals_term_4_of_the_full_render() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/cornell.xml");
     let defines = [("res_x", "16"), ("res_y", "12")].map(|(k, v)| (k.to_string(), v.to_string()));
     let desc = caustic::scene::load_scene(&path, &defines).expect("cornell.xml");
-    let scene = RenderScene::build(&desc, Backend::Brute).expect("scene");
     let IntegratorDesc::FiveTerm(base) = &desc.integrator else { panic!("a five-term scene") };
     let full = FiveTermDesc { caustic_photons: 20_000, ..base.clone() };
     let alone = FiveTermDesc { terms: 0b01000, ..full.clone() };
-    let a = render_caustics(&scene, &full, ProgressiveCaustics::new(&scene, &full, 5).ok(), 16);
-    let b = render_caustics(&scene, &alone, ProgressiveCaustics::new(&scene, &alone, 5).ok(), 16);
+    let a = render_caustics(&desc, &full, false, 16);
+    let b = render_caustics(&desc, &alone, false, 16);
     let mut caustic_pixels = 0;
     for y in 0..12 {
         for x in 0..12 {

@@ -9,10 +9,10 @@ mod embree_common;
 use caustic::accel::embree::EmbreeAccel;
 use caustic::accel::{Accel, Backend, BruteForce, BuildHints, BuildQuality};
 use caustic::geometry::{Geometry, Shape};
-use caustic::render::{render, RenderOptions};
+use caustic::pipeline::RenderSettings;
 use caustic::scene::render_scene::RenderScene;
 use caustic::skip::{SkipKind, SkipSet};
-use common::{integrator, z_test};
+use common::{render_with, z_test};
 use embree_common::{compare, load_mesh, mixed_scene, random_rays};
 use rand::SeedableRng;
 use rand_pcg::Pcg64;
@@ -64,21 +64,13 @@ fn low_and_high_quality_render_the_same_image() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/cornell_suzanne.xml");
     let defines = [("res_x", "16"), ("res_y", "12")].map(|(k, v)| (k.to_string(), v.to_string()));
     let desc = caustic::scene::load_scene(&path, &defines).expect("scene file");
-    let it = integrator(&desc);
     let film = |q: BuildQuality| {
-        let hints = BuildHints { quality: Some(q), ..Default::default() };
-        let scene = RenderScene::build_with(&desc, Backend::Embree, &hints, SkipSet::NONE).expect("scene");
-        let opts = RenderOptions {
-            spp: 256,
-            first_sample: 0,
-            time_limit: None,
-            seed: 3,
-            sampler: caustic::sampler::SamplerKind::Independent,
-            antialias: true,
-            filter: desc.camera.filter,
-            clamp: None,
-        };
-        render(&scene, &mut |_| it.clone(), &opts, None).0
+        let mut d = desc.clone();
+        d.camera.seed = 3;
+        let settings = RenderSettings { bvh_quality: Some(q), ..RenderSettings::on(Backend::Embree).spp(256) };
+        let r = render_with(&d, &settings);
+        assert_eq!(r.scene.accel.build_quality(), Some(q));
+        r.film
     };
     let (low, high) = (film(BuildQuality::Low), film(BuildQuality::High));
     // Same seed: the images differ only where a tie between triangles broke the other way.

@@ -1,12 +1,14 @@
-//! Determinism: the same image bit for bit on 1 and 2 threads, and sample ranges that merge into exactly
-//! the full render.
+//! Determinism: the same image bit for bit on 1 and 2 threads and for any batch size, and sample ranges
+//! that merge into exactly the full render.
 
 mod common;
 use caustic::accel::Backend;
 use caustic::film::Film;
+use caustic::pipeline::RenderSettings;
+use caustic::render::PacketPolicy;
 use caustic::scene::builtin::cornell_box;
-use caustic::scene::desc::IntegratorDesc;
-use common::render_range;
+use caustic::scene::desc::{IntegratorDesc, SceneDesc};
+use common::{render_range, render_with};
 
 fn assert_identical(a: &Film, b: &Film) {
     assert_eq!(a.spp, b.spp);
@@ -54,35 +56,14 @@ fn different_seeds_give_different_images() {
 
 #[test]
 fn progressive_caustic_ranges_merge_into_the_full_render() {
-    use caustic::integrator::{FiveTerm, Integrator};
-    use caustic::photon::ProgressiveCaustics;
-    use caustic::render::{render, RenderOptions};
-    use caustic::scene::desc::IntegratorDesc;
-    use caustic::scene::render_scene::RenderScene;
-    use std::sync::Arc;
-
     let mut desc = caustic::scene::builtin::glass_sphere_caustic(12, 12, 0);
     let IntegratorDesc::FiveTerm(params) = &mut desc.integrator else { panic!("five-term scene") };
     params.caustic_photons = 4000;
-    let params = params.clone();
-    let scene = RenderScene::build(&desc, Backend::Brute).expect("scene");
-    let caustics = ProgressiveCaustics::new(&scene, &params, 9).expect("the scene has caustics");
+    desc.camera.seed = 9;
     let run = |first: u32, spp: u32| {
-        let mut make = |pass: u32| -> Arc<dyn Integrator> {
-            let (map, _) = caustics.pass(&scene, pass);
-            Arc::new(FiveTerm::new(params.clone(), Some(Arc::new(map))))
-        };
-        let opts = RenderOptions {
-            spp,
-            first_sample: first,
-            time_limit: None,
-            seed: 9,
-            sampler: caustic::sampler::SamplerKind::Independent,
-            antialias: true,
-            filter: desc.camera.filter,
-            clamp: None,
-        };
-        render(&scene, &mut make, &opts, None)
+        let settings = RenderSettings::on(Backend::Brute).samples(first, spp);
+        let r = render_with(&desc, &settings);
+        (r.film, r.stats)
     };
     let (full, stats) = run(0, 40);
     assert_eq!(stats.passes, 3, "40 samples span passes 0, 1 and 2");
@@ -91,4 +72,51 @@ fn progressive_caustic_ranges_merge_into_the_full_render() {
     let (b, _) = run(21, 19);
     a.merge(&b);
     assert_identical(&full, &a);
+}
+
+/// The scenes of the batch tests: the box with its mirror and glass spheres (five-term, with photons) and
+/// the same box path-traced.
+fn specular_boxes() -> Vec<SceneDesc> {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/cornell.xml");
+    let defines = [("res_x", "21"), ("res_y", "14")].map(|(k, v)| (k.to_string(), v.to_string()));
+    let mut five = caustic::scene::load_scene(&path, &defines).expect("cornell.xml");
+    if let IntegratorDesc::FiveTerm(p) = &mut five.integrator {
+        p.caustic_photons = 2000;
+    }
+    let mut path_traced = five.clone();
+    path_traced.integrator = IntegratorDesc::Path { max_depth: -1, rr_depth: 5 };
+    vec![five, path_traced]
+}
+
+/// The batch size (paths traced together) and the thread count never change the image, on every backend:
+/// packets are made from what a sample group alone decides.
+#[test]
+fn batch_size_and_threads_do_not_change_the_image() {
+    for backend in common::backends() {
+        for desc in specular_boxes() {
+            let render = |batch: u32, threads: usize| {
+                let settings = RenderSettings::on(backend).spp(18).batch(batch).threads(threads);
+                render_with(&desc, &settings).film
+            };
+            let reference = render(1024, 2);
+            for (batch, threads) in [(1, 1), (16, 2), (37, 1), (100_000, 2)] {
+                assert_identical(&reference, &render(batch, threads));
+            }
+        }
+    }
+}
+
+/// Packets change no answer of the native backends, so there the image is the same with packets for
+/// every kind of query or none.
+#[test]
+fn packet_policy_does_not_change_the_image_on_the_octree() {
+    for desc in specular_boxes() {
+        let render = |packets: PacketPolicy| {
+            let mut settings = RenderSettings::on(Backend::Octree).spp(6);
+            settings.render.packets = packets;
+            render_with(&desc, &settings).film
+        };
+        let all = PacketPolicy { camera: true, bounce: true, shadow: true };
+        assert_identical(&render(PacketPolicy::NONE), &render(all));
+    }
 }

@@ -2,17 +2,17 @@
 //! one that does not, saves rays where it leaves rays out, and leaves the image bit-identical to the render
 //! with the skip turned off.
 
+mod common;
 use caustic::accel::Backend;
 use caustic::film::Film;
-use caustic::integrator::{FiveTerm, Integrator, PathTracer};
 use caustic::light::{AreaSampler, Light, LightSet};
-use caustic::render::{render, RenderOptions, RenderStats};
+use caustic::pipeline::RenderSettings;
+use caustic::render::RenderStats;
 use caustic::scene::builtin::cornell_box;
 use caustic::scene::desc::{BsdfDesc, FiveTermDesc, IntegratorDesc, Rgb, SceneDesc};
 use caustic::scene::render_scene::RenderScene;
 use caustic::skip::{record, SkipKind, SkipSet};
 use glam::Vec3;
-use std::sync::Arc;
 
 const SIZE: u32 = 16;
 
@@ -33,24 +33,14 @@ fn specular_box() -> SceneDesc {
 
 /// Renders `spp` samples of `desc` with its integrator and the skips in `no_skip` turned off.
 fn render_with(desc: &SceneDesc, no_skip: SkipSet, spp: u32) -> (Film, RenderStats) {
-    let scene = RenderScene::build_with(desc, Backend::Brute, &Default::default(), no_skip).expect("scene");
-    let it: Arc<dyn Integrator> = match &desc.integrator {
-        IntegratorDesc::Path { max_depth, rr_depth } => {
-            Arc::new(PathTracer { no_skip, ..PathTracer::new(*max_depth, *rr_depth) })
-        }
-        IntegratorDesc::FiveTerm(p) => Arc::new(FiveTerm { no_skip, ..FiveTerm::new(p.clone(), None) }),
-    };
-    let opts = RenderOptions {
-        spp,
-        first_sample: 0,
-        time_limit: None,
-        seed: 17,
-        sampler: caustic::sampler::SamplerKind::Independent,
-        antialias: true,
-        filter: desc.camera.filter,
-        clamp: None,
-    };
-    render(&scene, &mut |_| it.clone(), &opts, None)
+    let mut desc = desc.clone();
+    desc.camera.seed = 17;
+    if let IntegratorDesc::FiveTerm(p) = &mut desc.integrator {
+        p.caustic_photons = 5_000;
+    }
+    let settings = RenderSettings::on(Backend::Brute).spp(spp).no_skip(no_skip);
+    let r = common::render_with(&desc, &settings);
+    (r.film, r.stats)
 }
 
 fn assert_identical(a: &Film, b: &Film, what: &str) {

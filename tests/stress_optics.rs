@@ -7,13 +7,13 @@ mod stress_common;
 use caustic::bsdf::{build_bsdf, Lobes, Transport};
 use caustic::film::Film;
 use caustic::geometry::{intersect, Geometry, Quad, Ray, Shape, Sphere, TriangleMesh};
-use caustic::render::{render, RenderOptions, RenderStats};
+use caustic::pipeline::{RenderSettings, Rendered};
+use caustic::render::RenderStats;
 use caustic::scene::builtin::cornell_box;
 use caustic::scene::desc::{
     AreaEmitterDesc, BsdfDesc, IntegratorDesc, PointLightDesc, Rgb, SceneDesc, ShapeDesc, SourceLoc,
 };
-use caustic::scene::render_scene::RenderScene;
-use common::{image_mean, z_test};
+use common::{image_mean, render_with, z_test};
 use glam::{Vec2, Vec3};
 use stress_common::backends;
 
@@ -42,7 +42,8 @@ fn sphere(c: Vec3, radius: f32) -> Shape {
     Shape::Sphere(Sphere { center: c, radius })
 }
 
-/// Renders on `backend` and checks the film is finite and no sample was NaN or infinite.
+/// Renders on `backend` (five-term scenes with a small photon map) and checks the film is finite and no
+/// sample was NaN or infinite.
 fn render_checked(
     desc: &SceneDesc,
     backend: caustic::accel::Backend,
@@ -50,19 +51,14 @@ fn render_checked(
     seed: u64,
     aa: bool,
 ) -> (Film, RenderStats) {
-    let scene = RenderScene::build(desc, backend).expect("scene builds");
-    let it = common::integrator(desc);
-    let opts = RenderOptions {
-        spp,
-        first_sample: 0,
-        time_limit: None,
-        seed,
-        sampler: caustic::sampler::SamplerKind::Independent,
-        antialias: aa,
-        filter: desc.camera.filter,
-        clamp: None,
-    };
-    let (film, stats) = render(&scene, &mut |_| it.clone(), &opts, None);
+    let mut desc = desc.clone();
+    desc.camera.seed = seed;
+    if let IntegratorDesc::FiveTerm(p) = &mut desc.integrator {
+        p.caustic_photons = p.caustic_photons.min(5_000);
+    }
+    let mut settings = RenderSettings::on(backend).spp(spp);
+    settings.render.antialias = aa;
+    let Rendered { film, stats, .. } = render_with(&desc, &settings);
     assert_eq!(stats.nan_samples, 0, "{backend}: NaN or infinite samples");
     assert!(film.beauty().iter().all(|p| p.is_finite()), "{backend}: non-finite pixel");
     (film, stats)

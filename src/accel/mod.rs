@@ -18,15 +18,54 @@ use crate::geometry::{intersect, Geometry, Hit, Ray, Shape};
 use std::fmt;
 use std::str::FromStr;
 
+/// A ray query: the ray and the end of its interval `(0, t_max)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RayQuery {
+    /// The ray.
+    pub ray: Ray,
+    /// End of the interval.
+    pub t_max: f32,
+}
+
+impl RayQuery {
+    /// A query over `(0, t_max)`.
+    pub fn new(ray: Ray, t_max: f32) -> Self {
+        Self { ray, t_max }
+    }
+}
+
 /// A ray-scene intersection structure, immutable once built and shared by all render threads.
 ///
 /// Rays are tested on the open interval `(0, t_max)`; rays with a NaN or infinite origin or direction
 /// never hit and never crash.
+///
+/// Besides single rays, a backend answers packets of up to [`Accel::packet_width`] rays at once (Embree's
+/// `rtcIntersect4/8/16`); the others answer a packet ray by ray. A packet's answers may depend on which
+/// rays share it only through ties between coincident primitives, so the render loop forms packets from
+/// what a sample alone determines (see `render::wavefront`).
 pub trait Accel: Send + Sync {
     /// The closest hit before `t_max`.
     fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit>;
     /// True when anything lies on the ray before `t_max` (shadow rays).
     fn occluded(&self, ray: &Ray, t_max: f32) -> bool;
+    /// Most rays per packet query.
+    fn packet_width(&self) -> usize {
+        1
+    }
+    /// The closest hits of up to [`Accel::packet_width`] queries, best for coherent rays.
+    fn intersect_packet(&self, queries: &[RayQuery], hits: &mut [Option<Hit>]) {
+        debug_assert_eq!(queries.len(), hits.len());
+        for (q, h) in queries.iter().zip(hits) {
+            *h = self.intersect(&q.ray, q.t_max);
+        }
+    }
+    /// [`Accel::occluded`] for up to [`Accel::packet_width`] queries.
+    fn occluded_packet(&self, queries: &[RayQuery], occluded: &mut [bool]) {
+        debug_assert_eq!(queries.len(), occluded.len());
+        for (q, o) in queries.iter().zip(occluded) {
+            *o = self.occluded(&q.ray, q.t_max);
+        }
+    }
     /// Short backend name for logs and summaries.
     fn name(&self) -> &'static str;
     /// The BVH build quality, for backends that have one.

@@ -19,7 +19,13 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 /// Median Mrays/s of `f` over `rays` on the current pool, after one warm-up pass.
 fn rate<T: Sync>(rays: &[T], reps: usize, f: impl Fn(&T) -> bool + Sync) -> f64 {
-    let pass = || black_box(rays.par_iter().with_min_len(256).filter(|r| f(r)).count());
+    rate_of(rays, rays.len(), reps, f)
+}
+
+/// Median Mrays/s of `f` over `items` that hold `rays` rays in all (packets, say), after a warm-up pass.
+fn rate_of<T: Sync>(items: &[T], rays: usize, reps: usize, f: impl Fn(&T) -> bool + Sync) -> f64 {
+    let min_len = (256 * items.len() / rays.max(1)).max(1);
+    let pass = || black_box(items.par_iter().with_min_len(min_len).filter(|r| f(r)).count());
     pass();
     let times = (0..reps.max(1))
         .map(|_| {
@@ -28,5 +34,5 @@ fn rate<T: Sync>(rays: &[T], reps: usize, f: impl Fn(&T) -> bool + Sync) -> f64 
             t.elapsed().as_secs_f64()
         })
         .collect();
-    rays.len() as f64 / median(times).max(1e-12) / 1e6
+    rays as f64 / median(times).max(1e-12) / 1e6
 }

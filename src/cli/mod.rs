@@ -15,6 +15,9 @@ pub enum CliError {
     /// The accelerator could not be built.
     #[error("{0}")]
     Accel(#[from] crate::accel::AccelError),
+    /// The render could not run.
+    #[error("{0}")]
+    Render(#[from] crate::pipeline::RenderError),
     /// The image could not be written.
     #[error("{0}")]
     Output(#[from] crate::film::OutputError),

@@ -4,19 +4,16 @@ use super::summary::{LightSummary, Summary};
 use super::CliError;
 use crate::accel::Backend;
 use crate::film::write_image;
-use crate::integrator::{FiveTerm, Integrator, PathTracer};
 use crate::light::Light;
-use crate::photon::{CausticTotals, ProgressiveCaustics};
-use crate::render::{render, RenderOptions};
+use crate::pipeline::{self, RenderSettings};
+use crate::render::{PacketPolicy, RenderOptions, DEFAULT_BATCH};
 use crate::sampler::SamplerKind;
 use crate::scene::desc::{FiveTermDesc, IntegratorDesc, PhotonFilter, SceneDesc};
 use crate::scene::render_scene::RenderScene;
-use crate::skip::{SkipKind, SkipSet};
+use crate::skip::SkipSet;
 use clap::Args;
-use std::cell::{Cell, RefCell};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 /// Arguments of `caustic render`.
@@ -94,6 +91,13 @@ pub struct RenderArgs {
     /// user-geometry, terms, bvh-quality.
     #[arg(long, value_name = "LIST", hide = true)]
     pub no_skip: Option<String>,
+    /// Which queries go to the backend in packets, for benchmarks: `none` or a comma list of camera,
+    /// bounce, shadow (default camera,shadow). The image does not depend on it on the octree.
+    #[arg(long, value_name = "LIST", hide = true)]
+    pub packets: Option<String>,
+    /// Paths traced together per batch, for benchmarks (the image does not depend on it).
+    #[arg(long, value_name = "PATHS", hide = true)]
+    pub batch: Option<u32>,
 }
 
 fn usage(msg: impl Into<String>) -> CliError {
@@ -241,6 +245,13 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
             return Err(usage(format!("--time {t}: must be a positive number of seconds")));
         }
     }
+    if a.threads == Some(0) {
+        return Err(usage("--threads must be at least 1"));
+    }
+    if a.batch == Some(0) {
+        return Err(usage("--batch must be at least 1"));
+    }
+    let packets = a.packets.as_deref().map_or(Ok(PacketPolicy::default()), str::parse).map_err(usage)?;
     let output = a
         .output
         .clone()
@@ -251,82 +262,26 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
     let mut desc = crate::scene::load_scene(&a.scene, &defines)?;
     apply_overrides(&mut desc, a)?;
     let load_seconds = wall.elapsed().as_secs_f64();
-    let pool = {
-        let mut b = rayon::ThreadPoolBuilder::new();
-        if let Some(n) = a.threads {
-            if n == 0 {
-                return Err(usage("--threads must be at least 1"));
-            }
-            b = b.num_threads(n);
-        }
-        b.build().map_err(|e| usage(format!("cannot start threads: {e}")))?
-    };
-    let threads = pool.current_num_threads();
-    pool.install(|| render_loaded(a, &desc, (backend, no_skip), &output, wall, load_seconds, threads))
-}
-
-#[allow(clippy::too_many_arguments)]
-fn render_loaded(
-    a: &RenderArgs,
-    desc: &SceneDesc,
-    (backend, no_skip): (Backend, SkipSet),
-    output: &Path,
-    wall: Instant,
-    load_seconds: f64,
-    threads: usize,
-) -> Result<Summary, CliError> {
-    let known_spp = (a.time.is_none() || a.spp.is_some()).then_some(desc.camera.spp);
-    let hints = crate::skip::build_hints(&desc.camera, &desc.integrator, known_spp);
-    let scene = RenderScene::build_with(desc, backend, &hints, no_skip)?;
-    let totals = RefCell::new(CausticTotals::default());
-    // Photon time spent inside the render loop (passes after the first), which its clock also counts.
-    let in_loop = Cell::new(Duration::ZERO);
-    let photons_note: Option<String>;
-    let mut photon_skip = None;
-    let mut make: Box<dyn FnMut(u32) -> Arc<dyn Integrator> + '_> = match &desc.integrator {
-        IntegratorDesc::Path { max_depth, rr_depth } => {
-            photons_note = Some("not used by the path integrator".into());
-            let it: Arc<dyn Integrator> = Arc::new(PathTracer { no_skip, ..PathTracer::new(*max_depth, *rr_depth) });
-            Box::new(move |_| it.clone())
-        }
-        IntegratorDesc::FiveTerm(p) => {
-            let start = Instant::now();
-            // Terms computed despite not being asked for need the photon map too.
-            let computed = if no_skip.contains(SkipKind::Terms) {
-                FiveTermDesc { terms: 0b11111, ..p.clone() }
-            } else {
-                p.clone()
-            };
-            let force = no_skip.contains(SkipKind::PhotonPass);
-            match ProgressiveCaustics::with_force(&scene, &computed, desc.camera.seed, force) {
-                Err(skip) => {
-                    photons_note = Some(skip.to_string());
-                    photon_skip = Some(skip);
-                    let it: Arc<dyn Integrator> = Arc::new(FiveTerm { no_skip, ..FiveTerm::new(p.clone(), None) });
-                    Box::new(move |_| it.clone())
-                }
-                Ok(caustics) => {
-                    photons_note = None;
-                    totals.borrow_mut().time += start.elapsed();
-                    let (scene, totals, in_loop, params) = (&scene, &totals, &in_loop, p.clone());
-                    Box::new(move |pass| {
-                        let (map, traced) = caustics.pass(scene, pass);
-                        totals.borrow_mut().add(&traced, &map, caustics.radius(pass));
-                        if pass > 0 {
-                            in_loop.set(in_loop.get() + traced.time);
-                        }
-                        Arc::new(FiveTerm { no_skip, ..FiveTerm::new(params.clone(), Some(Arc::new(map))) })
-                    })
-                }
-            }
-        }
-    };
-    let spp = desc.camera.spp;
     let time_limit = a.time.map(Duration::from_secs_f64);
-    let total = if time_limit.is_some() && a.spp.is_none() {
+    let settings = RenderSettings {
+        threads: a.threads,
+        no_skip,
+        render: RenderOptions {
+            // With a time budget and no sample count, render until the budget is spent.
+            spp: (time_limit.is_some() && a.spp.is_none()).then_some(0),
+            time_limit,
+            antialias: !a.no_aa,
+            clamp: a.clamp,
+            batch: a.batch.unwrap_or(DEFAULT_BATCH),
+            packets,
+            ..RenderOptions::default()
+        },
+        ..RenderSettings::on(backend)
+    };
+    let total = if settings.render.spp == Some(0) {
         0
     } else {
-        spp as u64 * desc.camera.width as u64 * desc.camera.height as u64
+        desc.camera.spp as u64 * desc.camera.width as u64 * desc.camera.height as u64
     };
     let bar = progress_bar(total, a.quiet);
     let done = AtomicU64::new(0);
@@ -336,31 +291,16 @@ fn render_loaded(
             b.set_position(d);
         }
     };
-    let opts = RenderOptions {
-        spp: if time_limit.is_some() && a.spp.is_none() { 0 } else { spp },
-        first_sample: 0,
-        time_limit,
-        seed: desc.camera.seed,
-        sampler: desc.camera.sampler,
-        antialias: !a.no_aa,
-        filter: desc.camera.filter,
-        clamp: a.clamp,
-    };
-    let (film, stats) = render(&scene, &mut make, &opts, Some(&tick));
+    let r = pipeline::render(&desc, &settings, Some(&tick))?;
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    write_image(
-        &film,
-        output,
-        match &desc.integrator {
-            IntegratorDesc::FiveTerm(p) => p.terms,
-            _ => 0,
-        },
-    )?;
-    drop(make);
-    let totals = totals.into_inner();
-    let render_seconds = stats.render_time.saturating_sub(in_loop.get()).as_secs_f64();
+    let terms = match &desc.integrator {
+        IntegratorDesc::FiveTerm(p) => p.terms,
+        _ => 0,
+    };
+    write_image(&r.film, &output, terms)?;
+    let render_seconds = r.stats.render_time.as_secs_f64();
     let summary = Summary {
         scene: a.scene.display().to_string(),
         output: output.display().to_string(),
@@ -368,35 +308,39 @@ fn render_loaded(
             IntegratorDesc::Path { .. } => "path".into(),
             IntegratorDesc::FiveTerm(_) => "fiveterm".into(),
         },
-        backend: scene.accel.name().into(),
-        width: film.width,
-        height: film.height,
+        backend: r.scene.accel.name().into(),
+        width: r.film.width,
+        height: r.film.height,
         wall_seconds: wall.elapsed().as_secs_f64(),
         load_seconds,
-        accel_seconds: scene.accel_build_time.as_secs_f64(),
-        photon_seconds: totals.time.as_secs_f64(),
+        accel_seconds: r.scene.accel_build_time.as_secs_f64(),
+        photon_seconds: r.photons.time.as_secs_f64(),
         render_seconds,
-        spp: film.spp,
-        rays: stats.rays,
-        mrays_per_second: stats.rays as f64 / render_seconds.max(1e-9) / 1e6,
-        nan_samples: stats.nan_samples,
-        max_sample: stats.max_sample,
-        clamped_samples: stats.clamped_samples,
-        saturated_samples: film.saturated,
-        threads,
-        lights: light_summary(&scene),
-        photons: photons_note.unwrap_or_else(|| totals.note()),
-        photons_emitted: totals.emitted,
-        photons_stored: totals.stored,
-        photons_wasted: totals.wasted,
-        photon_passes: totals.passes,
-        skipped: crate::skip::record(&scene, &desc.integrator, photon_skip, no_skip)
+        spp: r.film.spp,
+        rays: r.stats.rays,
+        mrays_per_second: r.stats.rays as f64 / render_seconds.max(1e-9) / 1e6,
+        nan_samples: r.stats.nan_samples,
+        max_sample: r.stats.max_sample,
+        clamped_samples: r.stats.clamped_samples,
+        saturated_samples: r.film.saturated,
+        threads: r.threads,
+        lights: light_summary(&r.scene),
+        photons: match (&desc.integrator, r.photon_skip) {
+            (IntegratorDesc::Path { .. }, _) => "not used by the path integrator".into(),
+            (_, Some(skip)) => skip.to_string(),
+            (_, None) => r.photons.note(),
+        },
+        photons_emitted: r.photons.emitted,
+        photons_stored: r.photons.stored,
+        photons_wasted: r.photons.wasted,
+        photon_passes: r.photons.passes,
+        skipped: crate::skip::record(&r.scene, &desc.integrator, r.photon_skip, no_skip)
             .iter()
             .map(|s| s.to_string())
             .collect(),
-        bvh_quality: scene.accel.build_quality(),
-        primitives: scene.geometry.prim_count() as u64,
-        expected_rays: hints.expected_rays,
+        bvh_quality: r.scene.accel.build_quality(),
+        primitives: r.scene.geometry.prim_count() as u64,
+        expected_rays: r.hints.expected_rays,
     };
     if let Some(path) = &a.stats_json {
         let json = serde_json::to_string_pretty(&summary)

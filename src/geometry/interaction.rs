@@ -50,6 +50,36 @@ impl SurfacePoint {
 /// Fraction of a shadow ray left out before its end point (pbrt-v4's `ShadowEpsilon`).
 pub const SHADOW_EPSILON: f32 = 1e-4;
 
+/// Rounding steps allowed for a triangle test without a conservative t bound (Embree's own f32 tests):
+/// the translation to the ray origin, the edge cross product and the triple product, with margin.
+const FOREIGN_TEST_STEPS: i32 = 16;
+
+/// Worst conditioning (longest edge squared over twice the area) for which [`foreign_test_error`] bounds
+/// the error; a mesh with a worse triangle keeps the exact re-check (Embree's filter, see
+/// `accel::embree`), and its offsets stay at this bound.
+pub const CONDITION_LIMIT: f32 = 1e4;
+
+/// Conditioning of triangle `(a, b, c)`: its longest edge squared over twice its area, at least 1/sin of
+/// its smallest angle; infinite for a degenerate triangle.
+pub fn triangle_condition(a: Vec3, b: Vec3, c: Vec3) -> f32 {
+    let l2 = (b - a).length_squared().max((c - a).length_squared()).max((c - b).length_squared());
+    l2 / (b - a).cross(c - a).length()
+}
+
+/// How far off the plane of triangle `(a, b, c)` a ray origin must lie for an f32 triangle test without a
+/// conservative t bound to see the triangle behind it: the signed distance it computes (a triple product
+/// of the vertices moved to the origin) is off by about `steps * eps * L * (1 + cond)` for an origin
+/// within the longest edge `L` of the triangle, `cond` being [`triangle_condition`] (capped at
+/// [`CONDITION_LIMIT`]). pbrt-v4's offsets (section 6.8.6) bound only the error of the point itself.
+pub fn foreign_test_error(a: Vec3, b: Vec3, c: Vec3) -> f32 {
+    let l2 = (b - a).length_squared().max((c - a).length_squared()).max((c - b).length_squared());
+    let cond = triangle_condition(a, b, c);
+    if !(cond.is_finite() && l2.is_finite()) {
+        return 0.0;
+    }
+    gamma(FOREIGN_TEST_STEPS) * l2.sqrt() * (1.0 + cond.min(CONDITION_LIMIT))
+}
+
 /// Offsets `p` along `n` by the error bound, to the side of `w`, then rounds away (pbrt-v4 `OffsetRayOrigin`).
 pub fn offset_origin(p: Vec3, p_err: Vec3, n: Vec3, w: Vec3) -> Vec3 {
     let d = n.abs().dot(p_err);
@@ -97,8 +127,9 @@ impl Geometry {
                 let (b1, b2) = (hit.u, hit.v);
                 let b0 = 1.0 - b1 - b2;
                 let p = b0 * a + b1 * b + b2 * c;
-                // pbrt-v4 equation 6.23.
-                let p_err = gamma(7) * ((b0 * a).abs() + (b1 * b).abs() + (b2 * c).abs());
+                // pbrt-v4 equation 6.23, and the error of Embree's own test (see `foreign_test_error`).
+                let p_err = gamma(7) * ((b0 * a).abs() + (b1 * b).abs() + (b2 * c).abs())
+                    + Vec3::splat(foreign_test_error(a, b, c));
                 let ng = (b - a).cross(c - a).normalize_or_zero();
                 let ns = m
                     .normals
@@ -124,7 +155,8 @@ impl Geometry {
             Shape::Quad(q) => {
                 let (u, v) = (hit.u, hit.v);
                 let p = q.origin + u * q.edge_u + v * q.edge_v;
-                let p_err = gamma(4) * (q.origin.abs() + (u * q.edge_u).abs() + (v * q.edge_v).abs());
+                let p_err = gamma(4) * (q.origin.abs() + (u * q.edge_u).abs() + (v * q.edge_v).abs())
+                    + Vec3::splat(q.foreign_test_error());
                 let ng = q.normal().normalize_or_zero();
                 (p, p_err, ng, ng)
             }

@@ -5,13 +5,15 @@
 
 pub(crate) mod aabb;
 mod frame;
-mod interaction;
+pub(crate) mod interaction;
 pub mod intersect;
 mod shape;
 
 pub use aabb::Aabb;
 pub use frame::Frame;
-pub use interaction::{offset_origin, SurfacePoint, SHADOW_EPSILON};
+pub use interaction::{
+    foreign_test_error, offset_origin, triangle_condition, SurfacePoint, CONDITION_LIMIT, SHADOW_EPSILON,
+};
 pub use shape::{Geometry, Quad, Shape, Sphere, TriangleMesh};
 
 use glam::Vec3;

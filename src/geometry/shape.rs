@@ -27,6 +27,19 @@ impl TriangleMesh {
         Aabb::from_points(self.triangle(i))
     }
 
+    /// The worst [`super::interaction::triangle_condition`] of its non-degenerate triangles (1 when empty;
+    /// triangles indexing past the vertices are left out).
+    pub fn worst_condition(&self) -> f32 {
+        self.indices
+            .iter()
+            .filter_map(|t| {
+                let [a, b, c] = t.map(|i| self.positions.get(i as usize));
+                Some(super::interaction::triangle_condition(*a?, *b?, *c?))
+            })
+            .filter(|c| c.is_finite())
+            .fold(1.0, f32::max)
+    }
+
     /// Surface area of the whole mesh.
     pub fn area(&self) -> f32 {
         (0..self.indices.len() as u32)
@@ -68,6 +81,12 @@ impl Quad {
     /// Unnormalised normal; its length is the area.
     pub fn normal(&self) -> Vec3 {
         self.edge_u.cross(self.edge_v)
+    }
+
+    /// [`super::interaction::foreign_test_error`] of the two triangles Embree splits the quad into.
+    pub fn foreign_test_error(&self) -> f32 {
+        let [p0, p1, p2, p3] = self.corners();
+        super::interaction::foreign_test_error(p0, p1, p3).max(super::interaction::foreign_test_error(p2, p3, p1))
     }
 }
 

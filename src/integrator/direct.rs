@@ -1,10 +1,10 @@
 //! Next-event estimation: shadow rays to points chosen on the lights.
 
-use super::Tracer;
+use crate::accel::RayQuery;
 use crate::light::Light;
 use crate::sampler::SampleStream;
 use crate::scene::desc::Rgb;
-use crate::scene::render_scene::Intersection;
+use crate::scene::render_scene::{Intersection, RenderScene};
 use glam::Vec3;
 
 /// Random-stream tag of the shadow rays forced at vertices without a diffuse lobe
@@ -24,20 +24,19 @@ pub struct LightSample {
     pub delta: bool,
 }
 
-/// Picks a light in proportion to its power and a point uniformly on it, and traces the shadow ray unless
-/// `f(wi)` (the BSDF times the cosine, say) is zero for the light's direction and `force` is false.
-/// Returns the sample and `f(wi)`.
+/// Picks a light in proportion to its power and a point uniformly on it. Unless `f(wi)` (the BSDF times
+/// the cosine, say) is zero for the light's direction and `force` is false, returns the sample, `f(wi)` and
+/// the shadow ray that must arrive for the sample to count.
 ///
 /// The solid angle of the area element is `dA cos(alpha) / d^2` (the report's equation 14), so
 /// `weight = L / pdf = L A cos(alpha) / (d^2 p_light)` as in its equation 15.
 pub fn sample_light(
-    tracer: &mut Tracer,
+    scene: &RenderScene,
     its: &Intersection,
     rng: &mut SampleStream,
     f: impl FnOnce(Vec3) -> Rgb,
     force: bool,
-) -> Option<(LightSample, Rgb)> {
-    let scene = tracer.scene;
+) -> Option<(LightSample, Rgb, RayQuery)> {
     let (index, pmf, u_pick) = scene.lights.pick(rng.next_1d())?;
     let light = &scene.lights.lights[index];
     let lp = light.sample_point(&scene.geometry, u_pick, rng.next_2d());
@@ -65,13 +64,13 @@ pub fn sample_light(
     if value == Rgb::ZERO && !force {
         return None;
     }
-    tracer.unoccluded(&its.sp, lp.p, lp.p_err, lp.n).then_some((LightSample { wi, weight, pdf, delta }, value))
+    let (ray, t_max) = its.sp.spawn_to(lp.p, lp.p_err, lp.n);
+    Some((LightSample { wi, weight, pdf, delta }, value, RayQuery::new(ray, t_max)))
 }
 
 /// Solid-angle pdf with which [`sample_light`] would choose the point `its` on an area light, seen from
 /// `from` (for multiple importance sampling).
-pub fn light_pdf(tracer: &Tracer, its: &Intersection, from: Vec3) -> f32 {
-    let scene = tracer.scene;
+pub fn light_pdf(scene: &RenderScene, its: &Intersection, from: Vec3) -> f32 {
     let Some(li) = its.info.light else { return 0.0 };
     let Light::Area { sampler, .. } = &scene.lights.lights[li as usize] else { return 0.0 };
     let d = its.sp.p - from;

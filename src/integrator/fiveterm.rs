@@ -20,11 +20,19 @@
 //! light through specular chains by the photon map. Each sub-estimator draws from its own random stream,
 //! so a term rendered alone is bit-identical to that term of a full render.
 //!
+//! As stages: a primary walker follows the camera ray through specular vertices (terms 1 and 4 read its
+//! chain) and, at a diffuse vertex, asks for the shadow rays of term 2 (or 4), looks up term 5 and starts an
+//! indirect walker for term 3 (or 4). An indirect walker is one level of the recursion of term 3: a
+//! cosine-sampled direction and the specular chain behind it; at the diffuse vertex that ends the chain it
+//! asks for that vertex's shadow rays and becomes the next level. A vertex with both diffuse and specular
+//! lobes (a blend) continues both ways: the specular branch goes on as a new walker on a child stream.
+//!
 //! Work the scene cannot use is skipped (see [`crate::skip`]): the estimators of terms not asked for, with
 //! the rays only they trace, and shadow rays from vertices without a diffuse lobe. `no_skip` forces both.
 
 use super::direct::{sample_light, FORCED_SHADOW};
-use super::{Integrator, Tracer};
+use super::{Integrator, Shading, Walker, ROLE_MAIN};
+use crate::accel::RayQuery;
 use crate::bsdf::{Bsdf, Lobes, Transport};
 use crate::geometry::{Frame, Ray};
 use crate::sampler::SampleStream;
@@ -39,6 +47,18 @@ const SPECULAR_RR_DEPTH: u32 = 8;
 
 /// Diffuse vertices after which throughput-based Russian roulette may end a path.
 const DIFFUSE_RR_DEPTH: u32 = 3;
+
+/// Random-stream tag of the specular branch of an indirect walker at a vertex with both kinds of lobe.
+const SPECULAR_BRANCH: u64 = 0x5bec_b4a2;
+
+/// Packet key of the shadow rays forced at specular vertices.
+const ROLE_FORCED: u8 = 7;
+
+/// Packet key of the walkers and shadow rays that serve output group `group` (the primary walker, which
+/// serves several, is [`ROLE_MAIN`]).
+fn role(group: usize) -> u8 {
+    1 + group as u8
+}
 
 /// Caustic radiance at a diffuse point (term 5), from a photon map.
 pub trait CausticLookup: Send + Sync {
@@ -58,6 +78,30 @@ pub struct FiveTerm {
     pub no_skip: SkipSet,
 }
 
+/// Where a walker is in the estimator.
+#[derive(Clone, Copy, Debug)]
+enum Stage {
+    /// The camera ray and its specular chain; `vertex` counts the vertices reached.
+    Primary { vertex: u64 },
+    /// One level of term 3's recursion (term 4's below a specular chain), adding to output `group`;
+    /// `depth` counts the diffuse vertices from the camera to where the level started.
+    Indirect { depth: u32, caustic_only: bool, group: u8 },
+}
+
+/// A five-term walker between two vertices.
+#[derive(Clone, Debug)]
+pub struct FiveTermState {
+    stage: Stage,
+    /// Primary: the sample's stream, from which each vertex takes its children. Indirect: the level's stream.
+    rng: SampleStream,
+    /// What the level's results are multiplied by (the throughput from the camera to where it started).
+    weight: Rgb,
+    /// Throughput since the level started.
+    throughput: Rgb,
+    /// Specular vertices on the level's chain so far.
+    specular: u32,
+}
+
 /// A scattering point: the intersection with its shading frame, outgoing direction and BSDF.
 struct Vertex<'a> {
     its: Intersection,
@@ -68,9 +112,9 @@ struct Vertex<'a> {
 }
 
 impl<'a> Vertex<'a> {
-    fn new(tr: &Tracer<'a>, its: Intersection, ray: &Ray) -> Self {
+    fn new(scene: &'a crate::scene::render_scene::RenderScene, its: Intersection, ray: &Ray) -> Self {
         let frame = its.sp.frame();
-        Self { its, frame, wo: frame.to_local(-ray.d), bsdf: tr.scene.bsdf(&its) }
+        Self { its, frame, wo: frame.to_local(-ray.d), bsdf: scene.bsdf(&its) }
     }
 
     fn has(&self, lobes: Lobes) -> bool {
@@ -93,47 +137,69 @@ impl FiveTerm {
         self.asked(term) || self.no_skip.contains(SkipKind::Terms)
     }
 
-    /// With [`SkipKind::SpecularShadowRays`] off, the shadow rays of a vertex without a diffuse lobe: their
-    /// light meets the zero BSDF. They draw from a stream of their own, so the image is unchanged.
-    fn forced_shadow_rays(&self, tr: &mut Tracer, v: &Vertex, rng: &SampleStream) {
-        if self.no_skip.contains(SkipKind::SpecularShadowRays) {
-            let zero = self.direct(tr, v, &mut rng.child(FORCED_SHADOW), true);
-            debug_assert!(!(zero.max_element() > 0.0), "a vertex without a diffuse lobe reflected direct light");
+    /// Adds `value` to `group`, unless the group is a term computed only because its skip is off.
+    fn add<S>(&self, out: &mut Shading<S>, group: usize, value: Rgb) {
+        if self.asked(group as u8 + 1) {
+            out.add(group, value);
         }
     }
 
-    /// Term 2 at one vertex: `shadow_rays` light samples through the diffuse lobes; shadow rays towards
-    /// directions those lobes do not reflect are traced only when `force` is set.
-    fn direct(&self, tr: &mut Tracer, v: &Vertex, rng: &mut SampleStream, force: bool) -> Rgb {
+    /// With [`SkipKind::SpecularShadowRays`] off, the shadow rays of a vertex without a diffuse lobe: their
+    /// light meets the zero BSDF. They draw from a stream of their own, so the image is unchanged.
+    fn forced_shadow_rays(&self, v: &Vertex, rng: &SampleStream, out: &mut Shading<FiveTermState>) {
+        if self.no_skip.contains(SkipKind::SpecularShadowRays) {
+            self.direct(v, &mut rng.child(FORCED_SHADOW), Rgb::ZERO, None, out);
+        }
+    }
+
+    /// Term 2 at one vertex: `shadow_rays` light samples through the diffuse lobes, each adding
+    /// `weight f L / (pdf n)` to `group` if its shadow ray arrives (nothing, if the term is computed only
+    /// because its skip is off). With `group` `None` the rays are forced ones towards directions the
+    /// diffuse lobes do not reflect, and add nothing.
+    fn direct(
+        &self,
+        v: &Vertex,
+        rng: &mut SampleStream,
+        weight: Rgb,
+        group: Option<usize>,
+        out: &mut Shading<FiveTermState>,
+    ) {
         let n = self.params.shadow_rays.max(1);
-        let mut sum = Rgb::ZERO;
         for _ in 0..n {
             let f = |wi: Vec3| {
                 let wi = v.frame.to_local(wi);
                 v.bsdf.eval(v.wo, wi, Lobes::DIFFUSE) * wi.z.abs()
             };
-            if let Some((ls, f)) = sample_light(tr, &v.its, rng, f, force) {
-                sum += f * ls.weight;
+            if let Some((ls, f, shadow)) = sample_light(out.scene, &v.its, rng, f, group.is_none()) {
+                match group {
+                    Some(g) if self.asked(g as u8 + 1) => {
+                        out.shadow(shadow, role(g), g, weight * (f * ls.weight / n as f32))
+                    }
+                    Some(g) => out.shadow(shadow, role(g), g, Rgb::ZERO),
+                    None => {
+                        debug_assert!(!(f.max_element() > 0.0), "a vertex without a diffuse lobe reflected light");
+                        out.shadow(shadow, ROLE_FORCED, 0, Rgb::ZERO);
+                    }
+                }
             }
         }
-        sum / n as f32
     }
 
     fn caustic(&self, v: &Vertex) -> Rgb {
         self.caustics.as_ref().map_or(Rgb::ZERO, |c| c.radiance(&v.its, &v.frame, v.wo, v.bsdf))
     }
 
-    /// Everything reflected by the diffuse lobes at a vertex: direct, caustic and indirect light. `beta` is
-    /// the throughput from the camera to `v` (for Russian roulette only: the result does not include it).
-    fn diffuse_reflected(&self, tr: &mut Tracer, v: &Vertex, rng: &mut SampleStream, depth: u32, beta: Rgb) -> Rgb {
-        let caustic = if depth == 1 { self.caustic(v) } else { Rgb::ZERO };
-        self.direct(tr, v, rng, false) + caustic + self.indirect(tr, v, rng, depth, beta)
-    }
-
-    /// Term 3 at one vertex: light that has been diffusely reflected at least once more, by a
-    /// cosine-weighted direction (the diffuse BSDF's own sampling) and the specular chain behind it.
-    /// `depth` counts the diffuse vertices on the path so far; `beta` is the throughput from the camera to `v`.
-    fn indirect(&self, tr: &mut Tracer, v: &Vertex, rng: &mut SampleStream, depth: u32, beta: Rgb) -> Rgb {
+    /// The first query of one level of term 3 at vertex `v` (light diffusely reflected at least once more):
+    /// a cosine-weighted direction, the diffuse BSDF's own sampling. `depth` counts the diffuse vertices of
+    /// the path so far, `beta` is the throughput from the camera to `v`; `None` when the path ends here.
+    fn indirect(
+        &self,
+        v: &Vertex,
+        mut rng: SampleStream,
+        depth: u32,
+        beta: Rgb,
+        group: usize,
+    ) -> Option<Walker<FiveTermState>> {
         // Termination: a fixed number of diffuse bounces, the report's fixed-probability roulette before
         // sampling, or roulette on the throughput after it. At the last allowed diffuse vertex only its
         // caustic light is still traced (no further diffuse vertex), as the photon map supplies it at the
@@ -144,7 +210,7 @@ impl FiveTerm {
             (Some(n), _) => {
                 if depth >= n {
                     if depth < 2 {
-                        return Rgb::ZERO;
+                        return None;
                     }
                     caustic_only = true;
                 }
@@ -152,48 +218,34 @@ impl FiveTerm {
             }
             (None, Some(p)) => {
                 if rng.next_1d() < p {
-                    return Rgb::ZERO;
+                    return None;
                 }
                 scale = 1.0 / (1.0 - p);
                 false
             }
             (None, None) => depth >= DIFFUSE_RR_DEPTH,
         };
-        let Some(bs) = v.bsdf.sample(v.wo, rng.next_1d(), rng.next_2d(), Lobes::DIFFUSE, Transport::Radiance) else {
-            return Rgb::ZERO;
-        };
+        let bs = v.bsdf.sample(v.wo, rng.next_1d(), rng.next_2d(), Lobes::DIFFUSE, Transport::Radiance)?;
         if throughput_roulette {
             // Continue with the probability of the throughput the path would carry on (pbrt-v4, 14.1.4).
             let q = (beta * bs.weight).max_element().min(0.95);
             if !(rng.next_1d() < q) {
-                return Rgb::ZERO;
+                return None;
             }
             scale = 1.0 / q;
         }
-        let mut throughput = bs.weight * scale;
-        let mut ray = v.its.sp.spawn(v.frame.to_world(bs.wi));
-        let mut result = Rgb::ZERO;
-        let mut specular = 0;
-        while let Some(its) = tr.intersect(&ray, f32::INFINITY) {
-            // Caustics of deeper vertices (`x S+ L`) are traced, not looked up: see the module docs.
-            if depth >= 2 && specular > 0 {
-                result += throughput * tr.scene.emitted(&its, -ray.d);
-            }
-            let y = Vertex::new(tr, its, &ray);
-            if y.has(Lobes::DIFFUSE) && !caustic_only {
-                result += throughput * self.diffuse_reflected(tr, &y, rng, depth + 1, beta * throughput);
-            } else if !y.has(Lobes::DIFFUSE) {
-                self.forced_shadow_rays(tr, &y, rng);
-            }
-            match self.specular_step(&y, rng, &mut throughput, &mut specular) {
-                Some(r) => ray = r,
-                None => break,
-            }
-        }
-        result
+        let state = FiveTermState {
+            stage: Stage::Indirect { depth, caustic_only, group: group as u8 },
+            rng,
+            weight: beta,
+            throughput: bs.weight * scale,
+            specular: 0,
+        };
+        let ray = v.its.sp.spawn(v.frame.to_world(bs.wi));
+        Some(Walker { query: RayQuery::new(ray, f32::INFINITY), role: role(group), state })
     }
 
-    /// Continues a path through the specular lobes of a vertex, with Russian roulette on long chains.
+    /// Continues a chain through the specular lobes of a vertex, with Russian roulette on long chains.
     fn specular_step(&self, v: &Vertex, rng: &mut SampleStream, throughput: &mut Rgb, count: &mut u32) -> Option<Ray> {
         if !v.has(Lobes::SPECULAR) {
             return None;
@@ -210,55 +262,130 @@ impl FiveTerm {
         }
         (*throughput != Rgb::ZERO).then(|| v.its.sp.spawn(v.frame.to_world(bs.wi)))
     }
+
+    /// A vertex of the camera's chain.
+    fn shade_primary(&self, w: &mut Walker<FiveTermState>, v: Vertex, out: &mut Shading<FiveTermState>) -> bool {
+        let Stage::Primary { vertex } = w.state.stage else { return false };
+        let s = &mut w.state;
+        let beta = s.throughput;
+        let vr = s.rng.child(vertex);
+        if v.has(Lobes::DIFFUSE) {
+            if s.specular == 0 {
+                if self.on(2) {
+                    self.direct(&v, &mut vr.child(2), beta, Some(1), out);
+                }
+                if self.on(5) {
+                    self.add(out, 4, beta * self.caustic(&v));
+                }
+                if self.on(3) {
+                    if let Some(next) = self.indirect(&v, vr.child(3), 1, beta, 2) {
+                        out.spawn(next);
+                    }
+                }
+            } else if self.on(4) {
+                // Everything the diffuse vertex reflects: direct, caustic and indirect light.
+                let mut r4 = vr.child(4);
+                self.direct(&v, &mut r4, beta, Some(3), out);
+                self.add(out, 3, beta * self.caustic(&v));
+                if let Some(next) = self.indirect(&v, r4, 1, beta, 3) {
+                    out.spawn(next);
+                }
+            }
+        } else {
+            self.forced_shadow_rays(&v, &vr, out);
+        }
+        if !(self.on(1) || self.on(4)) && s.specular == 0 {
+            return false;
+        }
+        match self.specular_step(&v, &mut vr.child(1), &mut s.throughput, &mut s.specular) {
+            Some(ray) => {
+                w.query = RayQuery::new(ray, f32::INFINITY);
+                s.stage = Stage::Primary { vertex: vertex + 1 };
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// A vertex of one level of term 3's recursion.
+    fn shade_indirect(&self, w: &mut Walker<FiveTermState>, v: Vertex, out: &mut Shading<FiveTermState>) -> bool {
+        let Stage::Indirect { depth, caustic_only, group } = w.state.stage else { return false };
+        let group = group as usize;
+        let s = &mut w.state;
+        let beta = s.weight * s.throughput;
+        if v.has(Lobes::DIFFUSE) && !caustic_only {
+            // The diffuse vertex reflects its direct light and the next level's; its caustic light came
+            // through the specular chain of that level's sample (see the module docs).
+            self.direct(&v, &mut s.rng, beta, Some(group), out);
+            let branch = v.has(Lobes::SPECULAR).then(|| s.rng.child(SPECULAR_BRANCH));
+            let next = self.indirect(&v, s.rng.clone(), depth + 1, beta, group);
+            let Some(rng) = branch else {
+                // Pure diffuse: this level ends and the walker becomes the next one.
+                return match next {
+                    Some(next) => {
+                        *w = next;
+                        true
+                    }
+                    None => false,
+                };
+            };
+            if let Some(next) = next {
+                out.spawn(next);
+            }
+            s.rng = rng;
+        } else if !v.has(Lobes::DIFFUSE) {
+            self.forced_shadow_rays(&v, &s.rng, out);
+        }
+        match self.specular_step(&v, &mut s.rng, &mut s.throughput, &mut s.specular) {
+            Some(ray) => {
+                w.query = RayQuery::new(ray, f32::INFINITY);
+                true
+            }
+            None => false,
+        }
+    }
 }
 
 impl Integrator for FiveTerm {
+    type State = FiveTermState;
+
     fn groups(&self) -> usize {
         5
     }
 
-    fn sample(&self, tr: &mut Tracer, ray: Ray, t_max: f32, rng: &mut SampleStream, out: &mut [Rgb]) {
-        let (mut ray, mut t_max) = (ray, t_max);
-        let mut throughput = Rgb::ONE;
-        let mut specular = 0u32;
-        let need_chain = self.on(1) || self.on(4);
-        for vertex in 0u64.. {
-            let Some(its) = tr.intersect(&ray, t_max) else { break };
-            t_max = f32::INFINITY;
-            if self.on(1) {
-                out[0] += throughput * tr.scene.emitted(&its, -ray.d);
-            }
-            let v = Vertex::new(tr, its, &ray);
-            let vr = rng.child(vertex);
-            if v.has(Lobes::DIFFUSE) {
-                if specular == 0 {
-                    if self.on(2) {
-                        out[1] += throughput * self.direct(tr, &v, &mut vr.child(2), false);
-                    }
-                    if self.on(5) {
-                        out[4] += throughput * self.caustic(&v);
-                    }
-                    if self.on(3) {
-                        out[2] += throughput * self.indirect(tr, &v, &mut vr.child(3), 1, throughput);
-                    }
-                } else if self.on(4) {
-                    out[3] += throughput * self.diffuse_reflected(tr, &v, &mut vr.child(4), 1, throughput);
+    fn start(&self, camera: RayQuery, rng: SampleStream) -> Walker<FiveTermState> {
+        let state = FiveTermState {
+            stage: Stage::Primary { vertex: 0 },
+            rng,
+            weight: Rgb::ONE,
+            throughput: Rgb::ONE,
+            specular: 0,
+        };
+        Walker { query: camera, role: ROLE_MAIN, state }
+    }
+
+    fn shade(
+        &self,
+        w: &mut Walker<FiveTermState>,
+        its: Option<Intersection>,
+        out: &mut Shading<FiveTermState>,
+    ) -> bool {
+        let Some(its) = its else { return false };
+        let emitted = out.scene.emitted(&its, -w.query.ray.d);
+        let v = Vertex::new(out.scene, its, &w.query.ray);
+        match w.state.stage {
+            Stage::Primary { .. } => {
+                if self.on(1) {
+                    self.add(out, 0, w.state.throughput * emitted);
                 }
-            } else {
-                self.forced_shadow_rays(tr, &v, &vr);
+                self.shade_primary(w, v, out)
             }
-            if !need_chain && specular == 0 {
-                break;
-            }
-            match self.specular_step(&v, &mut vr.child(1), &mut throughput, &mut specular) {
-                Some(r) => ray = r,
-                None => break,
-            }
-        }
-        // Terms computed only because the skip was turned off are not part of the image.
-        if self.no_skip.contains(SkipKind::Terms) {
-            for term in (1..=5).filter(|&t| !self.asked(t)) {
-                out[term as usize - 1] = Rgb::ZERO;
+            Stage::Indirect { depth, group, .. } => {
+                // Caustics of deeper vertices (`x S+ L`) are traced, not looked up: see the module docs.
+                if depth >= 2 && w.state.specular > 0 {
+                    self.add(out, group as usize, w.state.weight * (w.state.throughput * emitted));
+                }
+                self.shade_indirect(w, v, out)
             }
         }
     }

@@ -1,54 +1,113 @@
-//! Integrators: the report's five-term split and the reference path tracer.
+//! Integrators: the report's five-term split and the reference path tracer, written as stages over path
+//! vertices so that a batch of paths advances together (pbrt-v4's wavefront integrator).
+//!
+//! An integrator turns a camera sample into a [`Walker`] ([`Integrator::start`]) and, each time a walker's
+//! closest-hit query comes back, shades the hit ([`Integrator::shade`]): it adds what it can to the sample's
+//! values, asks for shadow rays whose contribution counts only if they arrive, may start new walkers (the
+//! branches of a path), and sets the walker's next ray or ends it. The render loop
+//! (`render::wavefront`) traces all the queries of a batch together. Nothing in an integrator depends on
+//! which other paths share its batch, so the image is the same for any batch size.
 
 mod direct;
 mod fiveterm;
 mod path;
 
-pub use direct::{sample_light, LightSample};
-pub use fiveterm::{CausticLookup, FiveTerm};
-pub use path::PathTracer;
+pub use direct::{light_pdf, sample_light, LightSample};
+pub use fiveterm::{CausticLookup, FiveTerm, FiveTermState};
+pub use path::{PathState, PathTracer};
 
-use crate::geometry::Ray;
-use crate::geometry::SurfacePoint;
+use crate::accel::RayQuery;
 use crate::sampler::SampleStream;
 use crate::scene::desc::Rgb;
 use crate::scene::render_scene::{Intersection, RenderScene};
-use glam::Vec3;
 
-/// Traces rays through a scene and counts them.
-pub struct Tracer<'a> {
+/// Packet key of the walkers and shadow rays an integrator does not otherwise tell apart.
+pub const ROLE_MAIN: u8 = 0;
+
+/// One path, or one branch of a path, in flight: the query it waits for and the integrator's state.
+///
+/// `role` keys the packets: queries of one sample group are bundled per role, so the rays a term traces
+/// meet the same packets whether or not the other terms are rendered.
+#[derive(Clone, Debug)]
+pub struct Walker<S> {
+    /// The closest-hit query to trace next.
+    pub query: RayQuery,
+    /// Which packets the query joins.
+    pub role: u8,
+    /// The integrator's state.
+    pub state: S,
+}
+
+/// A shadow ray and what it adds to its sample's output `group` if nothing blocks it.
+#[derive(Clone, Copy, Debug)]
+pub struct ShadowRay {
+    /// The query (origin offset off the surface, `t_max` short of the light).
+    pub query: RayQuery,
+    /// Which packets the query joins.
+    pub role: u8,
+    /// Output group the contribution goes to.
+    pub group: u8,
+    /// The contribution.
+    pub value: Rgb,
+}
+
+/// Where shading one walker puts its results: its sample's values, the batch's shadow rays and the
+/// walkers it starts. The render loop adds a sample's contributions in the order its walkers made them.
+pub struct Shading<'a, S> {
     /// The scene.
     pub scene: &'a RenderScene,
-    /// Rays traced so far (closest-hit and shadow).
-    pub rays: u64,
+    values: &'a mut [Rgb],
+    shadows: &'a mut Vec<ShadowRay>,
+    spawned: &'a mut Vec<Walker<S>>,
 }
 
-impl<'a> Tracer<'a> {
-    /// A tracer with a zero ray count.
-    pub fn new(scene: &'a RenderScene) -> Self {
-        Self { scene, rays: 0 }
+impl<'a, S> Shading<'a, S> {
+    /// Output for one walker of the sample whose values (one RGB per group) are `values`.
+    pub fn new(
+        scene: &'a RenderScene,
+        values: &'a mut [Rgb],
+        shadows: &'a mut Vec<ShadowRay>,
+        spawned: &'a mut Vec<Walker<S>>,
+    ) -> Self {
+        Self { scene, values, shadows, spawned }
     }
 
-    /// Closest hit.
-    pub fn intersect(&mut self, ray: &Ray, t_max: f32) -> Option<Intersection> {
-        self.rays += 1;
-        self.scene.intersect(ray, t_max)
+    /// Adds `value` to output group `group` of the sample.
+    #[inline]
+    pub fn add(&mut self, group: usize, value: Rgb) {
+        self.values[group] += value;
     }
 
-    /// True when nothing blocks the segment from `from` to `to` (with error bound `to_err` and normal
-    /// `to_n`, zero for a point light).
-    pub fn unoccluded(&mut self, from: &SurfacePoint, to: Vec3, to_err: Vec3, to_n: Vec3) -> bool {
-        self.rays += 1;
-        let (ray, t_max) = from.spawn_to(to, to_err, to_n);
-        !self.scene.accel.occluded(&ray, t_max)
+    /// Asks for a shadow ray; `value` is added to `group` if the ray arrives.
+    #[inline]
+    pub fn shadow(&mut self, query: RayQuery, role: u8, group: usize, value: Rgb) {
+        self.shadows.push(ShadowRay { query, role, group: group as u8, value });
+    }
+
+    /// Starts another walker of the same sample, traced from the next wave on.
+    #[inline]
+    pub fn spawn(&mut self, walker: Walker<S>) {
+        self.spawned.push(walker);
     }
 }
 
-/// An estimator of the radiance along camera rays.
+/// An estimator of the radiance along camera rays, as stages over path vertices.
 pub trait Integrator: Send + Sync {
+    /// What a walker carries from one vertex to the next.
+    type State: Send;
+
     /// Number of separately accumulated outputs: 1, or 5 for the five terms.
     fn groups(&self) -> usize;
-    /// Estimates the radiance along `ray` (valid up to `t_max`) into `out` (length [`Integrator::groups`],
-    /// zeroed by the caller).
-    fn sample(&self, tracer: &mut Tracer, ray: Ray, t_max: f32, rng: &mut SampleStream, out: &mut [Rgb]);
+
+    /// The walker of a camera ray; `rng` is the sample's own random stream.
+    fn start(&self, camera: RayQuery, rng: SampleStream) -> Walker<Self::State>;
+
+    /// Shades the closest hit of `walker`'s query (`None`: it left the scene). Returns true when the
+    /// walker goes on with the next query it has set, false when it ends.
+    fn shade(
+        &self,
+        walker: &mut Walker<Self::State>,
+        hit: Option<Intersection>,
+        out: &mut Shading<Self::State>,
+    ) -> bool;
 }

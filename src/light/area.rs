@@ -1,6 +1,7 @@
 //! Uniform sampling of points on shapes by area.
 
 use crate::geometry::aabb::gamma;
+use crate::geometry::interaction::foreign_test_error;
 use crate::geometry::Shape;
 use crate::sampling::{square_to_triangle, square_to_uniform_sphere};
 use glam::{Vec2, Vec3};
@@ -61,7 +62,8 @@ impl AreaSampler {
                 let bc = square_to_triangle(u);
                 let b0 = 1.0 - bc.x - bc.y;
                 let p = b0 * a + bc.x * b + bc.y * c;
-                let p_err = gamma(7) * ((b0 * a).abs() + (bc.x * b).abs() + (bc.y * c).abs());
+                let p_err = gamma(7) * ((b0 * a).abs() + (bc.x * b).abs() + (bc.y * c).abs())
+                    + Vec3::splat(foreign_test_error(a, b, c));
                 AreaSample { p, p_err, n: (b - a).cross(c - a).normalize_or_zero() }
             }
             Shape::Sphere(s) => {
@@ -71,7 +73,8 @@ impl AreaSampler {
             }
             Shape::Quad(q) => {
                 let p = q.origin + u.x * q.edge_u + u.y * q.edge_v;
-                let p_err = gamma(4) * (q.origin.abs() + (u.x * q.edge_u).abs() + (u.y * q.edge_v).abs());
+                let p_err = gamma(4) * (q.origin.abs() + (u.x * q.edge_u).abs() + (u.y * q.edge_v).abs())
+                    + Vec3::splat(q.foreign_test_error());
                 AreaSample { p, p_err, n: q.normal().normalize_or_zero() }
             }
         }

@@ -99,13 +99,19 @@ impl RenderScene {
     /// The closest intersection along `ray` before `t_max`.
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Intersection> {
         let hit = self.accel.intersect(ray, t_max)?;
+        Some(self.intersection(ray, &hit))
+    }
+
+    /// The intersection an accelerator's `hit` of `ray` stands for.
+    pub fn intersection(&self, ray: &Ray, hit: &Hit) -> Intersection {
+        let hit = *hit;
         let mut sp = self.geometry.surface_point(ray, &hit);
         let info = self.shapes[hit.shape as usize];
         if info.flip {
             sp.ng = -sp.ng;
             sp.ns = -sp.ns;
         }
-        Some(Intersection { hit, sp, info })
+        Intersection { hit, sp, info }
     }
 
     /// The BSDF of an intersection.

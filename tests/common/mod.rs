@@ -1,5 +1,5 @@
-//! Helpers shared by the integration tests: rendering a description in memory and comparing images
-//! statistically.
+//! Helpers shared by the integration tests: rendering a description in memory (through the same pipeline
+//! as `caustic render`) and comparing images statistically.
 #![allow(dead_code)]
 
 mod accel;
@@ -8,36 +8,29 @@ pub use accel::*;
 
 use caustic::accel::Backend;
 use caustic::film::Film;
-use caustic::integrator::{FiveTerm, Integrator, PathTracer};
-use caustic::render::{render, RenderOptions};
-use caustic::scene::desc::{IntegratorDesc, SceneDesc};
-use caustic::scene::render_scene::RenderScene;
-use std::sync::Arc;
+use caustic::pipeline::{self, RenderSettings, Rendered};
+use caustic::scene::desc::SceneDesc;
 
-/// The integrator a description asks for (term 5 without a photon map).
-pub fn integrator(desc: &SceneDesc) -> Arc<dyn Integrator> {
-    match &desc.integrator {
-        IntegratorDesc::Path { max_depth, rr_depth } => Arc::new(PathTracer::new(*max_depth, *rr_depth)),
-        IntegratorDesc::FiveTerm(p) => Arc::new(FiveTerm::new(p.clone(), None)),
+/// Every backend this build has: brute force, the octree and (with the `embree` feature) Embree.
+pub fn backends() -> Vec<Backend> {
+    let mut b = vec![Backend::Brute, Backend::Octree];
+    if cfg!(feature = "embree") {
+        b.push(Backend::Embree);
     }
+    b
+}
+
+/// Renders `desc` through the library's pipeline with `settings`.
+pub fn render_with(desc: &SceneDesc, settings: &RenderSettings) -> Rendered {
+    pipeline::render(desc, settings, None).expect("the scene renders")
 }
 
 /// Renders samples `[first, first + spp)` with `threads` worker threads.
 pub fn render_range(desc: &SceneDesc, backend: Backend, first: u32, spp: u32, seed: u64, threads: usize) -> Film {
-    let scene = RenderScene::build(desc, backend).expect("scene builds");
-    let it = integrator(desc);
-    let opts = RenderOptions {
-        spp,
-        first_sample: first,
-        time_limit: None,
-        seed,
-        sampler: desc.camera.sampler,
-        antialias: true,
-        filter: desc.camera.filter,
-        clamp: None,
-    };
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool");
-    pool.install(|| render(&scene, &mut |_| it.clone(), &opts, None).0)
+    let mut desc = desc.clone();
+    desc.camera.seed = seed;
+    let settings = RenderSettings::on(backend).samples(first, spp).threads(threads);
+    render_with(&desc, &settings).film
 }
 
 /// Renders `spp` samples with the default thread count.

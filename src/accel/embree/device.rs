@@ -67,6 +67,22 @@ impl Device {
         self.0.raw
     }
 
+    /// The widest ray packet this CPU's Embree kernels handle natively: 16, 8 or 4.
+    pub fn native_packet_width(&self) -> usize {
+        use sys::RTCDeviceProperty as P;
+        let native = |p| {
+            // SAFETY: the device is live; querying a property has no other effect.
+            unsafe { sys::rtcGetDeviceProperty(self.0.raw, p) != 0 }
+        };
+        if native(P::RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) {
+            16
+        } else if native(P::RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED) {
+            8
+        } else {
+            4
+        }
+    }
+
     /// Turns the errors Embree reported while doing `what` into a Rust error.
     pub fn check(&self, what: &str) -> Result<(), AccelError> {
         let errors = self.0.log.take();

@@ -1,12 +1,12 @@
-//! An intersection and occlusion filter for triangle meshes. Embree's own f32 triangle test has no
-//! conservative bound on t, so on triangles small against their coordinates, or for rays with long
-//! unnormalised directions, it can report a ray spawned on a triangle as hitting that triangle again
-//! (about 2% of spawned rays in the stress suite's log-uniform 1e-6..1e6 triangles).
-//!
-//! The filter re-runs the shared watertight test with pbrt-v4's t bound (section 6.8.4) on each candidate
-//! and drops the candidates it rejects, so Embree answers like the native backends. No per-mesh test can
-//! tell in advance which rays need it, so every mesh gets it; it costs 10-20% of Embree's ray rate
-//! (`caustic bench-accel`).
+//! An intersection and occlusion filter for triangle meshes with extreme slivers. Embree's own f32
+//! triangle test has no conservative bound on t; ray origins are offset beyond its error
+//! (`geometry::foreign_test_error`), which grows with a triangle's conditioning (its longest edge squared
+//! over twice its area). Past [`crate::geometry::CONDITION_LIMIT`] that offset would move rays visibly off
+//! the surface, so a mesh holding such a triangle gets this filter instead: it re-runs the shared
+//! watertight test with pbrt-v4's t bound (section 6.8.4) on each candidate and drops the candidates it
+//! rejects, so Embree answers like the native backends. It costs 10-20% of Embree's ray rate on the
+//! meshes that have it (`caustic bench-accel`); the shipped meshes do not (the dragon's worst triangle has
+//! conditioning 2190).
 
 use crate::geometry::{intersect, Ray, TriangleMesh};
 use embree_sys as sys;

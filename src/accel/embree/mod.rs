@@ -9,6 +9,7 @@
 mod device;
 mod empty;
 mod filter;
+mod packet;
 mod query;
 mod scene;
 mod sphere;
@@ -16,8 +17,8 @@ mod sphere;
 pub use device::Device;
 pub use scene::{CommittedScene, Scene};
 
-use super::{Accel, AccelError, BuildHints, BuildQuality};
-use crate::geometry::{Aabb, Geometry, Hit, Ray, Shape};
+use super::{Accel, AccelError, BuildHints, BuildQuality, RayQuery};
+use crate::geometry::{Aabb, Geometry, Hit, Ray, Shape, CONDITION_LIMIT};
 use glam::Vec3;
 
 /// The Embree accelerator over one [`Geometry`].
@@ -31,12 +32,13 @@ impl EmbreeAccel {
         Self::with_hints(geometry, &BuildHints::default())
     }
 
-    /// Builds Embree's BVH over `geometry` with the build quality `hints` choose for its primitive count.
+    /// Builds Embree's BVH over `geometry` with the build quality `hints` choose for its primitive count;
+    /// meshes with a triangle conditioned worse than [`CONDITION_LIMIT`] get the exact filter.
     pub fn with_hints(geometry: &Geometry, hints: &BuildHints) -> Result<Self, AccelError> {
         Self::build(geometry, hints, true)
     }
 
-    /// Builds the BVH with Embree's own triangle test and no filter: the raw single-ray rate that
+    /// Builds the BVH with Embree's own triangle test and no filter on any mesh: the raw rate that
     /// `caustic bench-rays` reports beside the renderer's.
     pub fn unfiltered(geometry: &Geometry, hints: &BuildHints) -> Result<Self, AccelError> {
         Self::build(geometry, hints, false)
@@ -55,7 +57,7 @@ impl EmbreeAccel {
         for (i, shape) in geometry.shapes.iter().enumerate() {
             let id = id_of(i)?;
             match shape {
-                Shape::Mesh(m) if filtered => scene.attach_mesh(id, m)?,
+                Shape::Mesh(m) if filtered && m.worst_condition() > CONDITION_LIMIT => scene.attach_mesh(id, m)?,
                 Shape::Mesh(m) => scene.attach_mesh_unfiltered(id, m)?,
                 Shape::Sphere(s) => scene.attach_sphere(id, *s)?,
                 Shape::Quad(q) => scene.attach_quad(id, q)?,
@@ -92,6 +94,18 @@ impl Accel for EmbreeAccel {
 
     fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
         self.scene.occluded(ray, t_max)
+    }
+
+    fn packet_width(&self) -> usize {
+        self.scene.packet_width()
+    }
+
+    fn intersect_packet(&self, queries: &[RayQuery], hits: &mut [Option<Hit>]) {
+        self.scene.intersect_packet(queries, hits)
+    }
+
+    fn occluded_packet(&self, queries: &[RayQuery], occluded: &mut [bool]) {
+        self.scene.occluded_packet(queries, occluded)
     }
 
     fn name(&self) -> &'static str {

@@ -2,7 +2,7 @@
 
 use super::device::Device;
 use super::{empty, filter, sphere};
-use crate::accel::{AccelError, BuildQuality};
+use crate::accel::{AccelError, BuildQuality, RayQuery};
 use crate::geometry::{Aabb, Hit, Quad, Ray, Sphere, TriangleMesh};
 use embree_sys as sys;
 use embree_sys::RTC_INVALID_GEOMETRY_ID;
@@ -110,7 +110,11 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// A new empty scene on `device`, robust traversal, medium build quality (see [`Scene::set_build_quality`]).
+    /// A new empty scene on `device` with medium build quality (see [`Scene::set_build_quality`]).
+    ///
+    /// Embree's robust mode (`RTC_SCENE_FLAG_ROBUST`) is off: it cost 1.4x on the dragon scene's own rays,
+    /// and the stress suite's leak and self-intersection bounds hold without it, since spawned rays are
+    /// offset beyond the error of Embree's own tests (see `geometry::foreign_test_error`).
     pub fn new(device: &Device) -> Result<Self, AccelError> {
         // SAFETY: the device is live.
         let raw = unsafe { sys::rtcNewScene(device.raw()) };
@@ -126,8 +130,6 @@ impl Scene {
             quality: BuildQuality::Medium,
             device: device.clone(),
         };
-        // SAFETY: the scene is live and not yet committed.
-        unsafe { sys::rtcSetSceneFlags(raw, sys::RTCSceneFlags::RTC_SCENE_FLAG_ROBUST) };
         Ok(Self { inner })
     }
 
@@ -152,13 +154,13 @@ impl Scene {
     }
 
     /// Attaches `mesh` as triangle geometry with geometry ID `id`; a filter re-checks Embree's candidate
-    /// hits with the shared watertight test (see [`filter`]).
+    /// hits with the shared watertight test (see [`filter`]), which meshes with extreme slivers need.
     pub fn attach_mesh(&mut self, id: u32, mesh: &TriangleMesh) -> Result<(), AccelError> {
         self.attach_mesh_with(id, mesh, true)
     }
 
-    /// Attaches `mesh` with Embree's own triangle test only: the raw rate `caustic bench-rays` compares
-    /// against. Not robust for rays spawned on extreme slivers.
+    /// Attaches `mesh` with Embree's own triangle test only (rays spawned on triangles conditioned worse
+    /// than [`crate::geometry::CONDITION_LIMIT`] may re-hit them).
     pub fn attach_mesh_unfiltered(&mut self, id: u32, mesh: &TriangleMesh) -> Result<(), AccelError> {
         self.attach_mesh_with(id, mesh, false)
     }
@@ -251,13 +253,16 @@ impl Scene {
         // SAFETY: the scene is live, and no query can run on it yet (queries need a CommittedScene).
         unsafe { sys::rtcCommitScene(self.inner.raw) };
         self.inner.device.check("committing the scene")?;
-        Ok(CommittedScene { inner: self.inner })
+        let packet_width = self.inner.device.native_packet_width();
+        Ok(CommittedScene { inner: self.inner, packet_width })
     }
 }
 
 /// A committed, immutable scene: the only type that can be queried.
 pub struct CommittedScene {
     inner: SceneInner,
+    /// The widest packet the CPU runs natively (16 with AVX-512, 8 with AVX2, else 4).
+    packet_width: usize,
 }
 
 // SAFETY: Embree scene handles are not tied to a thread, and the sphere and mesh data is owned and immutable.
@@ -295,6 +300,32 @@ impl CommittedScene {
         })
     }
 
+    /// The widest packet query worth making: the CPU's native width.
+    pub fn packet_width(&self) -> usize {
+        self.packet_width
+    }
+
+    /// Closest hits of up to [`CommittedScene::packet_width`] queries in one packet query (one query alone
+    /// goes through `rtcIntersect1`).
+    pub fn intersect_packet(&self, queries: &[RayQuery], hits: &mut [Option<Hit>]) {
+        debug_assert!(queries.len() <= self.packet_width);
+        if let ([q], [h]) = (queries, &mut *hits) {
+            *h = self.intersect(&q.ray, q.t_max);
+        } else {
+            super::packet::intersect(self.inner.raw, queries, hits);
+        }
+    }
+
+    /// Occlusion of up to [`CommittedScene::packet_width`] queries in one packet query.
+    pub fn occluded_packet(&self, queries: &[RayQuery], occluded: &mut [bool]) {
+        debug_assert!(queries.len() <= self.packet_width);
+        if let ([q], [o]) = (queries, &mut *occluded) {
+            *o = self.occluded(&q.ray, q.t_max);
+        } else {
+            super::packet::occluded(self.inner.raw, queries, occluded);
+        }
+    }
+
     /// True when anything lies on `(0, t_max)`; false for invalid rays.
     pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
         if !embree_valid(ray) || t_max.is_nan() || t_max <= 0.0 {
@@ -317,9 +348,18 @@ fn rtc_quality(q: BuildQuality) -> sys::RTCBuildQuality {
 /// Embree's `FLT_LARGE` (common/math/constants.h): it asserts that every ray component lies below this.
 const EMBREE_FLT_LARGE: f32 = 1.844e18;
 
-/// A valid ray whose origin and direction Embree accepts (its `RayK::valid()`, which aborts otherwise).
-fn embree_valid(ray: &Ray) -> bool {
-    ray.is_valid() && ray.o.abs().max_element() < EMBREE_FLT_LARGE && ray.d.abs().max_element() < EMBREE_FLT_LARGE
+/// Shortest direction (largest component) Embree is given: below it the kernels' reciprocals and ray
+/// parameters overflow, and a hit's `t` can come back NaN, which Embree's next traversal aborts on.
+const EMBREE_MIN_DIRECTION: f32 = 1e-30;
+
+/// A valid ray whose origin and direction Embree accepts (its `RayK::valid()`, which aborts otherwise);
+/// a direction shorter than [`EMBREE_MIN_DIRECTION`] (a segment between two points closer than that)
+/// hits nothing.
+pub(super) fn embree_valid(ray: &Ray) -> bool {
+    let d = ray.d.abs().max_element();
+    ray.is_valid()
+        && ray.o.abs().max_element() < EMBREE_FLT_LARGE
+        && (EMBREE_MIN_DIRECTION..EMBREE_FLT_LARGE).contains(&d)
 }
 
 fn rtc_ray(ray: &Ray, t_max: f32) -> sys::RTCRay {

@@ -1,38 +1,63 @@
-//! The render loop: passes of samples over small tiles in parallel, merged exactly into the film.
+//! The render loop: passes of samples over small tiles in parallel, each tile traced in batches of paths
+//! ([`wavefront`]), merged exactly into the film.
 
-use crate::film::Film;
-use crate::integrator::{Integrator, Tracer};
-use crate::sampler::{SampleStream, SamplerKind};
+pub mod wavefront;
+
+pub use wavefront::PacketPolicy;
+
+use crate::film::{Film, FilmTile};
+use crate::integrator::Integrator;
+use crate::sampler::SampleStream;
 use crate::scene::desc::{FilterDesc, Rgb};
 use crate::scene::render_scene::RenderScene;
 use glam::Vec2;
 use rayon::prelude::*;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
+use wavefront::{Batch, Wavefront};
 
 /// Tile edge in pixels (the report found row-parallel loads unbalanced).
 pub const TILE: u32 = 16;
 
-/// How to render.
+/// Paths per batch by default: a tile's pixels times enough samples to reach this many.
+pub const DEFAULT_BATCH: u32 = 1024;
+
+/// How the sample loop runs; the sampler, its seed and the pixel filter are the camera's.
 #[derive(Clone, Debug)]
 pub struct RenderOptions {
-    /// Samples per pixel (the target when `time_limit` is set: rendering stops at whichever comes first,
-    /// unless `spp` is 0, meaning no sample limit).
-    pub spp: u32,
+    /// Samples per pixel, the camera's when `None`. With `time_limit` set this is the most to take, and
+    /// `Some(0)` means no sample limit.
+    pub spp: Option<u32>,
     /// First sample index (to render a sample range).
     pub first_sample: u32,
     /// Time budget; passes run until it is spent.
     pub time_limit: Option<Duration>,
-    /// Sampler seed.
-    pub seed: u64,
-    /// How a pixel's samples are placed.
-    pub sampler: SamplerKind,
     /// Random positions inside the pixel (off: pixel centres).
     pub antialias: bool,
-    /// Pixel filter.
-    pub filter: FilterDesc,
     /// Optional firefly clamp: a sample whose beauty value exceeds this in some channel is scaled down to
     /// it (all terms alike). Biased, so off (`None`) unless asked for.
     pub clamp: Option<f32>,
+    /// Camera samples traced together in one batch (rounded to whole samples of a tile); the image does
+    /// not depend on it.
+    pub batch: u32,
+    /// Which queries go to the backend in packets; the image does not depend on it for backends whose
+    /// packet answers equal their single-ray ones.
+    pub packets: PacketPolicy,
+}
+
+impl Default for RenderOptions {
+    /// The camera's samples from sample 0, anti-aliased, no clamp, batches of [`DEFAULT_BATCH`] paths.
+    fn default() -> Self {
+        Self {
+            spp: None,
+            first_sample: 0,
+            time_limit: None,
+            antialias: true,
+            clamp: None,
+            batch: DEFAULT_BATCH,
+            packets: PacketPolicy::default(),
+        }
+    }
 }
 
 /// Reports progress in pixel-samples done (called from worker threads after each tile).
@@ -41,7 +66,7 @@ pub type Progress<'a> = &'a (dyn Fn(u64) + Sync);
 /// What the render loop counted.
 #[derive(Clone, Debug, Default)]
 pub struct RenderStats {
-    /// Rays traced.
+    /// Rays traced (closest-hit and shadow).
     pub rays: u64,
     /// Samples whose value was NaN or infinite and was dropped.
     pub nan_samples: u64,
@@ -67,7 +92,7 @@ impl RenderStats {
 }
 
 /// A pixel-filter offset from the pixel centre, importance-sampled from the filter.
-fn filter_offset(filter: FilterDesc, rng: &mut SampleStream) -> Vec2 {
+pub(crate) fn filter_offset(filter: FilterDesc, rng: &mut SampleStream) -> Vec2 {
     match filter {
         FilterDesc::Box => rng.next_2d() - Vec2::splat(0.5),
         // Tent of radius 1: the sum of two uniforms on [-0.5, 0.5] per axis.
@@ -85,11 +110,34 @@ fn filter_offset(filter: FilterDesc, rng: &mut SampleStream) -> Vec2 {
     }
 }
 
-/// Renders samples `[s0, s1)` of every pixel into `film`; returns rays traced, NaN samples and the
-/// largest sample value.
-fn render_pass(
+/// Adds one finished sample's `values` (one RGB per group) to pixel `(px, py)` of `tile`: dropped when not
+/// finite, scaled down by the clamp when asked.
+pub(crate) fn commit_sample(
+    tile: &mut FilmTile,
+    px: u32,
+    py: u32,
+    values: &mut [Rgb],
+    opts: &RenderOptions,
+    counts: &mut RenderStats,
+) {
+    if !values.iter().all(|v| v.is_finite()) {
+        counts.nan_samples += 1;
+        return;
+    }
+    let peak = values.iter().sum::<Rgb>().max_element();
+    counts.max_sample = counts.max_sample.max(peak);
+    if let Some(c) = opts.clamp.filter(|&c| peak > c) {
+        values.iter_mut().for_each(|v| *v *= c / peak);
+        counts.clamped_samples += 1;
+    }
+    tile.add(px, py, values);
+}
+
+/// Renders samples `[s0, s1)` of every pixel into `film`, tile by tile in parallel, each tile in batches
+/// of about `opts.batch` paths.
+fn render_pass<I: Integrator>(
     scene: &RenderScene,
-    integrator: &dyn Integrator,
+    integrator: &I,
     film: &mut Film,
     opts: &RenderOptions,
     s0: u32,
@@ -99,53 +147,24 @@ fn render_pass(
     let (w, h) = (film.width, film.height);
     let tiles: Vec<(u32, u32)> =
         (0..h.div_ceil(TILE)).flat_map(|ty| (0..w.div_ceil(TILE)).map(move |tx| (tx, ty))).collect();
-    let groups = integrator.groups();
     let results: Vec<_> = tiles
         .par_iter()
-        .map(|&(tx, ty)| {
+        .map_init(Wavefront::<I::State>::default, |wavefront, &(tx, ty)| {
             let (x0, y0) = (tx * TILE, ty * TILE);
             let (tw, th) = (TILE.min(w - x0), TILE.min(h - y0));
             let mut tile = film.tile(x0, y0, tw, th);
-            let mut tracer = Tracer::new(scene);
-            let mut nan = 0u64;
-            let mut clamped = 0u64;
-            let mut max = 0.0f32;
-            let mut values = vec![Rgb::ZERO; groups];
-            for py in 0..th {
-                for px in 0..tw {
-                    let (x, y) = (x0 + px, y0 + py);
-                    let pixel = y as u64 * w as u64 + x as u64;
-                    for s in s0..s1 {
-                        let mut rng = SampleStream::with_kind(opts.sampler, opts.seed, pixel, s as u64);
-                        let centre = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
-                        let pos = if opts.antialias { centre + filter_offset(opts.filter, &mut rng) } else { centre };
-                        let (ray, t_max) = scene.camera.ray(pos);
-                        values.iter_mut().for_each(|v| *v = Rgb::ZERO);
-                        integrator.sample(&mut tracer, ray, t_max, &mut rng.child(u64::MAX), &mut values);
-                        if values.iter().all(|v| v.is_finite()) {
-                            let peak = values.iter().sum::<Rgb>().max_element();
-                            max = max.max(peak);
-                            if let Some(c) = opts.clamp.filter(|&c| peak > c) {
-                                values.iter_mut().for_each(|v| *v *= c / peak);
-                                clamped += 1;
-                            }
-                            tile.add(px, py, &values);
-                        } else {
-                            nan += 1;
-                        }
-                    }
-                }
+            let per_batch = (opts.batch / (tw * th)).max(1);
+            let mut counts = RenderStats::default();
+            let mut a = s0;
+            while a < s1 {
+                let b = s1.min(a.saturating_add(per_batch));
+                let batch = Batch { tile: &mut tile, s0: a, s1: b };
+                counts.add_counts(&wavefront.render(scene, integrator, opts, batch));
+                a = b;
             }
             if let Some(p) = progress {
                 p((tw * th) as u64 * (s1 - s0) as u64);
             }
-            let counts = RenderStats {
-                rays: tracer.rays,
-                nan_samples: nan,
-                max_sample: max,
-                clamped_samples: clamped,
-                ..RenderStats::default()
-            };
             (tile, counts)
         })
         .collect();
@@ -163,15 +182,15 @@ fn render_pass(
 /// how a render is split into sample ranges).
 pub const PASS_SAMPLES: u32 = 16;
 
-/// Renders the scene; with a time limit, chunks of growing size (never crossing a pass) run until the
-/// budget is spent.
+/// Renders the scene with its camera's sampler, seed and filter; with a time limit, chunks of growing size
+/// (never crossing a pass) run until the budget is spent.
 ///
 /// `integrator_for_pass(i)` gives the integrator of pass `i`, which renders samples
 /// `[i PASS_SAMPLES, (i + 1) PASS_SAMPLES)` (progressive photon mapping builds a new photon map with a
 /// smaller radius for every pass).
-pub fn render(
+pub fn render<I: Integrator>(
     scene: &RenderScene,
-    integrator_for_pass: &mut dyn FnMut(u32) -> std::sync::Arc<dyn Integrator>,
+    integrator_for_pass: &mut dyn FnMut(u32) -> Arc<I>,
     opts: &RenderOptions,
     progress: Option<Progress>,
 ) -> (Film, RenderStats) {
@@ -180,7 +199,8 @@ pub fn render(
     let mut film = Film::new(scene.camera.width, scene.camera.height, current.1.groups(), scene.radiance_scale());
     let mut stats = RenderStats { passes: 1, ..RenderStats::default() };
     let start = Instant::now();
-    let end = opts.first_sample as u64 + if opts.spp == 0 { u32::MAX as u64 } else { opts.spp as u64 };
+    let spp = opts.spp.unwrap_or(scene.camera.spp);
+    let end = opts.first_sample as u64 + if spp == 0 { u32::MAX as u64 } else { spp as u64 };
     let end = end.min(u32::MAX as u64) as u32;
     let mut s0 = opts.first_sample;
     let mut chunk = if opts.time_limit.is_some() { 1 } else { PASS_SAMPLES };

@@ -1,0 +1,310 @@
+//! The batched render loop (pbrt-v4's wavefront integrator; Mitsuba 3's LLVM variants work this way too):
+//! a batch of camera samples advances wave by wave, each wave tracing the closest-hit queries of every
+//! live walker, shading them, then tracing the shadow rays the shading asked for. The buffers are
+//! structure-of-arrays where the backend reads them and live in one [`Wavefront`] per worker, reused.
+//!
+//! Packets are formed from groups: the samples of one 4x4 pixel block at one sample index, so that
+//! neighbouring lanes hold neighbouring pixels (coherent camera rays, shadow rays from nearby points to
+//! the same light). A wave's queries of one group are bundled per [`Walker::role`], in the order the
+//! group's walkers made them. What a packet holds is then decided by its group alone, never by the batch
+//! around it, so the image is bit-identical for any batch size and thread count even where a backend's
+//! packet answers differ from its single-ray ones (ties between coincident primitives).
+
+use super::{commit_sample, RenderOptions, RenderStats};
+use crate::accel::RayQuery;
+use crate::film::FilmTile;
+use crate::geometry::Hit;
+use crate::integrator::{Integrator, Shading, ShadowRay, Walker};
+use crate::sampler::SampleStream;
+use crate::scene::desc::Rgb;
+use crate::scene::render_scene::RenderScene;
+use glam::Vec2;
+
+/// Edge of the pixel blocks whose samples form a packet group.
+pub const BLOCK: u32 = 4;
+
+/// Which queries go to the backend in packets; the others go one by one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PacketPolicy {
+    /// Camera rays (the first wave).
+    pub camera: bool,
+    /// Closest-hit queries after the first wave.
+    pub bounce: bool,
+    /// Shadow rays.
+    pub shadow: bool,
+}
+
+impl Default for PacketPolicy {
+    /// Packets where lanes are coherent (camera and shadow rays); single queries for bounces.
+    fn default() -> Self {
+        Self { camera: true, bounce: false, shadow: true }
+    }
+}
+
+impl PacketPolicy {
+    /// Every query one by one.
+    pub const NONE: PacketPolicy = PacketPolicy { camera: false, bounce: false, shadow: false };
+}
+
+impl std::str::FromStr for PacketPolicy {
+    type Err = String;
+    /// `none`, or a comma list of `camera`, `bounce` and `shadow`.
+    fn from_str(s: &str) -> Result<Self, String> {
+        let mut p = PacketPolicy::NONE;
+        for kind in s.split(',').map(str::trim).filter(|k| !k.is_empty() && *k != "none") {
+            match kind {
+                "camera" => p.camera = true,
+                "bounce" => p.bounce = true,
+                "shadow" => p.shadow = true,
+                _ => {
+                    return Err(format!(
+                        "--packets: unknown query kind '{kind}' (expected camera, bounce, shadow or none)"
+                    ))
+                }
+            }
+        }
+        Ok(p)
+    }
+}
+
+/// A walker and the sample it belongs to.
+struct Entry<S> {
+    slot: u32,
+    walker: Walker<S>,
+}
+
+/// One wave's queries, reordered into packets.
+#[derive(Default)]
+struct Packets {
+    /// Index of each packed query in the wave's list.
+    order: Vec<u32>,
+    /// The queries in packet order.
+    queries: Vec<RayQuery>,
+    /// Packet `k` is `queries[starts[k]..starts[k + 1]]`.
+    starts: Vec<u32>,
+}
+
+impl Packets {
+    /// Bundles queries `0..n`: consecutive ones of the same group, split by role (stably), in chunks of at
+    /// most `width`. `key(i)` is query `i`'s (group, role); groups must not decrease with `i`.
+    fn build(&mut self, n: usize, width: usize, key: impl Fn(usize) -> (u32, u8), query: impl Fn(usize) -> RayQuery) {
+        self.order.clear();
+        self.queries.clear();
+        self.starts.clear();
+        let mut a = 0;
+        while a < n {
+            let group = key(a).0;
+            let mut b = a + 1;
+            while b < n && key(b).0 == group {
+                b += 1;
+            }
+            let run = self.order.len();
+            self.order.extend(a as u32..b as u32);
+            self.order[run..].sort_by_key(|&i| key(i as usize).1);
+            let mut last_role = None;
+            let mut len = 0;
+            for &i in &self.order[run..] {
+                let role = key(i as usize).1;
+                if last_role != Some(role) || len == width {
+                    self.starts.push(self.queries.len() as u32);
+                    (last_role, len) = (Some(role), 0);
+                }
+                self.queries.push(query(i as usize));
+                len += 1;
+            }
+            a = b;
+        }
+        self.starts.push(self.queries.len() as u32);
+    }
+
+    /// Answers every query packet by packet through `query`, then writes answer `i` to `out[i]` (in the
+    /// order the queries were given to [`Packets::build`]); `packed` holds the answers in packet order.
+    fn trace<T: Copy + Default>(&self, packed: &mut Vec<T>, out: &mut Vec<T>, query: impl Fn(&[RayQuery], &mut [T])) {
+        packed.clear();
+        packed.resize(self.queries.len(), T::default());
+        for w in self.starts.windows(2) {
+            let r = w[0] as usize..w[1] as usize;
+            query(&self.queries[r.clone()], &mut packed[r]);
+        }
+        out.clear();
+        out.resize(self.queries.len(), T::default());
+        for (&i, &a) in self.order.iter().zip(packed.iter()) {
+            out[i as usize] = a;
+        }
+    }
+}
+
+/// The buffers of one worker.
+pub struct Wavefront<S> {
+    walkers: Vec<Entry<S>>,
+    next: Vec<Entry<S>>,
+    spawned: Vec<Walker<S>>,
+    hits: Vec<Option<Hit>>,
+    packed_hits: Vec<Option<Hit>>,
+    shadows: Vec<ShadowRay>,
+    shadow_slots: Vec<u32>,
+    occluded: Vec<bool>,
+    packed_occluded: Vec<bool>,
+    packets: Packets,
+    /// Per sample of the batch: its values (one RGB per group), its group and its pixel in the tile.
+    values: Vec<Rgb>,
+    slot_group: Vec<u32>,
+    slot_pixel: Vec<(u32, u32)>,
+}
+
+impl<S> Default for Wavefront<S> {
+    fn default() -> Self {
+        Self {
+            walkers: Vec::new(),
+            next: Vec::new(),
+            spawned: Vec::new(),
+            hits: Vec::new(),
+            packed_hits: Vec::new(),
+            shadows: Vec::new(),
+            shadow_slots: Vec::new(),
+            occluded: Vec::new(),
+            packed_occluded: Vec::new(),
+            packets: Packets::default(),
+            values: Vec::new(),
+            slot_group: Vec::new(),
+            slot_pixel: Vec::new(),
+        }
+    }
+}
+
+/// A batch: samples `s0..s1` of every pixel of `tile`.
+pub struct Batch<'a> {
+    /// The film tile the samples go to.
+    pub tile: &'a mut FilmTile,
+    /// First sample index.
+    pub s0: u32,
+    /// End of the sample range.
+    pub s1: u32,
+}
+
+impl<S: Send> Wavefront<S> {
+    /// Renders one batch into its tile; returns what was counted.
+    pub fn render<I: Integrator<State = S>>(
+        &mut self,
+        scene: &RenderScene,
+        integrator: &I,
+        opts: &RenderOptions,
+        batch: Batch,
+    ) -> RenderStats {
+        let groups = integrator.groups();
+        let mut counts = RenderStats::default();
+        self.start(scene, integrator, opts, &batch);
+        let width = scene.accel.packet_width().max(1);
+        let policy = opts.packets;
+        let mut wave = 0;
+        while !self.walkers.is_empty() {
+            let closest_width = if (wave == 0 && policy.camera) || (wave > 0 && policy.bounce) { width } else { 1 };
+            self.trace_closest(scene, closest_width);
+            counts.rays += self.walkers.len() as u64;
+            self.shade(scene, integrator, groups);
+            self.trace_shadows(scene, if policy.shadow { width } else { 1 }, groups);
+            counts.rays += self.shadows.len() as u64;
+            std::mem::swap(&mut self.walkers, &mut self.next);
+            self.next.clear();
+            wave += 1;
+        }
+        for (slot, &(px, py)) in self.slot_pixel.iter().enumerate() {
+            commit_sample(batch.tile, px, py, &mut self.values[slot * groups..(slot + 1) * groups], opts, &mut counts);
+        }
+        counts
+    }
+
+    /// Lays out the batch's samples, group by group, and starts their camera walkers.
+    fn start<I: Integrator<State = S>>(
+        &mut self,
+        scene: &RenderScene,
+        integrator: &I,
+        opts: &RenderOptions,
+        b: &Batch,
+    ) {
+        let groups = integrator.groups();
+        let (tw, th) = (b.tile.w, b.tile.h);
+        self.walkers.clear();
+        self.slot_group.clear();
+        self.slot_pixel.clear();
+        let mut group = 0;
+        for s in b.s0..b.s1 {
+            for by in (0..th).step_by(BLOCK as usize) {
+                for bx in (0..tw).step_by(BLOCK as usize) {
+                    for py in by..(by + BLOCK).min(th) {
+                        for px in bx..(bx + BLOCK).min(tw) {
+                            let slot = self.slot_pixel.len() as u32;
+                            self.slot_group.push(group);
+                            self.slot_pixel.push((px, py));
+                            let (x, y) = (b.tile.x0 + px, b.tile.y0 + py);
+                            let walker = camera_walker(scene, integrator, opts, x, y, s);
+                            self.walkers.push(Entry { slot, walker });
+                        }
+                    }
+                    group += 1;
+                }
+            }
+        }
+        self.values.clear();
+        self.values.resize(self.slot_pixel.len() * groups, Rgb::ZERO);
+    }
+
+    fn trace_closest(&mut self, scene: &RenderScene, width: usize) {
+        let (walkers, groups) = (&self.walkers, &self.slot_group);
+        let key = |i: usize| (groups[walkers[i].slot as usize], walkers[i].walker.role);
+        self.packets.build(walkers.len(), width, key, |i| walkers[i].walker.query);
+        let trace = |q: &[RayQuery], h: &mut [Option<Hit>]| scene.accel.intersect_packet(q, h);
+        self.packets.trace(&mut self.packed_hits, &mut self.hits, trace);
+    }
+
+    /// Shades every walker in order; survivors and the walkers they start make the next wave.
+    fn shade<I: Integrator<State = S>>(&mut self, scene: &RenderScene, integrator: &I, groups: usize) {
+        self.shadows.clear();
+        self.shadow_slots.clear();
+        for (mut e, hit) in self.walkers.drain(..).zip(&self.hits) {
+            let its = hit.map(|h| scene.intersection(&e.walker.query.ray, &h));
+            let slot = e.slot as usize;
+            let values = &mut self.values[slot * groups..(slot + 1) * groups];
+            let mut out = Shading::new(scene, values, &mut self.shadows, &mut self.spawned);
+            let alive = integrator.shade(&mut e.walker, its, &mut out);
+            let slot = e.slot;
+            self.shadow_slots.resize(self.shadows.len(), slot);
+            if alive {
+                self.next.push(e);
+            }
+            self.next.extend(self.spawned.drain(..).map(|walker| Entry { slot, walker }));
+        }
+    }
+
+    /// Traces the wave's shadow rays and adds the contributions of those that arrive, in order.
+    fn trace_shadows(&mut self, scene: &RenderScene, width: usize, groups: usize) {
+        let (shadows, slots, slot_group) = (&self.shadows, &self.shadow_slots, &self.slot_group);
+        let key = |i: usize| (slot_group[slots[i] as usize], shadows[i].role);
+        self.packets.build(shadows.len(), width, key, |i| shadows[i].query);
+        let trace = |q: &[RayQuery], o: &mut [bool]| scene.accel.occluded_packet(q, o);
+        self.packets.trace(&mut self.packed_occluded, &mut self.occluded, trace);
+        for ((s, &slot), &blocked) in shadows.iter().zip(slots).zip(&self.occluded) {
+            if !blocked {
+                self.values[slot as usize * groups + s.group as usize] += s.value;
+            }
+        }
+    }
+}
+
+/// The camera walker of sample `s` of pixel `(x, y)`.
+fn camera_walker<I: Integrator>(
+    scene: &RenderScene,
+    integrator: &I,
+    opts: &RenderOptions,
+    x: u32,
+    y: u32,
+    s: u32,
+) -> Walker<I::State> {
+    let pixel = y as u64 * scene.camera.width as u64 + x as u64;
+    let camera = &scene.camera;
+    let mut rng = SampleStream::with_kind(camera.sampler, camera.seed, pixel, s as u64);
+    let centre = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+    let pos = if opts.antialias { centre + super::filter_offset(camera.filter, &mut rng) } else { centre };
+    let (ray, t_max) = scene.camera.ray(pos);
+    integrator.start(RayQuery::new(ray, t_max), rng.child(u64::MAX))
+}
