@@ -218,9 +218,35 @@ fn sobol(d: usize, index: u32) -> u32 {
     sobol_reversed(d, index).reverse_bits()
 }
 
+/// Sample indices whose Sobol points are tabulated.
+const TABLE_POINTS: usize = 1024;
+
+/// The first [`TABLE_POINTS`] points in all [`SOBOL_DIMS`] dimensions, bits reversed (128 KiB; a batch
+/// reads a few of its rows).
+static SOBOL_TABLE: [[u32; SOBOL_DIMS as usize]; TABLE_POINTS] = sobol_table();
+
+const fn sobol_table() -> [[u32; SOBOL_DIMS as usize]; TABLE_POINTS] {
+    let mut t = [[0u32; SOBOL_DIMS as usize]; TABLE_POINTS];
+    let mut i = 1;
+    while i < TABLE_POINTS {
+        // Point i is point i without its lowest set bit, plus that bit's column.
+        let (prev, bit) = (i & (i - 1), i.trailing_zeros() as usize);
+        let mut d = 0;
+        while d < SOBOL_DIMS as usize {
+            t[i][d] = t[prev][d] ^ SOBOL_REVERSED[d][bit];
+            d += 1;
+        }
+        i += 1;
+    }
+    t
+}
+
 /// Coordinate `d` of Sobol point `index` with its bits reversed.
 #[inline]
 fn sobol_reversed(d: usize, mut index: u32) -> u32 {
+    if let Some(row) = SOBOL_TABLE.get(index as usize) {
+        return row[d];
+    }
     let cols = &SOBOL_REVERSED[d];
     let mut x = 0;
     while index != 0 {
@@ -333,6 +359,23 @@ mod tests {
                     strata[(st.next_1d() * n as f32) as usize] += 1;
                 }
                 assert!(strata.iter().all(|&c| c == 1), "k {k} dim {d}: {strata:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn tabulated_points_equal_computed_ones() {
+        let computed = |d: usize, mut index: u32| {
+            let mut x = 0;
+            while index != 0 {
+                x ^= SOBOL_REVERSED[d][index.trailing_zeros() as usize];
+                index &= index - 1;
+            }
+            x
+        };
+        for i in (0..TABLE_POINTS as u32 + 3).chain([4095, 1 << 20, u32::MAX]) {
+            for d in 0..SOBOL_DIMS as usize {
+                assert_eq!(sobol_reversed(d, i), computed(d, i), "point {i} dimension {d}");
             }
         }
     }

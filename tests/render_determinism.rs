@@ -116,7 +116,7 @@ fn packet_policy_does_not_change_the_image_on_the_octree() {
             settings.render.packets = packets;
             render_with(&desc, &settings).film
         };
-        let all = PacketPolicy { camera: true, bounce: true, shadow: true };
+        let all = PacketPolicy { camera: true, bounce: true, shadow: true, ..PacketPolicy::default() };
         assert_identical(&render(PacketPolicy::NONE), &render(all));
     }
 }

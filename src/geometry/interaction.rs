@@ -81,46 +81,41 @@ pub fn foreign_test_error(a: Vec3, b: Vec3, c: Vec3) -> f32 {
 }
 
 /// Offsets `p` along `n` by the error bound, to the side of `w`, then rounds away (pbrt-v4 `OffsetRayOrigin`).
+#[inline]
 pub fn offset_origin(p: Vec3, p_err: Vec3, n: Vec3, w: Vec3) -> Vec3 {
     let d = n.abs().dot(p_err);
-    let mut offset = d * n;
-    if w.dot(n) < 0.0 {
-        offset = -offset;
-    }
-    let mut po = p + offset;
-    for i in 0..3 {
-        if offset[i] > 0.0 {
-            po[i] = next_float_up(po[i]);
-        } else if offset[i] < 0.0 {
-            po[i] = next_float_down(po[i]);
-        }
-    }
-    po
+    let offset = if w.dot(n) < 0.0 { -d * n } else { d * n };
+    let po = p + offset;
+    Vec3::new(round_away(po.x, offset.x), round_away(po.y, offset.y), round_away(po.z, offset.z))
 }
 
-/// The smallest float greater than `v`.
-pub fn next_float_up(v: f32) -> f32 {
-    if v.is_infinite() && v > 0.0 {
-        return v;
+/// `v` moved to the next float in the direction of `dir` (pbrt-v4's `NextFloatUp`/`NextFloatDown` by the
+/// sign of the offset), unchanged for a zero offset; branch-free on the float's bits.
+#[inline]
+fn round_away(v: f32, dir: f32) -> f32 {
+    // Floats ordered as integers: -0.0 and +0.0 both map to 0, and stepping the integer steps the float.
+    let bits = v.to_bits() as i32;
+    let ordered = if bits < 0 { i32::MIN.wrapping_sub(bits) } else { bits };
+    let step = (dir > 0.0) as i32 - (dir < 0.0) as i32;
+    let next = ordered.wrapping_add(step);
+    let out = f32::from_bits((if next < 0 { i32::MIN.wrapping_sub(next) } else { next }) as u32);
+    // Stepping past an infinity gives a NaN's bits: the infinity stays; a zero offset leaves -0.0 as it is.
+    if step == 0 || out.is_nan() {
+        v
+    } else {
+        out
     }
-    let v = if v == -0.0 { 0.0 } else { v };
-    let bits = v.to_bits();
-    f32::from_bits(if v >= 0.0 { bits + 1 } else { bits - 1 })
-}
-
-/// The largest float smaller than `v`.
-pub fn next_float_down(v: f32) -> f32 {
-    if v.is_infinite() && v < 0.0 {
-        return v;
-    }
-    let v = if v == 0.0 { -0.0 } else { v };
-    let bits = v.to_bits();
-    f32::from_bits(if v > 0.0 { bits - 1 } else { bits + 1 })
 }
 
 impl Geometry {
     /// Rebuilds the surface point of `hit`. `ray` is used only as a fallback for degenerate primitives.
     pub fn surface_point(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
+        self.surface_point_with(ray, hit, self.shapes[hit.shape as usize].foreign_test_error(hit.prim))
+    }
+
+    /// [`Geometry::surface_point`] with the primitive's [`foreign_test_error`] given (precomputed, as in
+    /// `RenderScene`).
+    pub fn surface_point_with(&self, ray: &Ray, hit: &Hit, test_err: f32) -> SurfacePoint {
         let (p, p_err, ng, ns) = match &self.shapes[hit.shape as usize] {
             Shape::Mesh(m) => {
                 let [a, b, c] = m.triangle(hit.prim);
@@ -128,8 +123,7 @@ impl Geometry {
                 let b0 = 1.0 - b1 - b2;
                 let p = b0 * a + b1 * b + b2 * c;
                 // pbrt-v4 equation 6.23, and the error of Embree's own test (see `foreign_test_error`).
-                let p_err = gamma(7) * ((b0 * a).abs() + (b1 * b).abs() + (b2 * c).abs())
-                    + Vec3::splat(foreign_test_error(a, b, c));
+                let p_err = gamma(7) * ((b0 * a).abs() + (b1 * b).abs() + (b2 * c).abs()) + Vec3::splat(test_err);
                 let ng = (b - a).cross(c - a).normalize_or_zero();
                 let ns = m
                     .normals
@@ -155,8 +149,8 @@ impl Geometry {
             Shape::Quad(q) => {
                 let (u, v) = (hit.u, hit.v);
                 let p = q.origin + u * q.edge_u + v * q.edge_v;
-                let p_err = gamma(4) * (q.origin.abs() + (u * q.edge_u).abs() + (v * q.edge_v).abs())
-                    + Vec3::splat(q.foreign_test_error());
+                let p_err =
+                    gamma(4) * (q.origin.abs() + (u * q.edge_u).abs() + (v * q.edge_v).abs()) + Vec3::splat(test_err);
                 let ng = q.normal().normalize_or_zero();
                 (p, p_err, ng, ng)
             }
@@ -164,5 +158,54 @@ impl Geometry {
         let ng = if ng == Vec3::ZERO { -ray.d.normalize_or_zero() } else { ng };
         let ns = if ns.dot(ng) < 0.0 { -ns } else { ns };
         SurfacePoint { p, p_err, ng, ns, shape: hit.shape, prim: hit.prim }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The smallest float greater than `v`.
+    fn next_float_up(v: f32) -> f32 {
+        if v.is_infinite() && v > 0.0 {
+            return v;
+        }
+        let v = if v == -0.0 { 0.0 } else { v };
+        let bits = v.to_bits();
+        f32::from_bits(if v >= 0.0 { bits + 1 } else { bits - 1 })
+    }
+
+    /// The largest float smaller than `v`.
+    fn next_float_down(v: f32) -> f32 {
+        if v.is_infinite() && v < 0.0 {
+            return v;
+        }
+        let v = if v == 0.0 { -0.0 } else { v };
+        let bits = v.to_bits();
+        f32::from_bits(if v > 0.0 { bits - 1 } else { bits + 1 })
+    }
+
+    #[test]
+    fn rounding_away_steps_like_next_float_up_and_down() {
+        let values = [
+            0.0,
+            -0.0,
+            1e-45,
+            -1e-45,
+            f32::MIN_POSITIVE,
+            1.0,
+            -1.0,
+            0.1,
+            -3.5e7,
+            f32::MAX,
+            f32::MIN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+        ];
+        for v in values {
+            assert_eq!(round_away(v, 1.0), next_float_up(v), "up from {v:e}");
+            assert_eq!(round_away(v, -1.0), next_float_down(v), "down from {v:e}");
+            assert_eq!(round_away(v, 0.0).to_bits(), v.to_bits(), "zero offset at {v:e}");
+        }
     }
 }

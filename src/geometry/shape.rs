@@ -119,6 +119,24 @@ impl Shape {
         }
     }
 
+    /// [`super::interaction::foreign_test_error`] at points of primitive `prim` (zero for spheres, whose
+    /// test is ours everywhere).
+    pub fn foreign_test_error(&self, prim: u32) -> f32 {
+        match self {
+            Shape::Mesh(m) => {
+                let [a, b, c] = m.triangle(prim);
+                super::interaction::foreign_test_error(a, b, c)
+            }
+            Shape::Quad(q) => q.foreign_test_error(),
+            Shape::Sphere(_) => 0.0,
+        }
+    }
+
+    /// [`Shape::foreign_test_error`] of every primitive, in order.
+    pub fn foreign_test_errors(&self) -> Vec<f32> {
+        (0..self.prim_count()).map(|p| self.foreign_test_error(p)).collect()
+    }
+
     /// Bounds of the whole shape.
     pub fn bounds(&self) -> Aabb {
         match self {

@@ -1,7 +1,6 @@
 //! Uniform sampling of points on shapes by area.
 
 use crate::geometry::aabb::gamma;
-use crate::geometry::interaction::foreign_test_error;
 use crate::geometry::Shape;
 use crate::sampling::{square_to_triangle, square_to_uniform_sphere};
 use glam::{Vec2, Vec3};
@@ -23,6 +22,8 @@ pub struct AreaSampler {
     area: f32,
     /// Cumulative triangle areas, normalised, for meshes.
     tri_cdf: Vec<f32>,
+    /// Per primitive, the offset Embree's own tests need (see `geometry::foreign_test_error`).
+    test_errors: Vec<f32>,
 }
 
 impl AreaSampler {
@@ -41,10 +42,16 @@ impl AreaSampler {
                 if acc > 0.0 {
                     cdf.iter_mut().for_each(|c| *c = (*c as f64 / acc) as f32);
                 }
-                Self { area: acc as f32, tri_cdf: cdf }
+                Self { area: acc as f32, tri_cdf: cdf, test_errors: shape.foreign_test_errors() }
             }
-            Shape::Sphere(s) => Self { area: 4.0 * std::f32::consts::PI * s.radius * s.radius, tri_cdf: Vec::new() },
-            Shape::Quad(q) => Self { area: q.normal().length(), tri_cdf: Vec::new() },
+            Shape::Sphere(s) => Self {
+                area: 4.0 * std::f32::consts::PI * s.radius * s.radius,
+                tri_cdf: Vec::new(),
+                test_errors: Vec::new(),
+            },
+            Shape::Quad(q) => {
+                Self { area: q.normal().length(), tri_cdf: Vec::new(), test_errors: shape.foreign_test_errors() }
+            }
         }
     }
 
@@ -63,7 +70,7 @@ impl AreaSampler {
                 let b0 = 1.0 - bc.x - bc.y;
                 let p = b0 * a + bc.x * b + bc.y * c;
                 let p_err = gamma(7) * ((b0 * a).abs() + (bc.x * b).abs() + (bc.y * c).abs())
-                    + Vec3::splat(foreign_test_error(a, b, c));
+                    + Vec3::splat(self.test_errors.get(i).copied().unwrap_or(0.0));
                 AreaSample { p, p_err, n: (b - a).cross(c - a).normalize_or_zero() }
             }
             Shape::Sphere(s) => {
@@ -74,7 +81,7 @@ impl AreaSampler {
             Shape::Quad(q) => {
                 let p = q.origin + u.x * q.edge_u + u.y * q.edge_v;
                 let p_err = gamma(4) * (q.origin.abs() + (u.x * q.edge_u).abs() + (u.y * q.edge_v).abs())
-                    + Vec3::splat(q.foreign_test_error());
+                    + Vec3::splat(self.test_errors.first().copied().unwrap_or(0.0));
                 AreaSample { p, p_err, n: q.normal().normalize_or_zero() }
             }
         }

@@ -32,30 +32,45 @@ pub struct PacketPolicy {
     pub bounce: bool,
     /// Shadow rays.
     pub shadow: bool,
+    /// Most rays per packet (the backend's width when larger).
+    pub width: usize,
 }
+
+/// Default most rays per packet. Measured side by side on the diffuse Cornell box (path tracer, 48 spp,
+/// fastest of six alternating runs on a 2-core AVX-512 Xeon): no packets 3.09 s, 8-wide packets for camera
+/// and shadow rays 3.04 s, 16-wide 3.87 s. The 16-wide kernels' AVX-512 instructions lower the core's
+/// clock for the scalar shading around them, and capping Embree at AVX2 (`max_isa=avx2`) gained nothing.
+pub const PACKET_WIDTH: usize = 8;
 
 impl Default for PacketPolicy {
     /// Packets where lanes are coherent (camera and shadow rays); single queries for bounces.
     fn default() -> Self {
-        Self { camera: true, bounce: false, shadow: true }
+        Self { camera: true, bounce: false, shadow: true, width: PACKET_WIDTH }
     }
 }
 
 impl PacketPolicy {
     /// Every query one by one.
-    pub const NONE: PacketPolicy = PacketPolicy { camera: false, bounce: false, shadow: false };
+    pub const NONE: PacketPolicy = PacketPolicy { camera: false, bounce: false, shadow: false, width: 1 };
 }
 
 impl std::str::FromStr for PacketPolicy {
     type Err = String;
-    /// `none`, or a comma list of `camera`, `bounce` and `shadow`.
+    /// `none`, or a comma list of `camera`, `bounce`, `shadow` and `width=N` (default [`PACKET_WIDTH`]).
     fn from_str(s: &str) -> Result<Self, String> {
-        let mut p = PacketPolicy::NONE;
+        let mut p = PacketPolicy { width: PACKET_WIDTH, ..PacketPolicy::NONE };
         for kind in s.split(',').map(str::trim).filter(|k| !k.is_empty() && *k != "none") {
             match kind {
                 "camera" => p.camera = true,
                 "bounce" => p.bounce = true,
                 "shadow" => p.shadow = true,
+                _ if kind.starts_with("width=") => {
+                    p.width = kind[6..]
+                        .parse()
+                        .ok()
+                        .filter(|w| (1..=16).contains(w))
+                        .ok_or_else(|| format!("--packets: {kind}: the width must be a number from 1 to 16"))?
+                }
                 _ => {
                     return Err(format!(
                         "--packets: unknown query kind '{kind}' (expected camera, bounce, shadow or none)"
@@ -82,6 +97,8 @@ struct Packets {
     queries: Vec<RayQuery>,
     /// Packet `k` is `queries[starts[k]..starts[k + 1]]`.
     starts: Vec<u32>,
+    /// (group, role) of each query in the wave's order.
+    keys: Vec<(u32, u8)>,
 }
 
 impl Packets {
@@ -91,20 +108,22 @@ impl Packets {
         self.order.clear();
         self.queries.clear();
         self.starts.clear();
+        self.keys.clear();
+        self.keys.extend((0..n).map(&key));
+        let keys = &self.keys;
         let mut a = 0;
         while a < n {
-            let group = key(a).0;
-            let mut b = a + 1;
-            while b < n && key(b).0 == group {
-                b += 1;
-            }
+            let group = keys[a].0;
+            let b = a + keys[a..].iter().take_while(|k| k.0 == group).count();
             let run = self.order.len();
             self.order.extend(a as u32..b as u32);
-            self.order[run..].sort_by_key(|&i| key(i as usize).1);
+            if !keys[a..b].is_sorted_by_key(|k| k.1) {
+                self.order[run..].sort_by_key(|&i| keys[i as usize].1);
+            }
             let mut last_role = None;
             let mut len = 0;
             for &i in &self.order[run..] {
-                let role = key(i as usize).1;
+                let role = keys[i as usize].1;
                 if last_role != Some(role) || len == width {
                     self.starts.push(self.queries.len() as u32);
                     (last_role, len) = (Some(role), 0);
@@ -194,7 +213,7 @@ impl<S: Send> Wavefront<S> {
         let groups = integrator.groups();
         let mut counts = RenderStats::default();
         self.start(scene, integrator, opts, &batch);
-        let width = scene.accel.packet_width().max(1);
+        let width = scene.accel.packet_width().min(opts.packets.width).max(1);
         let policy = opts.packets;
         let mut wave = 0;
         while !self.walkers.is_empty() {

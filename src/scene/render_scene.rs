@@ -4,7 +4,7 @@ use super::desc::{Rgb, SceneDesc};
 use crate::accel::{self, Accel, AccelError, Backend, BuildHints, BuildQuality};
 use crate::bsdf::{build_bsdf, Bsdf, Lobes};
 use crate::camera::Camera;
-use crate::geometry::{Aabb, Geometry, Hit, Ray, SurfacePoint};
+use crate::geometry::{Aabb, Geometry, Hit, Ray, Shape, SurfacePoint};
 use crate::light::{Light, LightSet};
 use crate::skip::{SkipKind, SkipSet};
 use std::time::{Duration, Instant};
@@ -38,6 +38,8 @@ pub struct RenderScene {
     pub bounds: Aabb,
     /// Time spent building the accelerator.
     pub accel_build_time: Duration,
+    /// Per shape and primitive, the offset Embree's own tests need (see `geometry::foreign_test_error`).
+    test_errors: Vec<Vec<f32>>,
 }
 
 /// An intersection with everything the integrators need.
@@ -93,7 +95,9 @@ impl RenderScene {
         let lights = LightSet::new(lights);
         let lights = if no_skip.contains(SkipKind::LightSelection) { lights.without_shortcut() } else { lights };
         let bounds = geometry.bounds();
-        Ok(Self { geometry, accel, bsdfs, shapes, lights, camera: Camera::new(&desc.camera), bounds, accel_build_time })
+        let test_errors = geometry.shapes.iter().map(Shape::foreign_test_errors).collect();
+        let camera = Camera::new(&desc.camera);
+        Ok(Self { geometry, accel, bsdfs, shapes, lights, camera, bounds, accel_build_time, test_errors })
     }
 
     /// The closest intersection along `ray` before `t_max`.
@@ -105,7 +109,8 @@ impl RenderScene {
     /// The intersection an accelerator's `hit` of `ray` stands for.
     pub fn intersection(&self, ray: &Ray, hit: &Hit) -> Intersection {
         let hit = *hit;
-        let mut sp = self.geometry.surface_point(ray, &hit);
+        let test_err = self.test_errors[hit.shape as usize].get(hit.prim as usize).copied().unwrap_or(0.0);
+        let mut sp = self.geometry.surface_point_with(ray, &hit, test_err);
         let info = self.shapes[hit.shape as usize];
         if info.flip {
             sp.ng = -sp.ng;

@@ -91,6 +91,8 @@ struct SceneInner {
     /// User data of the empty user geometries (see [`empty`]); freed only after the scene is released.
     #[allow(clippy::vec_box, reason = "each box's address is a callback's user pointer and must not move")]
     empty_boxes: Vec<Box<Aabb>>,
+    /// By geometry ID: true for parallelograms attached as two triangles, whose hits are mapped back.
+    quads: Vec<bool>,
     /// Build quality of the scene and of each geometry attached after it was set.
     quality: BuildQuality,
     /// Dropped last: the device outlives the scene.
@@ -127,6 +129,7 @@ impl Scene {
             spheres: Vec::new(),
             filtered_meshes: Vec::new(),
             empty_boxes: Vec::new(),
+            quads: Vec::new(),
             quality: BuildQuality::Medium,
             device: device.clone(),
         };
@@ -193,12 +196,21 @@ impl Scene {
         self.attach(g, id)
     }
 
-    /// Attaches the parallelogram `quad` as one-quad geometry with geometry ID `id`.
+    /// Attaches the parallelogram `quad` with geometry ID `id`, as the two triangles Embree's own quad
+    /// geometry would split it into, `(p0, p1, p3)` and `(p2, p3, p1)`: Embree keeps one BVH per primitive
+    /// type and traverses each for every ray, so quads among triangle meshes and spheres would cost a third
+    /// traversal (measured: 2.5-2.8 against 4.9-5.1 Mrays/s on a Cornell box of quads, a cube and three
+    /// spheres). Hits are reported in the parallelogram's coordinates, as for every backend.
     pub fn attach_quad(&mut self, id: u32, quad: &Quad) -> Result<(), AccelError> {
         let device = self.inner.device.clone();
-        let g = GeometryHandle::new(&device, sys::RTCGeometryType::RTC_GEOMETRY_TYPE_QUAD)?;
+        let g = GeometryHandle::new(&device, sys::RTCGeometryType::RTC_GEOMETRY_TYPE_TRIANGLE)?;
         let vertices = quad.corners().map(padded);
-        g.fill_indexed(&device, &vertices, sys::RTCFormat::RTC_FORMAT_UINT4, &[[0u32, 1, 2, 3]])?;
+        g.fill_indexed(&device, &vertices, sys::RTCFormat::RTC_FORMAT_UINT3, &[[0u32, 1, 3], [2, 3, 1]])?;
+        let slot = id as usize;
+        if self.inner.quads.len() <= slot {
+            self.inner.quads.resize(slot + 1, false);
+        }
+        self.inner.quads[slot] = true;
         self.attach(g, id)
     }
 
@@ -291,13 +303,18 @@ impl CommittedScene {
         let mut rh = sys::RTCRayHit { ray: rtc_ray(ray, t_max), hit: rtc_hit() };
         super::query::intersect1(self.inner.raw, &mut rh);
         let h = rh.hit;
-        (h.geomID != RTC_INVALID_GEOMETRY_ID).then_some(Hit {
-            t: rh.ray.tfar,
-            shape: h.geomID,
-            prim: h.primID,
-            u: h.u,
-            v: h.v,
-        })
+        (h.geomID != RTC_INVALID_GEOMETRY_ID).then(|| self.hit(rh.ray.tfar, h.geomID, h.primID, h.u, h.v))
+    }
+
+    /// The hit Embree reported, with a parallelogram's triangle barycentrics turned into its coordinates:
+    /// `(p0, p1, p3)` spans `p0 + u e_u + v e_v` directly, `(p2, p3, p1)` from the opposite corner.
+    #[inline]
+    pub(super) fn hit(&self, t: f32, geom: u32, prim: u32, u: f32, v: f32) -> Hit {
+        if !self.inner.quads.get(geom as usize).copied().unwrap_or(false) {
+            return Hit { t, shape: geom, prim, u, v };
+        }
+        let (u, v) = if prim == 0 { (u, v) } else { (1.0 - u, 1.0 - v) };
+        Hit { t, shape: geom, prim: 0, u, v }
     }
 
     /// The widest packet query worth making: the CPU's native width.
@@ -313,6 +330,9 @@ impl CommittedScene {
             *h = self.intersect(&q.ray, q.t_max);
         } else {
             super::packet::intersect(self.inner.raw, queries, hits);
+            for h in hits.iter_mut().flatten() {
+                *h = self.hit(h.t, h.shape, h.prim, h.u, h.v);
+            }
         }
     }
 
