@@ -91,3 +91,30 @@ fn empty_and_foreign_masks_give_nothing() {
     let only_first = Blend::new(0.0, Box::new(Lambertian::new(Vec3::ONE)), Box::new(Mirror::new(Vec3::ONE)));
     assert_eq!(only_first.lobes(), Lobes::DIFFUSE);
 }
+
+/// A BSDF that reports a constant diffuse value evaluates to it for every `wi` on `wo`'s side and to zero
+/// on the other (what the photon gather relies on when it factors `f` out of its sum).
+#[test]
+fn diffuse_constants_equal_the_evaluated_bsdf() {
+    use caustic::bsdf::{OrenNayar, TwoSided};
+    let lambert = || Box::new(Lambertian::new(Vec3::new(0.7, 0.4, 0.1))) as Box<dyn Bsdf>;
+    let bsdfs: Vec<(&str, Box<dyn Bsdf>)> = vec![
+        ("lambertian", lambert()),
+        ("twosided", Box::new(TwoSided::new(lambert()))),
+        ("blend with a mirror", Box::new(Blend::new(0.3, lambert(), Box::new(Mirror::new(Vec3::ONE))))),
+        ("blend of two", Box::new(Blend::new(0.6, lambert(), Box::new(TwoSided::new(lambert()))))),
+    ];
+    let mut rng = Pcg64::seed_from_u64(11);
+    let mut dir = || caustic::sampling::square_to_uniform_sphere(Vec2::new(rng.random(), rng.random()));
+    for (name, b) in &bsdfs {
+        for _ in 0..2000 {
+            let (wo, wi) = (dir(), dir());
+            let c = b.diffuse_constant(wo).unwrap_or_else(|| panic!("{name} is constant"));
+            let expected = if (wi.z > 0.0) == (wo.z > 0.0) { c } else { Vec3::ZERO };
+            let got = b.eval(wo, wi, Lobes::DIFFUSE);
+            assert!((got - expected).abs().max_element() <= 1e-6, "{name}: wo {wo} wi {wi}: {got} vs {expected}");
+        }
+    }
+    // Oren-Nayar depends on wi.
+    assert_eq!(OrenNayar::new(Vec3::ONE, 0.5).diffuse_constant(Vec3::Z), None);
+}

@@ -84,4 +84,15 @@ impl Bsdf for Blend {
         };
         (sample.weight.is_finite() && sample.weight.min_element() >= 0.0).then_some(sample)
     }
+
+    fn diffuse_constant(&self, wo: Vec3) -> Option<Rgb> {
+        let w = self.weights();
+        let mut sum = Rgb::ZERO;
+        for (w, b) in w.iter().zip(&self.bsdfs).filter(|(w, _)| **w > 0.0) {
+            if b.lobes().intersects(Lobes::DIFFUSE) {
+                sum += *w * b.diffuse_constant(wo)?;
+            }
+        }
+        Some(sum)
+    }
 }

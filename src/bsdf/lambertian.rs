@@ -58,4 +58,8 @@ impl Bsdf for Lambertian {
         let (wi, pdf) = sample_diffuse_lobe(wo, u, mask)?;
         Some(BsdfSample { wi, weight: self.reflectance, pdf, lobe: Lobes::DIFFUSE })
     }
+
+    fn diffuse_constant(&self, wo: Vec3) -> Option<Rgb> {
+        Some(if wo.z > 0.0 { self.reflectance * FRAC_1_PI } else { Rgb::ZERO })
+    }
 }

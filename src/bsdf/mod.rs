@@ -111,4 +111,10 @@ pub trait Bsdf: Send + Sync + std::fmt::Debug {
     fn pdf(&self, wo: Vec3, wi: Vec3, mask: Lobes) -> f32;
     /// Samples `wi` from the lobes in `mask`; `u_lobe` picks a lobe, `u` the direction.
     fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2, mask: Lobes, mode: Transport) -> Option<BsdfSample>;
+    /// The diffuse lobes' `f(wo, wi)` when it is one value for every `wi` on `wo`'s side of the surface and
+    /// zero on the other (Lambertian), so that sums over many `wi` (a photon gather) evaluate it once;
+    /// `None` when it varies with `wi`.
+    fn diffuse_constant(&self, _wo: Vec3) -> Option<Rgb> {
+        None
+    }
 }

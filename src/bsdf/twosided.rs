@@ -51,4 +51,8 @@ impl Bsdf for TwoSided {
             self.inner.sample(wo, u_lobe, u, mask, mode)
         }
     }
+
+    fn diffuse_constant(&self, wo: Vec3) -> Option<Rgb> {
+        self.inner.diffuse_constant(if wo.z < 0.0 { flip(wo) } else { wo })
+    }
 }

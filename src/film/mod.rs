@@ -182,7 +182,9 @@ impl FilmTile {
             self.saturated += 1;
             return (lim.copysign(q)) as i64;
         }
-        q.round() as i64
+        // Half away from zero, as `f64::round`, without its libm call (|q| < 2^53 here, so adding the
+        // half is exact but for the one value below a half, which may round either way: still a fixed rule).
+        (q + 0.5f64.copysign(q)) as i64
     }
 
     /// Adds one sample's values, one RGB per group, at tile pixel `(tx, ty)`.

@@ -81,12 +81,25 @@ impl PhotonMap {
         params: &EstimateParams,
         scratch: &mut Vec<(f32, u32)>,
     ) -> Rgb {
+        self.gather(p, n, |wi| f_d(wi.normalize_or(Vec3::Z)), params, scratch)
+    }
+
+    /// [`PhotonMap::estimate`] with `weight` given each photon's `wi` unnormalised (enough for a test of
+    /// its side, as for a constant BSDF).
+    pub(crate) fn gather(
+        &self,
+        p: Vec3,
+        n: Vec3,
+        weight: impl Fn(Vec3) -> Rgb,
+        params: &EstimateParams,
+        scratch: &mut Vec<(f32, u32)>,
+    ) -> Rgb {
         let mut sum = Rgb::ZERO;
         let r2;
         match params.gather {
             Gather::Fixed(r) => {
                 r2 = r * r;
-                self.within_radius(p, r, |ph, d2| sum += contribution(ph, d2 / r2, n, &f_d, params));
+                self.within_radius(p, r, |ph, d2| sum += contribution(ph, d2 / r2, n, &weight, params));
             }
             Gather::Nearest { k, max_radius } => {
                 // A max-heap: the farthest photon is first.
@@ -99,7 +112,7 @@ impl PhotonMap {
                     scratch.get(1..).unwrap_or(&[])
                 };
                 for &(d2, i) in found {
-                    sum += contribution(&self.photons()[i as usize], d2 / r2, n, &f_d, params);
+                    sum += contribution(&self.photons()[i as usize], d2 / r2, n, &weight, params);
                 }
             }
         }
@@ -116,13 +129,17 @@ impl PhotonMap {
     }
 }
 
-fn contribution(ph: &Photon, s2: f32, n: Vec3, f_d: &impl Fn(Vec3) -> Rgb, params: &EstimateParams) -> Rgb {
-    if ph.normal().dot(n) < params.normal_cos_min {
+/// One photon's term of the sum, `K weight(wi) dPhi`, or zero when the leak guard rejects it; the guard
+/// compares the unnormalised decoded vectors, which keeps their signs and angles.
+#[inline]
+fn contribution(ph: &Photon, s2: f32, n: Vec3, weight: &impl Fn(Vec3) -> Rgb, params: &EstimateParams) -> Rgb {
+    let normal = ph.normal_unnormalised();
+    if normal.dot(n) < params.normal_cos_min * normal.length() {
         return Rgb::ZERO;
     }
-    let wi = ph.wi();
+    let wi = ph.wi_unnormalised();
     if params.reject_below && wi.dot(n) <= 0.0 {
         return Rgb::ZERO;
     }
-    kernel(params.filter, s2) * f_d(wi) * ph.flux()
+    kernel(params.filter, s2) * weight(wi) * ph.flux()
 }

@@ -110,23 +110,41 @@ impl PhotonMap {
         self.radius(0, self.photons.len(), p, r * r, &mut f);
     }
 
+    /// Nearest-first traversal with an explicit stack of far subtrees and their plane distances: a far
+    /// subtree is entered only if its splitting plane lies within the current bound when it is popped.
     fn knn(&self, lo: usize, hi: usize, p: Vec3, k: usize, bound2: &mut f32, heap: &mut Vec<(f32, u32)>) {
-        if lo >= hi {
-            return;
-        }
-        let mid = lo + (hi - lo) / 2;
-        let ph = &self.photons[mid];
-        if hi - lo == 1 {
-            return offer(heap, k, bound2, p.distance_squared(ph.position()), mid as u32);
-        }
-        let axis = ph.axis();
-        let delta = p[axis] - ph.position()[axis];
-        let ((nlo, nhi), (flo, fhi)) =
-            if delta <= 0.0 { ((lo, mid), (mid + 1, hi)) } else { ((mid + 1, hi), (lo, mid)) };
-        self.knn(nlo, nhi, p, k, bound2, heap);
-        offer(heap, k, bound2, p.distance_squared(ph.position()), mid as u32);
-        if delta * delta <= *bound2 {
-            self.knn(flo, fhi, p, k, bound2, heap);
+        // A balanced tree over at most u32::MAX photons is at most 33 levels deep.
+        let mut stack = [(0u32, 0u32, 0f32); 40];
+        let mut top = 0;
+        let (mut lo, mut hi) = (lo, hi);
+        loop {
+            while lo < hi {
+                let mid = lo + (hi - lo) / 2;
+                let ph = &self.photons[mid];
+                offer(heap, k, bound2, p.distance_squared(ph.position()), mid as u32);
+                if hi - lo == 1 {
+                    break;
+                }
+                let delta = p[ph.axis()] - ph.position()[ph.axis()];
+                let (near, far) = if delta <= 0.0 { ((lo, mid), (mid + 1, hi)) } else { ((mid + 1, hi), (lo, mid)) };
+                if far.0 < far.1 && delta * delta <= *bound2 {
+                    stack[top] = (far.0 as u32, far.1 as u32, delta * delta);
+                    top += 1;
+                }
+                (lo, hi) = near;
+            }
+            // The next far subtree still within reach.
+            loop {
+                if top == 0 {
+                    return;
+                }
+                top -= 1;
+                let (flo, fhi, d2) = stack[top];
+                if d2 <= *bound2 {
+                    (lo, hi) = (flo as usize, fhi as usize);
+                    break;
+                }
+            }
         }
     }
 

@@ -42,8 +42,22 @@ impl CausticLookup for CausticMap {
         }
         let ng = its.sp.ng;
         let n = if ng.dot(frame.to_world(wo)) < 0.0 { -ng } else { ng };
-        let f_d = |wi: Vec3| bsdf.eval(wo, frame.to_local(wi), Lobes::DIFFUSE);
-        SCRATCH.with(|s| self.map.estimate(its.sp.p, n, f_d, &self.params, &mut s.borrow_mut()))
+        SCRATCH.with(|s| {
+            let scratch = &mut s.borrow_mut();
+            match bsdf.diffuse_constant(wo) {
+                // f does not depend on wi: sum the photons arriving on wo's side and scale once.
+                Some(f) if f == Rgb::ZERO => Rgb::ZERO,
+                Some(f) => {
+                    let side = if wo.z < 0.0 { -frame.n } else { frame.n };
+                    let same_side = |wi: Vec3| if wi.dot(side) > 0.0 { Rgb::ONE } else { Rgb::ZERO };
+                    f * self.map.gather(its.sp.p, n, same_side, &self.params, scratch)
+                }
+                None => {
+                    let f_d = |wi: Vec3| bsdf.eval(wo, frame.to_local(wi), Lobes::DIFFUSE);
+                    self.map.estimate(its.sp.p, n, f_d, &self.params, scratch)
+                }
+            }
+        })
     }
 }
 

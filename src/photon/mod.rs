@@ -80,12 +80,23 @@ impl Photon {
 
     /// Unit direction from the store point back toward where the photon came from.
     pub fn wi(&self) -> Vec3 {
-        oct_decode([self.wi[0] as u32, self.wi[1] as u32], 16)
+        self.wi_unnormalised().normalize_or(Vec3::Z)
     }
 
     /// Unit surface normal at the store point, on the side `wi` arrives from.
     pub fn normal(&self) -> Vec3 {
-        oct_decode([self.normal_axis & NORMAL_MASK, (self.normal_axis >> NORMAL_BITS) & NORMAL_MASK], NORMAL_BITS)
+        self.normal_unnormalised().normalize_or(Vec3::Z)
+    }
+
+    /// [`Photon::wi`] before normalisation (length in `[1/sqrt(3), 1]`), for tests of its side only.
+    pub(crate) fn wi_unnormalised(&self) -> Vec3 {
+        oct_decode_unnormalised([self.wi[0] as u32, self.wi[1] as u32], 16)
+    }
+
+    /// [`Photon::normal`] before normalisation.
+    pub(crate) fn normal_unnormalised(&self) -> Vec3 {
+        let q = [self.normal_axis & NORMAL_MASK, (self.normal_axis >> NORMAL_BITS) & NORMAL_MASK];
+        oct_decode_unnormalised(q, NORMAL_BITS)
     }
 
     /// Split axis of the kd-tree node this photon is (0, 1 or 2; meaningless for leaves).
@@ -109,13 +120,13 @@ fn oct_encode(v: Vec3, bits: u32) -> [u32; 2] {
     [q.x as u32, q.y as u32]
 }
 
-/// Inverse of [`oct_encode`], normalised.
-fn oct_decode(q: [u32; 2], bits: u32) -> Vec3 {
+/// Inverse of [`oct_encode`] up to the length (a point of the octahedron |x| + |y| + |z| = 1).
+fn oct_decode_unnormalised(q: [u32; 2], bits: u32) -> Vec3 {
     let scale = ((1u32 << bits) - 1) as f32;
     let p = Vec2::new(q[0] as f32, q[1] as f32) / scale * 2.0 - 1.0;
     let z = 1.0 - p.x.abs() - p.y.abs();
     let xy = if z < 0.0 { (Vec2::ONE - Vec2::new(p.y.abs(), p.x.abs())) * sign_not_zero(p) } else { p };
-    Vec3::new(xy.x, xy.y, z).normalize_or(Vec3::Z)
+    Vec3::new(xy.x, xy.y, z)
 }
 
 fn sign_not_zero(p: Vec2) -> Vec2 {
