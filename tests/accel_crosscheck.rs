@@ -77,7 +77,9 @@ fn check(case: &str, g: &Geometry, rays: &[Ray], a: &dyn Accel, b: &dyn Accel, s
         .zip(&t_occ)
         .fold(Tally::default, |t, (ray, &tm)| {
             let (ha, hb) = (a.intersect(ray, f32::INFINITY), b.intersect(ray, f32::INFINITY));
-            let t = t.add(0, compare_closest(g, ray, ha, hb), || format!("closest {ray:?}: {ha:?} vs {hb:?}"));
+            let t = t.add(0, compare_closest(g, ray, f32::INFINITY, ha, hb), || {
+                format!("closest {ray:?}: {ha:?} vs {hb:?}")
+            });
             let ob = if b_is_brute { hb.is_some_and(|h| h.t < tm) } else { b.occluded(ray, tm) };
             let v = compare_occluded(g, ray, tm, (a, a.occluded(ray, tm)), (b, ob));
             t.add(1, v, || format!("occluded {ray:?} t_max {tm}"))

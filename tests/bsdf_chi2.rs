@@ -1,10 +1,9 @@
 //! Chi-square goodness-of-fit of every non-delta BSDF's sampling against its own pdf.
 
-#[path = "common/chi2.rs"]
-mod chi2;
+mod common;
 
 use caustic::bsdf::{Blend, Bsdf, Dielectric, Lambertian, Lobes, Mirror, OrenNayar, Transport, TwoSided};
-use chi2::{chi2_sf, ln_gamma, run, sidak, Chi2Config};
+use common::chi2::{self, chi2_sf, ln_gamma, run, sidak, Chi2Config};
 use glam::{Vec2, Vec3};
 
 /// Number of BSDF chi-square tests in this file, for the Sidak correction.

@@ -4,7 +4,6 @@
 #![cfg(feature = "embree")]
 
 mod common;
-mod embree_common;
 
 use caustic::accel::embree::EmbreeAccel;
 use caustic::accel::{Accel, Backend, BruteForce, BuildHints, BuildQuality};
@@ -12,17 +11,14 @@ use caustic::geometry::{Geometry, Shape};
 use caustic::pipeline::RenderSettings;
 use caustic::scene::render_scene::RenderScene;
 use caustic::skip::{SkipKind, SkipSet};
-use common::{render_with, z_test};
-use embree_common::{compare, load_mesh, mixed_scene, random_rays};
-use rand::SeedableRng;
-use rand_pcg::Pcg64;
+use common::{compare, mesh_geometry, mixed_scene, random_rays, render_with, rng, z_test};
 use std::path::Path;
 
 const QUALITIES: [BuildQuality; 3] = [BuildQuality::Low, BuildQuality::Medium, BuildQuality::High];
 
 #[test]
 fn every_build_quality_agrees_with_brute_force() {
-    let mut rng = Pcg64::seed_from_u64(0x5eed_0b1d);
+    let mut rng = rng(0x5eed_0b1d);
     let g = mixed_scene(&mut rng);
     let brute = BruteForce::new(&g);
     let rays = random_rays(&g, &mut rng, 40_000);
@@ -39,7 +35,7 @@ fn every_build_quality_agrees_with_brute_force() {
 
 #[test]
 fn the_quality_follows_the_expected_rays() {
-    let g = Geometry { shapes: vec![Shape::Mesh(load_mesh("bunny.obj"))] };
+    let g = mesh_geometry("bunny.obj");
     let n = g.prim_count() as u64;
     let built = |rays: Option<u64>| {
         let hints = BuildHints { expected_rays: rays, ..Default::default() };
@@ -83,7 +79,7 @@ fn low_and_high_quality_render_the_same_image() {
 
 #[test]
 fn sphere_less_scenes_have_no_user_geometry_unless_forced() {
-    let mut rng = Pcg64::seed_from_u64(0x5eed_0a5e);
+    let mut rng = rng(0x5eed_0a5e);
     let mixed = mixed_scene(&mut rng);
     let spheres = mixed.shapes.iter().filter(|s| matches!(s, Shape::Sphere(_))).count();
     assert_eq!(EmbreeAccel::new(&mixed).expect("embree").user_geometries(), spheres);

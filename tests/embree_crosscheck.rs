@@ -1,17 +1,15 @@
 //! Embree against brute force on seeded random rays over Suzanne, spheres and quads.
 #![cfg(feature = "embree")]
 
-mod embree_common;
+mod common;
 
 use caustic::accel::embree::EmbreeAccel;
 use caustic::accel::BruteForce;
-use embree_common::{compare, mixed_scene, random_rays};
-use rand::SeedableRng;
-use rand_pcg::Pcg64;
+use common::{compare, mixed_scene, random_rays, rng};
 
 #[test]
 fn embree_agrees_with_brute_force() {
-    let mut rng = Pcg64::seed_from_u64(0x5eed_0001);
+    let mut rng = rng(0x5eed_0001);
     let g = mixed_scene(&mut rng);
     let embree = EmbreeAccel::new(&g).expect("embree builds");
     let brute = BruteForce::new(&g);

@@ -1,15 +1,13 @@
 //! Degenerate triangles through Embree never hit and never give NaN; bad input is an error, not a crash.
 #![cfg(feature = "embree")]
 
-mod embree_common;
+mod common;
 
 use caustic::accel::embree::EmbreeAccel;
 use caustic::accel::{Accel, AccelError};
 use caustic::geometry::{Geometry, Ray, Shape, TriangleMesh};
-use embree_common::{point_in, unit};
+use common::{point_in, random_dir, rng};
 use glam::Vec3;
-use rand::SeedableRng;
-use rand_pcg::Pcg64;
 
 #[test]
 fn degenerate_triangles_never_hit() {
@@ -31,7 +29,7 @@ fn degenerate_triangles_never_hit() {
     ];
     let g = Geometry { shapes: vec![Shape::Mesh(TriangleMesh { positions, indices, normals: None })] };
     let e = EmbreeAccel::new(&g).expect("embree builds");
-    let mut rng = Pcg64::seed_from_u64(21);
+    let mut rng = rng(21);
     let mut real_hits = 0;
     for i in 0..100_000 {
         let o = point_in(&mut rng, Vec3::splat(-3.0), Vec3::splat(8.0));
@@ -43,7 +41,7 @@ fn degenerate_triangles_never_hit() {
         } else {
             point_in(&mut rng, Vec3::new(5.0, 5.0, 5.0), Vec3::new(6.0, 6.0, 5.0))
         };
-        let ray = Ray::new(o, if i % 8 == 7 { unit(&mut rng) } else { target - o });
+        let ray = Ray::new(o, if i % 8 == 7 { random_dir(&mut rng) } else { target - o });
         if let Some(h) = e.intersect(&ray, f32::INFINITY) {
             assert_eq!(h.prim, 4, "degenerate triangle hit: {h:?} by {ray:?}");
             assert!(h.t.is_finite() && h.u.is_finite() && h.v.is_finite(), "{h:?}");

@@ -1,26 +1,29 @@
 //! Many Embree scenes created and dropped, and one scene queried from several rayon threads at once.
 #![cfg(feature = "embree")]
 
-mod embree_common;
+mod common;
 
 use caustic::accel::embree::EmbreeAccel;
 use caustic::accel::{build, Accel, Backend, BruteForce};
 use caustic::geometry::{Geometry, Quad, Ray, Shape, Sphere};
-use embree_common::{mixed_scene, point_in, random_rays, unit};
+use common::{mixed_scene, point_in, random_dir, random_rays, rng};
 use glam::Vec3;
-use rand::{Rng, SeedableRng};
-use rand_pcg::Pcg64;
+use rand::Rng;
 use rayon::prelude::*;
 
 #[test]
 fn many_scenes_created_and_dropped() {
-    let mut rng = Pcg64::seed_from_u64(31);
+    let mut rng = rng(31);
     for round in 0..300 {
         let mut shapes = Vec::new();
         for _ in 0..rng.random_range(1..6) {
             let center = point_in(&mut rng, Vec3::splat(-2.0), Vec3::splat(2.0));
             shapes.push(Shape::Sphere(Sphere { center, radius: rng.random_range(0.1..1.0) }));
-            shapes.push(Shape::Quad(Quad { origin: center, edge_u: unit(&mut rng), edge_v: unit(&mut rng) }));
+            shapes.push(Shape::Quad(Quad {
+                origin: center,
+                edge_u: random_dir(&mut rng),
+                edge_v: random_dir(&mut rng),
+            }));
         }
         let g = Geometry { shapes };
         let e = EmbreeAccel::new(&g).expect("embree builds");
@@ -37,7 +40,7 @@ fn many_scenes_created_and_dropped() {
 
 #[test]
 fn concurrent_queries_match_single_threaded() {
-    let mut rng = Pcg64::seed_from_u64(32);
+    let mut rng = rng(32);
     let g = mixed_scene(&mut rng);
     let accel: Box<dyn Accel> = build(Backend::Embree, &g).expect("embree builds");
     assert_eq!(accel.name(), "embree");

@@ -1,15 +1,14 @@
 //! Sphere edge cases and quad coordinates through Embree, checked against the analytic answer and brute force.
 #![cfg(feature = "embree")]
 
-mod embree_common;
+mod common;
 
 use caustic::accel::embree::EmbreeAccel;
 use caustic::accel::{Accel, BruteForce};
 use caustic::geometry::{Geometry, Quad, Ray, Shape, Sphere};
-use embree_common::unit;
+use common::{compare_closest, random_dir, rng, Verdict};
 use glam::Vec3;
-use rand::{Rng, SeedableRng};
-use rand_pcg::Pcg64;
+use rand::Rng;
 
 fn single(sphere: Sphere) -> (Geometry, EmbreeAccel, BruteForce) {
     let g = Geometry { shapes: vec![Shape::Sphere(sphere)] };
@@ -28,9 +27,9 @@ fn same(e: &EmbreeAccel, b: &BruteForce, ray: &Ray, t_max: f32) {
 fn origin_at_centre_hits_at_the_radius() {
     let s = Sphere { center: Vec3::new(1.0, -2.0, 3.0), radius: 0.75 };
     let (_, e, b) = single(s);
-    let mut rng = Pcg64::seed_from_u64(11);
+    let mut rng = rng(11);
     for _ in 0..10_000 {
-        let d = unit(&mut rng) * rng.random_range(0.1..10.0);
+        let d = random_dir(&mut rng) * rng.random_range(0.1..10.0);
         let ray = Ray::new(s.center, d);
         let h = e.intersect(&ray, f32::INFINITY).expect("an origin inside always hits");
         let expect = s.radius / d.length();
@@ -46,9 +45,9 @@ fn origin_at_centre_hits_at_the_radius() {
 fn origin_on_the_surface() {
     let s = Sphere { center: Vec3::new(-3.0, 0.5, 2.0), radius: 2.0 };
     let (_, e, b) = single(s);
-    let mut rng = Pcg64::seed_from_u64(12);
+    let mut rng = rng(12);
     for _ in 0..10_000 {
-        let n = unit(&mut rng);
+        let n = random_dir(&mut rng);
         let o = s.center + s.radius * n;
         // Inward along the normal: the far side, a diameter away, unless the rounded origin lies just
         // outside and the near root is a self-hit at rounding distance.
@@ -89,10 +88,10 @@ fn far_tiny_sphere() {
 fn grazing_rays_agree_bit_for_bit() {
     let s = Sphere { center: Vec3::new(0.3, 0.2, -0.1), radius: 1.5 };
     let (_, e, b) = single(s);
-    let mut rng = Pcg64::seed_from_u64(13);
+    let mut rng = rng(13);
     let (mut hits, mut misses) = (0, 0);
     for _ in 0..50_000 {
-        let d = unit(&mut rng);
+        let d = random_dir(&mut rng);
         let side = d.any_orthonormal_vector();
         let miss_distance = s.radius * (1.0 + rng.random_range(-1e-3..1e-3));
         let o = s.center + side * miss_distance - d * rng.random_range(2.0..100.0);
@@ -147,15 +146,15 @@ fn quad_uv_are_the_parallelogram_coordinates() {
     let g = Geometry { shapes: vec![Shape::Quad(q)] };
     let e = EmbreeAccel::new(&g).expect("embree builds");
     let b = BruteForce::new(&g);
-    let mut rng = Pcg64::seed_from_u64(14);
+    let mut rng = rng(14);
     let mut n = 0;
     for _ in 0..20_000 {
         let (u, v): (f32, f32) = (rng.random_range(0.001..0.999), rng.random_range(0.001..0.999));
         let target = q.origin + u * q.edge_u + v * q.edge_v;
         // Keep away from grazing angles, where t and (u, v) are ill-conditioned in f32.
-        let mut w = unit(&mut rng);
+        let mut w = random_dir(&mut rng);
         while w.dot(q.normal().normalize()).abs() < 0.2 {
-            w = unit(&mut rng);
+            w = random_dir(&mut rng);
         }
         let o = target + w * rng.random_range(0.5..20.0);
         let ray = Ray::new(o, target - o);
@@ -163,8 +162,9 @@ fn quad_uv_are_the_parallelogram_coordinates() {
             panic!("ray at (u, v) = ({u}, {v}) must hit both backends");
         };
         assert!((he.u - u).abs() < 1e-3 && (he.v - v).abs() < 1e-3, "embree {he:?} vs ({u}, {v})");
-        assert!((he.u - hb.u).abs() < 1e-3 && (he.v - hb.v).abs() < 1e-3, "{he:?} vs {hb:?}");
-        assert!((he.t - 1.0).abs() < 1e-4 && (he.t - hb.t).abs() <= 1e-4 * hb.t, "{he:?} vs {hb:?}");
+        assert!((he.t - 1.0).abs() < 1e-4, "embree {he:?} vs t = 1");
+        let verdict = compare_closest(&g, &ray, f32::INFINITY, Some(he), Some(hb));
+        assert_eq!(verdict, Verdict::Agree, "{he:?} vs {hb:?}");
         n += 1;
     }
     assert_eq!(n, 20_000);

@@ -5,7 +5,7 @@ mod common;
 
 use caustic::accel::{Accel, BruteForce, Octree};
 use caustic::geometry::{Geometry, Quad, Ray, Shape, Sphere, TriangleMesh};
-use common::{compare_closest, Verdict};
+use common::{compare_closest, compare_occluded, Verdict};
 use glam::Vec3;
 
 fn mesh(tris: &[[Vec3; 3]]) -> Shape {
@@ -21,10 +21,10 @@ fn agrees_with_brute(g: &Geometry, n: usize, seed: u64) {
     let rays = common::incoherent_rays(&bounds, n, seed).into_iter().chain(common::camera_rays(&bounds, n, seed + 1));
     for ray in rays {
         let (ho, hb) = (o.intersect(&ray, f32::INFINITY), b.intersect(&ray, f32::INFINITY));
-        assert_ne!(compare_closest(g, &ray, ho, hb), Verdict::Disagree, "{ray:?}: {ho:?} vs {hb:?}");
-        if ho.is_some() == hb.is_some() {
-            assert_eq!(o.occluded(&ray, f32::INFINITY), b.occluded(&ray, f32::INFINITY), "{ray:?}");
-        }
+        assert_ne!(compare_closest(g, &ray, f32::INFINITY, ho, hb), Verdict::Disagree, "{ray:?}: {ho:?} vs {hb:?}");
+        let (oo, ob) = (o.occluded(&ray, f32::INFINITY), b.occluded(&ray, f32::INFINITY));
+        let v = compare_occluded(g, &ray, f32::INFINITY, (&o, oo), (&b, ob));
+        assert_ne!(v, Verdict::Disagree, "{ray:?}: occluded {oo} vs {ob}");
     }
 }
 

@@ -1,15 +1,15 @@
 //! Bad input through the binary: each case exits non-zero with one located error line and writes no
 //! output file; rays with NaN or infinite components never crash a backend.
 
-mod stress_common;
+mod common;
 
 use caustic::accel;
 use caustic::geometry::{Geometry, Ray};
 use caustic::scene::builtin::cornell_box;
+use common::backends;
 use glam::Vec3;
 use std::path::PathBuf;
 use std::process::Command;
-use stress_common::backends;
 
 fn dir() -> PathBuf {
     let d = std::env::temp_dir().join(format!("caustic-stress-{}", std::process::id()));

@@ -3,17 +3,15 @@
 //! escape at a rate below 2e-5 (Embree's watertightness bound) on every backend.
 
 mod common;
-mod stress_common;
 
 use caustic::accel::{self, Backend};
 use caustic::geometry::{Geometry, Hit, Shape, SurfacePoint};
 use caustic::scene::desc::{IntegratorDesc, SceneDesc};
 use caustic::scene::load_scene_str;
-use common::render_desc;
+use common::{backends, random_dir, render_desc, rng};
 use glam::Vec3;
 use rand::Rng;
 use std::path::Path;
-use stress_common::{backends, rng, sphere_dir};
 
 /// A closed cube with inward normals around the camera, lit from outside by an area light and a point light.
 fn closed_box(integrator: &str) -> SceneDesc {
@@ -74,7 +72,7 @@ fn escapes(g: &Geometry, backend: Backend, rays: usize, seed: u64) -> (usize, us
         let (u, v) = if u + v > 1.0 { (1.0 - u, 1.0 - v) } else { (u, v) };
         let sp: SurfacePoint =
             g.surface_point(&caustic::geometry::Ray::new(Vec3::ZERO, Vec3::Z), &Hit { t: 1.0, shape: 0, prim, u, v });
-        let d = sphere_dir(&mut r);
+        let d = random_dir(&mut r);
         let d = if d.dot(sp.ng) > 0.0 { -d } else { d };
         let ray = sp.spawn(d);
         traced += 1;
@@ -83,7 +81,7 @@ fn escapes(g: &Geometry, backend: Backend, rays: usize, seed: u64) -> (usize, us
             continue;
         };
         let mid = ray.at(0.5 * h.t);
-        let ray = caustic::geometry::Ray::new(mid, sphere_dir(&mut r));
+        let ray = caustic::geometry::Ray::new(mid, random_dir(&mut r));
         traced += 1;
         if accel.intersect(&ray, f32::INFINITY).is_none() {
             escaped += 1;

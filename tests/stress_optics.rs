@@ -2,7 +2,6 @@
 //! known answer where there is one.
 
 mod common;
-mod stress_common;
 
 use caustic::bsdf::{build_bsdf, Lobes, Transport};
 use caustic::film::Film;
@@ -13,9 +12,8 @@ use caustic::scene::builtin::cornell_box;
 use caustic::scene::desc::{
     AreaEmitterDesc, BsdfDesc, IntegratorDesc, PointLightDesc, Rgb, SceneDesc, ShapeDesc, SourceLoc,
 };
-use common::{image_mean, render_with, z_test};
+use common::{backends, image_mean, render_with, z_test};
 use glam::{Vec2, Vec3};
-use stress_common::backends;
 
 const RES: u32 = 16;
 

@@ -2,13 +2,12 @@
 //! noise, on every backend (no fixed epsilon anywhere in ray spawning).
 
 mod common;
-mod stress_common;
 
 use caustic::accel::Backend;
 use caustic::film::Film;
 use caustic::scene::builtin::cornell_box;
-use common::{image_mean, render_desc, z_test};
-use stress_common::{backends, scale};
+use common::stress::scale;
+use common::{backends, image_mean, render_desc, z_test};
 
 const RES: u32 = 24;
 const SPP: u32 = 64;

@@ -1,14 +1,15 @@
 //! pbrt-v4's re-intersection test: rays spawned from a surface point never hit that surface again, at
 //! coordinates from 1e-6 to 1e6, on every backend; shadow rays between facing surfaces are never blocked.
 
-mod stress_common;
+mod common;
 
 use caustic::accel::{Accel, Backend, BruteForce};
 use caustic::geometry::{Geometry, Hit, Quad, Ray, Shape, Sphere, SurfacePoint, TriangleMesh};
+use common::stress::{log_point, log_uniform, random_rigid};
+use common::{backends, random_dir, rng};
 use glam::Vec3;
 use rand::Rng;
 use rand_pcg::Pcg64;
-use stress_common::{backends, log_point, log_uniform, random_rigid, rng, sphere_dir};
 
 const PRIMS: usize = 1000;
 const RAYS: usize = 1000;
@@ -71,7 +72,7 @@ fn clear_of(sp: &SurfacePoint, t: Vec3) -> bool {
 
 /// Shoots at `target` from a random point at a random distance and rebuilds the surface point.
 fn aim(accel: &dyn Accel, g: &Geometry, r: &mut Pcg64, target: Vec3, size: f32) -> Option<SurfacePoint> {
-    let o = target + sphere_dir(r) * size * log_uniform(r, 1e-2, 1e2).abs();
+    let o = target + random_dir(r) * size * log_uniform(r, 1e-2, 1e2).abs();
     let ray = Ray::new(o, target - o);
     let hit = accel.intersect(&ray, f32::INFINITY)?;
     Some(g.surface_point(&ray, &hit))
@@ -124,12 +125,12 @@ fn triangles(backend: Backend, b: &Builder, seed: u64, spread: f32) -> Count {
         let Some(sp) = aim(accel.as_ref(), &g, &mut r, target, size) else { continue };
         c.prims += 1;
         for _ in 0..RAYS {
-            let d = sphere_dir(&mut r);
+            let d = random_dir(&mut r);
             let ray = sp.spawn(d);
             if let Some(h) = accel.intersect(&ray, f32::INFINITY) {
                 c.fail(format!("spawn: {mesh:?} from {sp:?} along {d} hit at t={}", h.t, mesh = g.shapes[0]));
             }
-            let t = sp.p + sphere_dir(&mut r) * size * log_uniform(&mut r, 1e-4, 1e4).abs();
+            let t = sp.p + random_dir(&mut r) * size * log_uniform(&mut r, 1e-4, 1e4).abs();
             if !clear_of(&sp, t) {
                 continue;
             }
@@ -157,11 +158,11 @@ fn spheres(backend: Backend, b: &Builder, seed: u64) -> Count {
         let s = random_sphere(&mut r);
         let g = Geometry { shapes: vec![Shape::Sphere(s)] };
         let accel = b.build(backend, &g);
-        let target = s.center + s.radius * sphere_dir(&mut r);
+        let target = s.center + s.radius * random_dir(&mut r);
         let Some(sp) = aim(accel.as_ref(), &g, &mut r, target, s.radius) else { continue };
         c.prims += 1;
         for _ in 0..RAYS {
-            let d = sphere_dir(&mut r);
+            let d = random_dir(&mut r);
             let ray = sp.spawn(d);
             let cos = d.dot(sp.ng);
             match accel.intersect(&ray, f32::INFINITY) {
@@ -173,10 +174,10 @@ fn spheres(backend: Backend, b: &Builder, seed: u64) -> Count {
                 _ => {}
             }
             // A target in the open half-space above the tangent plane, or inside the sphere.
-            let w = sphere_dir(&mut r);
+            let w = random_dir(&mut r);
             let w = if w.dot(sp.ng) < 0.0 { w - 2.0 * w.dot(sp.ng) * sp.ng } else { w };
             let outside = sp.p + w * s.radius * log_uniform(&mut r, 1e-4, 1e4).abs();
-            let inside = s.center + sphere_dir(&mut r) * s.radius * 0.99 * r.random::<f32>().cbrt();
+            let inside = s.center + random_dir(&mut r) * s.radius * 0.99 * r.random::<f32>().cbrt();
             for t in [outside, inside].into_iter().filter(|&t| clear_of(&sp, t)) {
                 let (ray, t_max) = sp.spawn_to(t, Vec3::ZERO, Vec3::ZERO);
                 if accel.occluded(&ray, t_max) {
@@ -184,7 +185,7 @@ fn spheres(backend: Backend, b: &Builder, seed: u64) -> Count {
                 }
             }
             // A chord to another surface point, offset at both ends.
-            let q = s.center + s.radius * sphere_dir(&mut r);
+            let q = s.center + s.radius * random_dir(&mut r);
             let Some(sq) = aim(accel.as_ref(), &g, &mut r, q, s.radius) else { continue };
             let (ray, t_max) = sp.spawn_to(sq.p, sq.p_err, sq.ng);
             if accel.occluded(&ray, t_max) {

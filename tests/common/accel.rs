@@ -1,26 +1,39 @@
-//! Shared helpers for the accelerator tests: the real meshes, a sphere-and-quad scene, seeded ray sets,
-//! and the rule that decides whether two backends agree on a ray.
+//! Shared helpers of the accelerator tests: the real meshes, seeded geometry sets, seeded ray sets, and the
+//! one rule that decides whether two backends agree on a ray.
+//!
+//! # When two backends agree
+//!
+//! A closest-hit query ([`compare_closest`]) agrees when both miss, or both hit the same primitive at the
+//! same `t` ([`t_agrees`]: relative [`T_TOL`], or a few ulps of the hit point's coordinates) with the same
+//! surface coordinates (`u` and `v` within [`UV_TOL`]: barycentrics on meshes, parallelogram coordinates on
+//! quads, 0 on spheres), or hit coincident primitives at the same `t` (a tie: either is the closest hit).
+//! An occlusion query ([`compare_occluded`]) agrees when both give the same answer.
+//!
+//! Any other difference is excused, not counted as a disagreement, when a hit responsible for it lies where
+//! backends may legitimately differ: within [`EDGE_TOL`] of a triangle's or quad's edge, on a sphere seen
+//! at a grazing angle (`|cos|` below [`GRAZE_TOL`]), or, for a hit against a miss, within [`T_TOL`] of the
+//! query's `t_max`. Different surface coordinates on the same primitive at the same `t` are never excused.
 #![allow(dead_code)]
 
+use super::rng;
 use caustic::accel::Accel;
-use caustic::geometry::intersect::relative_edge_distance;
+use caustic::geometry::intersect::{ray_quad, ray_sphere, ray_triangle, relative_edge_distance};
 use caustic::geometry::{Aabb, Frame, Geometry, Hit, Quad, Ray, Shape, Sphere, TriangleMesh};
 use caustic::sampling::square_to_uniform_sphere;
 use glam::{Vec2, Vec3};
-use rand::{Rng, SeedableRng};
+use rand::Rng;
 use rand_pcg::Pcg64;
+use rayon::prelude::*;
 
-/// Relative tolerance on t.
+/// Relative tolerance on `t`.
 pub const T_TOL: f32 = 1e-4;
-/// Hits closer than this (relative to the longest triangle edge) to an edge may differ between backends.
+/// Absolute tolerance on the surface coordinates `u` and `v` of the same primitive.
+pub const UV_TOL: f32 = 1e-3;
+/// Hits closer than this (relative to the longest triangle edge, or in quad coordinates) to an edge may
+/// differ between backends.
 pub const EDGE_TOL: f32 = 1e-4;
-/// Sphere hits with |cos| between ray and normal below this are grazing.
+/// Sphere hits with `|cos|` between ray and normal below this are grazing and may differ between backends.
 pub const GRAZE_TOL: f32 = 1e-2;
-
-/// A seeded generator.
-pub fn rng(seed: u64) -> Pcg64 {
-    Pcg64::seed_from_u64(seed)
-}
 
 /// Loads `scenes/meshes/NAME` as one triangulated mesh.
 pub fn load_mesh(name: &str) -> TriangleMesh {
@@ -41,11 +54,26 @@ pub fn mesh_geometry(name: &str) -> Geometry {
     Geometry { shapes: vec![Shape::Mesh(load_mesh(name))] }
 }
 
+/// Uniform random direction.
+pub fn random_dir(r: &mut Pcg64) -> Vec3 {
+    square_to_uniform_sphere(Vec2::new(r.random(), r.random()))
+}
+
+/// Uniform random point of the box `[lo, hi]`.
+pub fn point_in(r: &mut Pcg64, lo: Vec3, hi: Vec3) -> Vec3 {
+    lo + Vec3::new(r.random(), r.random(), r.random()) * (hi - lo)
+}
+
+/// The corners `(lo, hi)` of `b` grown by half its size on every side: where ray origins are drawn.
+pub fn surroundings(b: &Aabb) -> (Vec3, Vec3) {
+    (b.min - 0.5 * b.extent(), b.max + 0.5 * b.extent())
+}
+
 /// Random spheres (one tiny, one enclosing everything) and random quads (one large floor).
 pub fn spheres_and_quads(seed: u64) -> Geometry {
     let mut r = rng(seed);
     let mut shapes = Vec::new();
-    let v = |r: &mut Pcg64, s: f32| Vec3::new(r.random_range(-s..s), r.random_range(-s..s), r.random_range(-s..s));
+    let v = |r: &mut Pcg64, s: f32| point_in(r, Vec3::splat(-s), Vec3::splat(s));
     for _ in 0..40 {
         let center = v(&mut r, 5.0);
         shapes.push(Shape::Sphere(Sphere { center, radius: r.random_range(0.1..1.5) }));
@@ -65,22 +93,27 @@ pub fn spheres_and_quads(seed: u64) -> Geometry {
     Geometry { shapes }
 }
 
-/// Uniform random direction.
-pub fn random_dir(r: &mut Pcg64) -> Vec3 {
-    square_to_uniform_sphere(Vec2::new(r.random(), r.random()))
-}
-
-/// Random point in `b` grown by half its size on every side.
-pub fn random_point_around(r: &mut Pcg64, b: &Aabb) -> Vec3 {
-    let lo = b.min - 0.5 * b.extent();
-    let u = Vec3::new(r.random(), r.random(), r.random());
-    lo + u * 2.0 * b.extent()
+/// Suzanne (968 triangles) among 8 random spheres and 8 random quads.
+pub fn mixed_scene(r: &mut Pcg64) -> Geometry {
+    let mut shapes = vec![Shape::Mesh(load_mesh("suzanne.obj"))];
+    for _ in 0..8 {
+        let center = point_in(r, Vec3::splat(-4.0), Vec3::splat(4.0));
+        shapes.push(Shape::Sphere(Sphere { center, radius: r.random_range(0.05..1.5) }));
+    }
+    for _ in 0..8 {
+        let origin = point_in(r, Vec3::splat(-4.0), Vec3::splat(4.0));
+        let edge_u = random_dir(r) * r.random_range(0.2..3.0);
+        let edge_v = random_dir(r) * r.random_range(0.2..3.0);
+        shapes.push(Shape::Quad(Quad { origin, edge_u, edge_v }));
+    }
+    Geometry { shapes }
 }
 
 /// Incoherent rays: random origins around `b`, random directions.
 pub fn incoherent_rays(b: &Aabb, n: usize, seed: u64) -> Vec<Ray> {
     let mut r = rng(seed);
-    (0..n).map(|_| Ray::new(random_point_around(&mut r, b), random_dir(&mut r))).collect()
+    let (lo, hi) = surroundings(b);
+    (0..n).map(|_| Ray::new(point_in(&mut r, lo, hi), random_dir(&mut r))).collect()
 }
 
 /// Coherent rays: pinhole cameras of 128x128 pixels on a sphere around `b`, each looking at its centre.
@@ -123,10 +156,11 @@ pub fn geometric_normal(g: &Geometry, ray: &Ray, h: &Hit) -> Vec3 {
 /// moved off the surface by `offset` along the geometric normal, on the side the new ray leaves.
 pub fn surface_rays(g: &Geometry, accel: &dyn Accel, b: &Aabb, n: usize, seed: u64) -> Vec<Ray> {
     let mut r = rng(seed);
+    let (lo, hi) = surroundings(b);
     let offset = 1e-5 * b.extent().max_element();
     let mut rays = Vec::with_capacity(n);
     while rays.len() < n {
-        let first = Ray::new(random_point_around(&mut r, b), random_dir(&mut r));
+        let first = Ray::new(point_in(&mut r, lo, hi), random_dir(&mut r));
         let Some(h) = accel.intersect(&first, f32::INFINITY) else { continue };
         let normal = geometric_normal(g, &first, &h);
         let d = random_dir(&mut r);
@@ -134,6 +168,25 @@ pub fn surface_rays(g: &Geometry, accel: &dyn Accel, b: &Aabb, n: usize, seed: u
         rays.push(Ray::new(first.at(h.t) + side * offset * normal, d));
     }
     rays
+}
+
+/// `n` seeded rays with their `t_max`: half incoherent from around the scene, half aimed at points inside
+/// the bounds of random shapes (with unnormalised directions); every fourth with a finite `t_max`.
+pub fn random_rays(g: &Geometry, r: &mut Pcg64, n: usize) -> Vec<(Ray, f32)> {
+    let (lo, hi) = surroundings(&g.bounds());
+    (0..n)
+        .map(|i| {
+            let o = point_in(r, lo, hi);
+            let d = if i % 2 == 0 {
+                random_dir(r)
+            } else {
+                let sb = g.shapes[r.random_range(0..g.shapes.len())].bounds();
+                (point_in(r, sb.min, sb.max) - o) * r.random_range(0.1..3.0)
+            };
+            let t_max = if i % 4 == 3 { r.random_range(0.0..2.0) } else { f32::INFINITY };
+            (Ray::new(o, d), t_max)
+        })
+        .collect()
 }
 
 /// True when `h` lies so close to an edge (or grazes a sphere) that backends may legitimately differ.
@@ -154,7 +207,7 @@ pub fn near_edge(g: &Geometry, ray: &Ray, h: &Hit) -> bool {
 pub enum Verdict {
     /// Same answer.
     Agree,
-    /// Different, but on an edge or a grazing sphere.
+    /// Different, but on an edge, on a grazing sphere or at `t_max`.
     Excused,
     /// A real disagreement.
     Disagree,
@@ -167,37 +220,52 @@ pub fn t_agrees(ray: &Ray, ta: f32, tb: f32) -> bool {
     (ta - tb).abs() <= T_TOL * ta.max(tb) + 16.0 * f32::EPSILON * p / ray.d.length()
 }
 
+/// True when two hits of the same primitive have the same surface coordinates, within `UV_TOL`.
+pub fn uv_agrees(a: &Hit, b: &Hit) -> bool {
+    (a.u - b.u).abs() <= UV_TOL && (a.v - b.v).abs() <= UV_TOL
+}
+
 /// True when `b`'s primitive, tested alone with the shared routine, is hit at `a`'s distance: a tie between
 /// coincident primitives (the dragon has duplicated faces), where either answer is the closest hit.
 fn is_tie(g: &Geometry, ray: &Ray, a: &Hit, b: &Hit) -> bool {
-    let shape = &g.shapes[b.shape as usize];
     let reach = a.t.max(b.t) * (1.0 + 2.0 * T_TOL) + f32::MIN_POSITIVE;
-    let hit = |s: &Shape, prim| match s {
+    let hit = |h: &Hit| match &g.shapes[h.shape as usize] {
         Shape::Mesh(m) => {
-            let [p0, p1, p2] = m.triangle(prim);
-            caustic::geometry::intersect::ray_triangle(ray, p0, p1, p2, reach).map(|h| h.t)
+            let [p0, p1, p2] = m.triangle(h.prim);
+            ray_triangle(ray, p0, p1, p2, reach).map(|h| h.t)
         }
-        Shape::Sphere(sp) => caustic::geometry::intersect::ray_sphere(ray, sp, reach).map(|h| h.t),
-        Shape::Quad(q) => caustic::geometry::intersect::ray_quad(ray, q, reach).map(|h| h.t),
+        Shape::Sphere(sp) => ray_sphere(ray, sp, reach).map(|h| h.t),
+        Shape::Quad(q) => ray_quad(ray, q, reach).map(|h| h.t),
     };
-    let other = &g.shapes[a.shape as usize];
-    matches!(hit(shape, b.prim), Some(t) if t_agrees(ray, a.t, t))
-        && matches!(hit(other, a.prim), Some(t) if t_agrees(ray, b.t, t))
+    matches!(hit(b), Some(t) if t_agrees(ray, a.t, t)) && matches!(hit(a), Some(t) if t_agrees(ray, b.t, t))
 }
 
-/// Compares two closest hits of the same ray.
-pub fn compare_closest(g: &Geometry, ray: &Ray, a: Option<Hit>, b: Option<Hit>) -> Verdict {
+/// True when a difference caused by hit `h` of a query up to `t_max` is excused: `h` is near an edge or
+/// grazes a sphere, or (`at_limit`, for a hit against a miss) lies within `T_TOL` of `t_max`.
+fn excused_by(g: &Geometry, ray: &Ray, t_max: f32, h: &Hit, at_limit: bool) -> bool {
+    near_edge(g, ray, h) || (at_limit && h.t > t_max * (1.0 - T_TOL))
+}
+
+/// Compares two closest hits `a` and `b` of the same ray, both found up to `t_max`.
+pub fn compare_closest(g: &Geometry, ray: &Ray, t_max: f32, a: Option<Hit>, b: Option<Hit>) -> Verdict {
+    let one_misses = a.is_none() != b.is_none();
     match (a, b) {
         (None, None) => Verdict::Agree,
-        (Some(x), Some(y)) if x.shape == y.shape && x.prim == y.prim && t_agrees(ray, x.t, y.t) => Verdict::Agree,
+        (Some(x), Some(y)) if x.shape == y.shape && x.prim == y.prim && t_agrees(ray, x.t, y.t) => {
+            if uv_agrees(&x, &y) {
+                Verdict::Agree
+            } else {
+                Verdict::Disagree
+            }
+        }
         (Some(x), Some(y)) if t_agrees(ray, x.t, y.t) && is_tie(g, ray, &x, &y) => Verdict::Agree,
-        _ if a.iter().chain(b.iter()).any(|h| near_edge(g, ray, h)) => Verdict::Excused,
+        _ if a.iter().chain(b.iter()).any(|h| excused_by(g, ray, t_max, h, one_misses)) => Verdict::Excused,
         _ => Verdict::Disagree,
     }
 }
 
-/// Compares the occlusion answers `oa` of `a` and `ob` of `b`; a mismatch is excused when the hit
-/// responsible is on an edge or at `t_max` itself.
+/// Compares the occlusion answers `oa` of `a` and `ob` of `b` up to `t_max`; a mismatch is excused when
+/// the hit responsible is on an edge or at `t_max` itself.
 pub fn compare_occluded(
     g: &Geometry,
     ray: &Ray,
@@ -209,10 +277,33 @@ pub fn compare_occluded(
         return Verdict::Agree;
     }
     let hits = [a.intersect(ray, t_max), b.intersect(ray, t_max)];
-    let excused = hits.iter().flatten().any(|h| near_edge(g, ray, h) || h.t > t_max * (1.0 - T_TOL));
-    if excused {
+    if hits.iter().flatten().any(|h| excused_by(g, ray, t_max, h, true)) {
         Verdict::Excused
     } else {
         Verdict::Disagree
     }
+}
+
+/// Compares `a` and `b` on `rays` (closest hit and occlusion, each up to the ray's `t_max`) by the rule
+/// of this module, on all threads, printing every disagreement; returns (rays with a disagreement, rays
+/// with only excused differences, rays `b` hits).
+pub fn compare(g: &Geometry, a: &dyn Accel, b: &dyn Accel, rays: &[(Ray, f32)]) -> (usize, usize, usize) {
+    rays.par_iter()
+        .map(|(ray, t_max)| {
+            let t_max = *t_max;
+            let (ha, hb) = (a.intersect(ray, t_max), b.intersect(ray, t_max));
+            let (oa, ob) = (a.occluded(ray, t_max), b.occluded(ray, t_max));
+            let closest = compare_closest(g, ray, t_max, ha, hb);
+            let occluded = compare_occluded(g, ray, t_max, (a, oa), (b, ob));
+            if closest == Verdict::Disagree {
+                eprintln!("ray {ray:?} t_max {t_max}: closest {ha:?} vs {hb:?}");
+            }
+            if occluded == Verdict::Disagree {
+                eprintln!("ray {ray:?} t_max {t_max}: occluded {oa} vs {ob}");
+            }
+            let bad = closest == Verdict::Disagree || occluded == Verdict::Disagree;
+            let excused = !bad && (closest == Verdict::Excused || occluded == Verdict::Excused);
+            (bad as usize, excused as usize, hb.is_some() as usize)
+        })
+        .reduce(|| (0, 0, 0), |x, y| (x.0 + y.0, x.1 + y.1, x.2 + y.2))
 }

@@ -179,6 +179,7 @@ pub fn sidak(alpha: f64, n: usize) -> f64 {
     1.0 - (1.0 - alpha).powf(1.0 / n as f64)
 }
 
+/// The library's `ln Gamma(x)`, which [`gamma_q`] uses (re-exported for the tests of it).
 pub use caustic::special::ln_gamma;
 
 /// Regularised upper incomplete gamma function `Q(a, x) = Gamma(a, x) / Gamma(a)`.

@@ -1,8 +1,19 @@
-//! Helpers shared by the integration tests: rendering a description in memory (through the same pipeline
-//! as `caustic render`) and comparing images statistically.
+//! The one support module of the integration tests, split by job:
+//!
+//! - this file: the backends of this build, seeded generators, rendering a description in memory (through
+//!   the same pipeline as `caustic render`) and comparing images statistically;
+//! - [`accel`] (re-exported here): meshes, geometry sets, ray sets and the rule for "two backends agree";
+//! - [`stress`]: log-uniform numbers and points, random rigid motions and scene scaling;
+//! - [`chi2`]: the chi-square test of a direction sampler against its pdf.
 #![allow(dead_code)]
 
-mod accel;
+/// Meshes, geometry sets, ray sets and the agreement rule of the accelerator tests.
+pub mod accel;
+/// Chi-square test of direction samplers.
+pub mod chi2;
+/// Log-uniform, rigid-motion and scaling helpers of the stress tests.
+pub mod stress;
+/// Everything of [`accel`], reachable as `common::NAME`.
 #[allow(unused_imports)]
 pub use accel::*;
 
@@ -10,6 +21,8 @@ use caustic::accel::Backend;
 use caustic::film::Film;
 use caustic::pipeline::{self, RenderSettings, Rendered};
 use caustic::scene::desc::SceneDesc;
+use rand::SeedableRng;
+use rand_pcg::Pcg64;
 
 /// Every backend this build has: brute force, the octree and (with the `embree` feature) Embree.
 pub fn backends() -> Vec<Backend> {
@@ -18,6 +31,11 @@ pub fn backends() -> Vec<Backend> {
         b.push(Backend::Embree);
     }
     b
+}
+
+/// A seeded generator.
+pub fn rng(seed: u64) -> Pcg64 {
+    Pcg64::seed_from_u64(seed)
 }
 
 /// Renders `desc` through the library's pipeline with `settings`.

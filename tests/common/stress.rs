@@ -1,26 +1,13 @@
-//! Helpers shared by the stress tests: the backends under test, scene scaling and seeded random numbers.
+//! Helpers of the stress tests: log-uniform numbers and points, random rigid motions, and scaling a whole
+//! scene description.
 #![allow(dead_code)]
 
-use caustic::accel::Backend;
+use super::random_dir;
 use caustic::geometry::Shape;
 use caustic::scene::desc::SceneDesc;
 use glam::{Affine3A, Vec3};
-use rand::{Rng, SeedableRng};
+use rand::Rng;
 use rand_pcg::Pcg64;
-
-/// The backends every stress test runs on.
-pub fn backends() -> Vec<Backend> {
-    let mut b = vec![Backend::Brute, Backend::Octree];
-    if cfg!(feature = "embree") {
-        b.push(Backend::Embree);
-    }
-    b
-}
-
-/// A seeded generator.
-pub fn rng(seed: u64) -> Pcg64 {
-    Pcg64::seed_from_u64(seed)
-}
 
 /// A number whose magnitude is log-uniform in `[lo, hi]`, with a random sign.
 pub fn log_uniform(r: &mut Pcg64, lo: f32, hi: f32) -> f32 {
@@ -38,17 +25,9 @@ pub fn log_point(r: &mut Pcg64, lo: f32, hi: f32) -> Vec3 {
     Vec3::new(log_uniform(r, lo, hi), log_uniform(r, lo, hi), log_uniform(r, lo, hi))
 }
 
-/// A uniform direction on the unit sphere.
-pub fn sphere_dir(r: &mut Pcg64) -> Vec3 {
-    let z = 1.0 - 2.0 * r.random::<f32>();
-    let phi = std::f32::consts::TAU * r.random::<f32>();
-    let s = (1.0 - z * z).max(0.0).sqrt();
-    Vec3::new(s * phi.cos(), s * phi.sin(), z)
-}
-
 /// A random rigid motion with a log-uniform translation in `[lo, hi]`.
 pub fn random_rigid(r: &mut Pcg64, lo: f32, hi: f32) -> Affine3A {
-    let axis = sphere_dir(r);
+    let axis = random_dir(r);
     let angle = std::f32::consts::TAU * r.random::<f32>();
     Affine3A::from_rotation_translation(glam::Quat::from_axis_angle(axis, angle), log_point(r, lo, hi))
 }
