@@ -1,7 +1,9 @@
 //! The batched render loop (pbrt-v4's wavefront integrator; Mitsuba 3's LLVM variants work this way too):
 //! a batch of camera samples advances wave by wave, each wave tracing the closest-hit queries of every
-//! live walker, shading them, then tracing the shadow rays the shading asked for. The buffers are
-//! structure-of-arrays where the backend reads them and live in one [`Wavefront`] per worker, reused.
+//! live walker, shading them, then tracing the shadow rays the shading asked for. The buffers live in one
+//! [`Wavefront`] per worker and are reused. Queries reach the backend packet by packet in Embree's
+//! structure-of-arrays packets; a walker's state stays one struct, since shading reads all of one walker
+//! at a time.
 //!
 //! Packets are formed from groups: the samples of one 4x4 pixel block at one sample index, so that
 //! neighbouring lanes hold neighbouring pixels (coherent camera rays, shadow rays from nearby points to
