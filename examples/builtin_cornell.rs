@@ -19,6 +19,12 @@ fn main() {
     let r = render(&desc, &RenderSettings::on(Backend::Brute), None).expect("render");
     eprintln!("{which}: {:.2}s rays {} nan {}", t.elapsed().as_secs_f64(), r.stats.rays, r.stats.nan_samples);
     for ext in ["png", "exr"] {
-        write_image(&r.film, std::path::Path::new(&format!("/tmp/builtin_{which}.{ext}")), 0b11111).expect("write");
+        write_image(
+            &r.film,
+            std::path::Path::new(&format!("/tmp/builtin_{which}.{ext}")),
+            0b11111,
+            desc.camera.film.pixel_format,
+        )
+        .expect("write");
     }
 }

@@ -15,6 +15,7 @@ pub mod bsdf;
 pub mod camera;
 pub mod cli;
 pub mod film;
+pub mod filter;
 pub mod geometry;
 pub mod integrator;
 pub mod light;

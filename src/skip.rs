@@ -150,7 +150,7 @@ pub fn build_hints(camera: &CameraDesc, integrator: &IntegratorDesc, spp: Option
         IntegratorDesc::FiveTerm(_) => FIVETERM_RAYS_PER_SAMPLE,
         IntegratorDesc::Path { .. } => PATH_RAYS_PER_SAMPLE,
     };
-    let pixels = camera.width as u64 * camera.height as u64;
+    let pixels = camera.film.crop.width as u64 * camera.film.crop.height as u64;
     let expected_rays = spp.map(|spp| pixels.saturating_mul(spp as u64).saturating_mul(per_sample));
     BuildHints { expected_rays, ..BuildHints::default() }
 }

@@ -4,10 +4,11 @@
 mod common;
 use caustic::accel::Backend;
 use caustic::film::Film;
+use caustic::filter::Gaussian;
 use caustic::pipeline::RenderSettings;
 use caustic::render::PacketPolicy;
 use caustic::scene::builtin::cornell_box;
-use caustic::scene::desc::{IntegratorDesc, SceneDesc};
+use caustic::scene::desc::{Crop, IntegratorDesc, SceneDesc};
 use common::{render_range, render_with};
 
 fn assert_identical(a: &Film, b: &Film) {
@@ -118,5 +119,75 @@ fn packet_policy_does_not_change_the_image_on_the_octree() {
         };
         let all = PacketPolicy { camera: true, bounce: true, shadow: true, ..PacketPolicy::default() };
         assert_identical(&render(PacketPolicy::NONE), &render(all));
+    }
+}
+
+/// A box with a wide Gaussian filter (splatted) and a crop window.
+fn splatting_box(crop: Option<Crop>, sample_border: bool) -> SceneDesc {
+    let mut desc = cornell_box(24, 20, 0);
+    desc.camera.film.filter = Gaussian::shared(1.0);
+    desc.camera.film.sample_border = sample_border;
+    if let Some(c) = crop {
+        desc.camera.film.crop = c;
+    }
+    desc
+}
+
+/// Splatted samples reach pixels of other tiles: the image still does not depend on threads, batches or
+/// sample ranges.
+#[test]
+fn splatting_films_do_not_depend_on_threads_batches_or_ranges() {
+    let desc = splatting_box(None, false);
+    let render = |batch: u32, threads: usize, first: u32, spp: u32| {
+        let settings = RenderSettings::on(Backend::Brute).samples(first, spp).batch(batch).threads(threads);
+        render_with(&desc, &settings).film
+    };
+    let reference = render(1024, 2, 0, 9);
+    for (batch, threads) in [(1, 1), (37, 2), (100_000, 1)] {
+        assert_identical(&reference, &render(batch, threads, 0, 9));
+    }
+    let mut a = render(64, 1, 0, 4);
+    a.merge(&render(64, 2, 4, 5));
+    assert_identical(&reference, &a);
+}
+
+/// The box path-traced, with a crop window.
+fn path_box(crop: Option<Crop>) -> SceneDesc {
+    let mut desc = cornell_box(24, 20, 0);
+    desc.integrator = IntegratorDesc::Path { max_depth: -1, rr_depth: 5 };
+    if let Some(c) = crop {
+        desc.camera.film.crop = c;
+    }
+    desc
+}
+
+/// A crop window renders exactly the full render's pixels: all of them with the sample border, those
+/// beyond the filter's reach of the window's edge without it (Mitsuba's meaning of `sample_border`).
+#[test]
+fn crop_windows_are_windows_of_the_full_render() {
+    let crop = Crop { x: 5, y: 3, width: 13, height: 11 };
+    let render = |desc: &SceneDesc| render_with(desc, &RenderSettings::on(Backend::Brute).spp(6)).film;
+    for (full, cropped, inset) in [
+        (path_box(None), path_box(Some(crop)), 0),
+        (splatting_box(None, true), splatting_box(Some(crop), true), 0),
+        (splatting_box(None, false), splatting_box(Some(crop), false), 4),
+    ] {
+        let (a, b) = (render(&full), render(&cropped));
+        assert_eq!((b.width, b.height), (crop.width, crop.height));
+        let mut differ = 0;
+        for y in 0..crop.height {
+            for x in 0..crop.width {
+                let same = a.mean(crop.x + x, crop.y + y) == b.mean(x, y);
+                let inside = (inset..crop.width - inset).contains(&x) && (inset..crop.height - inset).contains(&y);
+                assert!(
+                    same || !inside,
+                    "pixel ({x}, {y}) of the window differs (inset {inset}): {} vs {}",
+                    a.mean(crop.x + x, crop.y + y),
+                    b.mean(x, y)
+                );
+                differ += !same as u32;
+            }
+        }
+        assert_eq!(differ > 0, inset > 0, "without the sample border the window's edge misses outside samples");
     }
 }

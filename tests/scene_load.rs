@@ -64,10 +64,10 @@ fn defines_override_defaults() {
     let path = scenes_dir().join("cornell.xml");
     let d = |k: &str, v: &str| (k.to_string(), v.to_string());
     let s = load_scene(&path, &[d("spp", "7"), d("res_x", "40"), d("res_y", "30"), d("integrator", "path")]).unwrap();
-    assert_eq!((s.camera.spp, s.camera.width, s.camera.height), (7, 40, 30));
+    assert_eq!((s.camera.spp, s.camera.film.width, s.camera.film.height), (7, 40, 30));
     assert_eq!(s.integrator, IntegratorDesc::Path { max_depth: -1, rr_depth: 5 });
     let s = load("cornell.xml");
-    assert_eq!((s.camera.spp, s.camera.width, s.camera.height), (400, 256, 192));
+    assert_eq!((s.camera.spp, s.camera.film.width, s.camera.film.height), (400, 256, 192));
     assert!(matches!(s.integrator, IntegratorDesc::FiveTerm(_)));
 }
 

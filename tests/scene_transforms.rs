@@ -2,7 +2,7 @@
 //! sphere and camera conventions of Mitsuba 3.
 
 use caustic::geometry::Shape;
-use caustic::scene::desc::{FovAxis, SceneDesc};
+use caustic::scene::desc::SceneDesc;
 use caustic::scene::load_scene_str;
 use glam::Vec3;
 use std::path::Path;
@@ -96,12 +96,18 @@ fn camera_defaults_are_mitsubas() {
     let s = load_scene_str("<scene version=\"3.0.0\"><sensor type=\"perspective\"/></scene>", Path::new("t.xml"), &[])
         .unwrap();
     let c = s.camera;
-    // 50 mm on 35 mm film: 2 atan(sqrt(36^2 + 24^2) / 100) = 46.7930 degrees along the diagonal.
-    assert!((c.fov - 46.793).abs() < 1e-3, "{}", c.fov);
-    assert_eq!(c.fov_axis, FovAxis::Diagonal);
-    assert_eq!((c.width, c.height, c.spp, c.seed), (768, 576, 4, 0));
+    // 50 mm on 35 mm film: 2 atan(sqrt(36^2 + 24^2) / 100) = 46.7930 degrees along the diagonal, so the
+    // ray through the film's corner leaves the view axis at half of it.
+    let camera = caustic::camera::Camera::new(&c);
+    let (corner, _) = camera.ray(glam::Vec2::ZERO, glam::Vec2::ZERO);
+    let angle = corner.d.dot(Vec3::Z).acos().to_degrees();
+    assert!((angle - 46.793 / 2.0).abs() < 1e-3, "{angle}");
+    assert_eq!((c.film.width, c.film.height, c.spp, c.seed), (768, 576, 4, 0));
+    assert_eq!((c.film.crop.width, c.film.crop.height, c.film.sample_border), (768, 576, false));
     assert_eq!((c.near_clip, c.far_clip), (1e-2, 1e4));
-    assert_eq!(c.filter, caustic::scene::desc::FilterDesc::Gaussian);
+    // Mitsuba's default filter: a Gaussian of stddev 0.5, cut off at 2 pixels.
+    assert!(format!("{:?}", c.film.filter).starts_with("Gaussian"));
+    assert_eq!(c.film.filter.radius(), 2.0);
 }
 
 #[test]

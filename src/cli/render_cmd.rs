@@ -281,7 +281,7 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
     let total = if settings.render.spp == Some(0) {
         0
     } else {
-        desc.camera.spp as u64 * desc.camera.width as u64 * desc.camera.height as u64
+        desc.camera.spp as u64 * desc.camera.film.crop.width as u64 * desc.camera.film.crop.height as u64
     };
     let bar = progress_bar(total, a.quiet);
     let done = AtomicU64::new(0);
@@ -299,7 +299,7 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
         IntegratorDesc::FiveTerm(p) => p.terms,
         _ => 0,
     };
-    write_image(&r.film, &output, terms)?;
+    write_image(&r.film, &output, terms, desc.camera.film.pixel_format)?;
     let render_seconds = r.stats.render_time.as_secs_f64();
     let summary = Summary {
         scene: a.scene.display().to_string(),

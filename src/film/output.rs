@@ -1,11 +1,14 @@
 //! Writing the film as PNG (sRGB, 8 bit) or as a float OpenEXR with one layer per term.
 //!
-//! The EXR's plain `R`, `G`, `B` channels hold the beauty image, so every viewer shows it; each rendered
-//! term and the per-pixel sample variance are layers named `emission.R`, `direct.R`, ... `variance.R`.
+//! The EXR's plain channels hold the beauty image in the film's `pixel_format`, as Mitsuba writes it
+//! (`R`, `G`, `B`; `Y` for luminance; `X`, `Y`, `Z`; plus `A`), so every viewer shows it; each rendered
+//! term and the per-pixel sample variance are RGB layers named `emission.R`, `direct.R`, ... `variance.R`.
+//! A PNG holds sRGB-encoded RGB (or grey for the luminance formats), with a linear alpha channel when the
+//! format has one.
 //! Files are written to a temporary name and renamed, so a failed write leaves no partial output.
 
 use super::{Film, TERMS};
-use crate::scene::desc::Rgb;
+use crate::scene::desc::{PixelFormat, Rgb};
 use std::path::{Path, PathBuf};
 
 /// Layer names of the five terms, in order.
@@ -38,14 +41,28 @@ pub fn linear_to_srgb(v: f32) -> f32 {
     }
 }
 
-/// Writes `film` to `path`; the format follows the extension. `terms` (bit `i` for term `i + 1`) says
-/// which term layers hold data.
-pub fn write_image(film: &Film, path: &Path, terms: u8) -> Result<(), OutputError> {
+/// Luminance of linear sRGB (Rec. 709 weights, Mitsuba's `luminance`).
+pub fn luminance(c: Rgb) -> f32 {
+    0.212_671 * c.x + 0.715_160 * c.y + 0.072_169 * c.z
+}
+
+/// CIE XYZ of linear sRGB with a D65 white (Mitsuba's `srgb_to_xyz`).
+pub fn srgb_to_xyz(c: Rgb) -> Rgb {
+    Rgb::new(
+        0.412_453 * c.x + 0.357_580 * c.y + 0.180_423 * c.z,
+        0.212_671 * c.x + 0.715_160 * c.y + 0.072_169 * c.z,
+        0.019_334 * c.x + 0.119_193 * c.y + 0.950_227 * c.z,
+    )
+}
+
+/// Writes `film` to `path` with the channels of `format`; the file format follows the extension. `terms`
+/// (bit `i` for term `i + 1`) says which term layers hold data.
+pub fn write_image(film: &Film, path: &Path, terms: u8, format: PixelFormat) -> Result<(), OutputError> {
     let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
     let tmp = temp_path(path);
     let result = match ext.as_deref() {
-        Some("png") => write_png(film, &tmp),
-        Some("exr") => write_exr(film, &tmp, terms),
+        Some("png") => write_png(film, &tmp, format),
+        Some("exr") => write_exr(film, &tmp, terms, format),
         _ => return Err(OutputError::Format(path.to_path_buf())),
     }
     .and_then(|()| std::fs::rename(&tmp, path).map_err(|e| e.to_string()));
@@ -61,18 +78,35 @@ fn temp_path(path: &Path) -> PathBuf {
     path.with_file_name(format!(".{name}.{}.tmp.{ext}", std::process::id()))
 }
 
-fn write_png(film: &Film, path: &Path) -> Result<(), String> {
-    let mut buf = Vec::with_capacity(film.width as usize * film.height as usize * 3);
-    for c in film.beauty() {
-        for v in c.to_array() {
-            buf.push((linear_to_srgb(v) * 255.0 + 0.5) as u8);
+fn write_png(film: &Film, path: &Path, format: PixelFormat) -> Result<(), String> {
+    let grey = matches!(format, PixelFormat::Luminance | PixelFormat::LuminanceAlpha);
+    let alpha = format.has_alpha();
+    let srgb8 = |v: f32| (linear_to_srgb(v) * 255.0 + 0.5) as u8;
+    let mut buf = Vec::with_capacity(film.width as usize * film.height as usize * 4);
+    for y in 0..film.height {
+        for x in 0..film.width {
+            let c = film.mean(x, y);
+            if grey {
+                buf.push(srgb8(luminance(c)));
+            } else {
+                buf.extend(c.to_array().map(srgb8));
+            }
+            if alpha {
+                buf.push((film.alpha(x, y).clamp(0.0, 1.0) * 255.0 + 0.5) as u8);
+            }
         }
     }
-    image::save_buffer_with_format(path, &buf, film.width, film.height, image::ColorType::Rgb8, image::ImageFormat::Png)
+    let color = match (grey, alpha) {
+        (true, false) => image::ColorType::L8,
+        (true, true) => image::ColorType::La8,
+        (false, false) => image::ColorType::Rgb8,
+        (false, true) => image::ColorType::Rgba8,
+    };
+    image::save_buffer_with_format(path, &buf, film.width, film.height, color, image::ImageFormat::Png)
         .map_err(|e| e.to_string())
 }
 
-fn write_exr(film: &Film, path: &Path, terms: u8) -> Result<(), String> {
+fn write_exr(film: &Film, path: &Path, terms: u8, format: PixelFormat) -> Result<(), String> {
     use exr::prelude::*;
     let (w, h) = (film.width, film.height);
     let pixels = |f: &dyn Fn(u32, u32) -> Rgb| -> [Vec<f32>; 3] {
@@ -88,21 +122,37 @@ fn write_exr(film: &Film, path: &Path, terms: u8) -> Result<(), String> {
         ch
     };
     let mut list: Vec<AnyChannel<FlatSamples>> = Vec::new();
-    let mut push = |prefix: &str, data: [Vec<f32>; 3]| {
-        for (name, samples) in ["R", "G", "B"].into_iter().zip(data) {
+    let push = |list: &mut Vec<AnyChannel<FlatSamples>>, prefix: &str, names: [&str; 3], data: [Vec<f32>; 3]| {
+        for (name, samples) in names.into_iter().zip(data) {
             let full = if prefix.is_empty() { name.to_string() } else { format!("{prefix}.{name}") };
             list.push(AnyChannel::new(full.as_str(), FlatSamples::F32(samples)));
         }
     };
-    push("", pixels(&|x, y| film.mean(x, y)));
+    let (w_, h_) = (w as usize, h as usize);
+    let plane = |f: &dyn Fn(u32, u32) -> f32| -> Vec<f32> {
+        (0..h_ * w_).map(|i| f((i % w_) as u32, (i / w_) as u32)).collect()
+    };
+    const RGB: [&str; 3] = ["R", "G", "B"];
+    match format {
+        PixelFormat::Rgb | PixelFormat::Rgba => push(&mut list, "", RGB, pixels(&|x, y| film.mean(x, y))),
+        PixelFormat::Luminance | PixelFormat::LuminanceAlpha => {
+            list.push(AnyChannel::new("Y", FlatSamples::F32(plane(&|x, y| luminance(film.mean(x, y))))))
+        }
+        PixelFormat::Xyz | PixelFormat::Xyza => {
+            push(&mut list, "", ["X", "Y", "Z"], pixels(&|x, y| srgb_to_xyz(film.mean(x, y))))
+        }
+    }
+    if format.has_alpha() {
+        list.push(AnyChannel::new("A", FlatSamples::F32(plane(&|x, y| film.alpha(x, y)))));
+    }
     if film.groups == TERMS {
         for (g, name) in TERM_LAYERS.iter().enumerate() {
             if terms & (1 << g) != 0 {
-                push(name, pixels(&|x, y| film.group_mean(x, y, g)));
+                push(&mut list, name, RGB, pixels(&|x, y| film.group_mean(x, y, g)));
             }
         }
     }
-    push("variance", pixels(&|x, y| film.variance(x, y)));
+    push(&mut list, "variance", RGB, pixels(&|x, y| film.variance(x, y)));
     let channels = AnyChannels::sort(list.into());
     let layer = Layer::new((w as usize, h as usize), LayerAttributes::default(), Encoding::FAST_LOSSLESS, channels);
     Image::from_layer(layer).write().to_file(path).map_err(|e| e.to_string())

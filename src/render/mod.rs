@@ -7,8 +7,7 @@ pub use wavefront::PacketPolicy;
 
 use crate::film::{Film, FilmTile};
 use crate::integrator::Integrator;
-use crate::sampler::SampleStream;
-use crate::scene::desc::{FilterDesc, Rgb};
+use crate::scene::desc::Rgb;
 use crate::scene::render_scene::RenderScene;
 use glam::Vec2;
 use rayon::prelude::*;
@@ -91,32 +90,15 @@ impl RenderStats {
     }
 }
 
-/// A pixel-filter offset from the pixel centre, importance-sampled from the filter.
-pub(crate) fn filter_offset(filter: FilterDesc, rng: &mut SampleStream) -> Vec2 {
-    match filter {
-        FilterDesc::Box => rng.next_2d() - Vec2::splat(0.5),
-        // Tent of radius 1: the sum of two uniforms on [-0.5, 0.5] per axis.
-        FilterDesc::Tent => rng.next_2d() + rng.next_2d() - Vec2::ONE,
-        // Mitsuba's Gaussian: stddev 0.5, truncated at 4 stddev; Box-Muller with rejection.
-        FilterDesc::Gaussian => loop {
-            let u = rng.next_2d();
-            let r = 0.5 * (-2.0 * (1.0 - u.x).ln()).sqrt();
-            let phi = std::f32::consts::TAU * u.y;
-            let o = Vec2::new(r * phi.cos(), r * phi.sin());
-            if o.x.abs() <= 2.0 && o.y.abs() <= 2.0 {
-                break o;
-            }
-        },
-    }
-}
-
-/// Adds one finished sample's `values` (one RGB per group) to pixel `(px, py)` of `tile`: dropped when not
-/// finite, scaled down by the clamp when asked.
+/// Adds one finished sample's `values` (one RGB per group), taken in tile pixel `pixel` at `offset` within
+/// it, to `tile` (`covered`: its camera ray hit a surface): dropped when not finite, scaled down by the
+/// clamp when asked.
 pub(crate) fn commit_sample(
     tile: &mut FilmTile,
-    px: u32,
-    py: u32,
+    pixel: (u32, u32),
+    offset: Vec2,
     values: &mut [Rgb],
+    covered: bool,
     opts: &RenderOptions,
     counts: &mut RenderStats,
 ) {
@@ -130,7 +112,7 @@ pub(crate) fn commit_sample(
         values.iter_mut().for_each(|v| *v *= c / peak);
         counts.clamped_samples += 1;
     }
-    tile.add(px, py, values);
+    tile.add(pixel, offset, values, covered);
 }
 
 /// Renders samples `[s0, s1)` of every pixel into `film`, tile by tile in parallel, each tile in batches
@@ -144,26 +126,31 @@ fn render_pass<I: Integrator>(
     s1: u32,
     progress: Option<Progress>,
 ) -> RenderStats {
-    let (w, h) = (film.width, film.height);
+    let (w, h) = (film.width as i32, film.height as i32);
+    // Samples are taken in the film's pixels and, with the film's sample border, in a ring around them.
+    let b = scene.camera.sample_border() as i32;
+    let (sw, sh) = ((w + 2 * b) as u32, (h + 2 * b) as u32);
     let tiles: Vec<(u32, u32)> =
-        (0..h.div_ceil(TILE)).flat_map(|ty| (0..w.div_ceil(TILE)).map(move |tx| (tx, ty))).collect();
+        (0..sh.div_ceil(TILE)).flat_map(|ty| (0..sw.div_ceil(TILE)).map(move |tx| (tx, ty))).collect();
     let results: Vec<_> = tiles
         .par_iter()
         .map_init(Wavefront::<I::State>::default, |wavefront, &(tx, ty)| {
             let (x0, y0) = (tx * TILE, ty * TILE);
-            let (tw, th) = (TILE.min(w - x0), TILE.min(h - y0));
+            let (tw, th) = (TILE.min(sw - x0), TILE.min(sh - y0));
+            let (x0, y0) = (x0 as i32 - b, y0 as i32 - b);
             let mut tile = film.tile(x0, y0, tw, th);
             let per_batch = (opts.batch / (tw * th)).max(1);
             let mut counts = RenderStats::default();
             let mut a = s0;
             while a < s1 {
-                let b = s1.min(a.saturating_add(per_batch));
-                let batch = Batch { tile: &mut tile, s0: a, s1: b };
+                let e = s1.min(a.saturating_add(per_batch));
+                let batch = Batch { tile: &mut tile, s0: a, s1: e };
                 counts.add_counts(&wavefront.render(scene, integrator, opts, batch));
-                a = b;
+                a = e;
             }
             if let Some(p) = progress {
-                p((tw * th) as u64 * (s1 - s0) as u64);
+                let inside = |lo: i32, n: u32, size: i32| ((lo + n as i32).min(size) - lo.max(0)).max(0) as u64;
+                p(inside(x0, tw, w) * inside(y0, th, h) * (s1 - s0) as u64);
             }
             (tile, counts)
         })
@@ -196,7 +183,11 @@ pub fn render<I: Integrator>(
 ) -> (Film, RenderStats) {
     let first_pass = opts.first_sample / PASS_SAMPLES;
     let mut current = (first_pass, integrator_for_pass(first_pass));
-    let mut film = Film::new(scene.camera.width, scene.camera.height, current.1.groups(), scene.radiance_scale());
+    let crop = scene.camera.crop;
+    let reconstruction = crate::film::Reconstruction::of(&scene.camera.filter);
+    let alpha = scene.camera.pixel_format.has_alpha();
+    let mut film =
+        Film::new(crop.width, crop.height, current.1.groups(), scene.radiance_scale(), reconstruction, alpha);
     let mut stats = RenderStats { passes: 1, ..RenderStats::default() };
     let start = Instant::now();
     let spp = opts.spp.unwrap_or(scene.camera.spp);

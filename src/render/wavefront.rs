@@ -171,6 +171,10 @@ pub struct Wavefront<S> {
     values: Vec<Rgb>,
     slot_group: Vec<u32>,
     slot_pixel: Vec<(u32, u32)>,
+    /// Per sample: where in its pixel it lies.
+    slot_offset: Vec<Vec2>,
+    /// Per sample: whether its camera ray hit a surface (the film's alpha).
+    slot_covered: Vec<bool>,
 }
 
 impl<S> Default for Wavefront<S> {
@@ -189,6 +193,8 @@ impl<S> Default for Wavefront<S> {
             values: Vec::new(),
             slot_group: Vec::new(),
             slot_pixel: Vec::new(),
+            slot_offset: Vec::new(),
+            slot_covered: Vec::new(),
         }
     }
 }
@@ -221,6 +227,11 @@ impl<S: Send> Wavefront<S> {
         while !self.walkers.is_empty() {
             let closest_width = if (wave == 0 && policy.camera) || (wave > 0 && policy.bounce) { width } else { 1 };
             self.trace_closest(scene, closest_width);
+            if wave == 0 {
+                // The first wave holds exactly the camera rays, one per sample, in slot order.
+                self.slot_covered.clear();
+                self.slot_covered.extend(self.hits.iter().map(Option::is_some));
+            }
             counts.rays += self.walkers.len() as u64;
             self.shade(scene, integrator, groups);
             self.trace_shadows(scene, if policy.shadow { width } else { 1 }, groups);
@@ -229,8 +240,9 @@ impl<S: Send> Wavefront<S> {
             self.next.clear();
             wave += 1;
         }
-        for (slot, &(px, py)) in self.slot_pixel.iter().enumerate() {
-            commit_sample(batch.tile, px, py, &mut self.values[slot * groups..(slot + 1) * groups], opts, &mut counts);
+        for (slot, (&pixel, &offset)) in self.slot_pixel.iter().zip(&self.slot_offset).enumerate() {
+            let values = &mut self.values[slot * groups..(slot + 1) * groups];
+            commit_sample(batch.tile, pixel, offset, values, self.slot_covered[slot], opts, &mut counts);
         }
         counts
     }
@@ -248,6 +260,7 @@ impl<S: Send> Wavefront<S> {
         self.walkers.clear();
         self.slot_group.clear();
         self.slot_pixel.clear();
+        self.slot_offset.clear();
         let mut group = 0;
         for s in b.s0..b.s1 {
             for by in (0..th).step_by(BLOCK as usize) {
@@ -257,8 +270,9 @@ impl<S: Send> Wavefront<S> {
                             let slot = self.slot_pixel.len() as u32;
                             self.slot_group.push(group);
                             self.slot_pixel.push((px, py));
-                            let (x, y) = (b.tile.x0 + px, b.tile.y0 + py);
-                            let walker = camera_walker(scene, integrator, opts, x, y, s);
+                            let (x, y) = (b.tile.x0 + px as i32, b.tile.y0 + py as i32);
+                            let (walker, offset) = camera_walker(scene, integrator, opts, x, y, s);
+                            self.slot_offset.push(offset);
                             self.walkers.push(Entry { slot, walker });
                         }
                     }
@@ -312,20 +326,32 @@ impl<S: Send> Wavefront<S> {
     }
 }
 
-/// The camera walker of sample `s` of pixel `(x, y)`.
+/// The camera walker of sample `s` of pixel `(x, y)` of the crop window (beyond it in the film's sample
+/// border), and where in the pixel the sample lies.
 fn camera_walker<I: Integrator>(
     scene: &RenderScene,
     integrator: &I,
     opts: &RenderOptions,
-    x: u32,
-    y: u32,
+    x: i32,
+    y: i32,
     s: u32,
-) -> Walker<I::State> {
-    let pixel = y as u64 * scene.camera.width as u64 + x as u64;
+) -> (Walker<I::State>, Vec2) {
     let camera = &scene.camera;
+    let crop = camera.crop;
+    // Pixels are numbered on the full film, so a crop window renders exactly the pixels of a full render;
+    // pixels of the sample border beyond the film are numbered after the film's.
+    let (fx, fy) = (crop.x as i64 + x as i64, crop.y as i64 + y as i64);
+    let (w, h) = (camera.width as i64, camera.height as i64);
+    let pixel = if (0..w).contains(&fx) && (0..h).contains(&fy) {
+        (fy * w + fx) as u64
+    } else {
+        let b = camera.sample_border() as i64;
+        (w * h + (fy + b) * (w + 2 * b) + fx + b) as u64
+    };
     let mut rng = SampleStream::with_kind(camera.sampler, camera.seed, pixel, s as u64);
-    let centre = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
-    let pos = if opts.antialias { centre + super::filter_offset(camera.filter, &mut rng) } else { centre };
-    let (ray, t_max) = scene.camera.ray(pos);
-    integrator.start(RayQuery::new(ray, t_max), rng.child(u64::MAX))
+    let offset = if opts.antialias { rng.next_2d() } else { Vec2::splat(0.5) };
+    let film = Vec2::new(fx as f32, fy as f32) + offset;
+    let lens = if camera.uses_lens() { rng.next_2d() } else { Vec2::ZERO };
+    let (ray, t_max) = camera.ray(film, lens);
+    (integrator.start(RayQuery::new(ray, t_max), rng.child(u64::MAX)), offset)
 }

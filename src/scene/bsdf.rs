@@ -8,7 +8,7 @@ use super::xml::Ctx;
 use glam::Vec3;
 
 /// Builds the BSDF `obj` (nested BSDFs included), as Mitsuba 3 would read it.
-pub(crate) fn build_bsdf(ctx: &Ctx, obj: Obj) -> Result<BsdfDesc> {
+pub(crate) fn build_bsdf<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<BsdfDesc> {
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
     let unit = |c: f32| (0.0..=1.0).contains(&c);

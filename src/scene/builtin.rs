@@ -1,6 +1,8 @@
 //! Small scenes built in code, for tests that need a scene without a file.
 
 use super::desc::*;
+use crate::camera::Perspective;
+use crate::filter::BoxFilter;
 use crate::geometry::{Quad, Shape, Sphere};
 use glam::{Affine3A, Vec3};
 
@@ -18,20 +20,18 @@ fn shape(shape: Shape, bsdf: usize, emitter: Option<Rgb>) -> ShapeDesc {
     }
 }
 
-/// A camera at `origin` looking at `target` (Mitsuba's `lookat` with up +y).
+/// A camera at `origin` looking at `target` (Mitsuba's `lookat` with up +y), `fov` degrees wide, with a
+/// box filter.
 pub fn camera(origin: Vec3, target: Vec3, fov: f32, width: u32, height: u32, spp: u32) -> CameraDesc {
     let dir = (target - origin).normalize();
     let left = Vec3::Y.cross(dir).normalize();
     let up = dir.cross(left);
     CameraDesc {
         to_world: Affine3A::from_cols(left.into(), up.into(), dir.into(), origin.into()),
-        fov,
-        fov_axis: FovAxis::X,
+        projection: std::sync::Arc::new(Perspective::new(fov, width as f32 / height as f32, glam::Vec2::ZERO)),
         near_clip: 1e-2,
         far_clip: 1e4,
-        width,
-        height,
-        filter: FilterDesc::Box,
+        film: FilmDesc::new(width, height, std::sync::Arc::new(BoxFilter)),
         spp,
         seed: 0,
         sampler: crate::sampler::SamplerKind::Independent,

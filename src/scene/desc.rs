@@ -3,6 +3,8 @@
 //! Everything is already in world space and validated: the render-ready scene is built from it without
 //! further checks on user input. Each node keeps the place in the scene file it came from.
 
+use crate::camera::Projection;
+use crate::filter::Kernel;
 use crate::geometry::Shape;
 use glam::{Affine3A, Vec3};
 use std::fmt;
@@ -105,53 +107,82 @@ pub struct PointLightDesc {
     pub loc: SourceLoc,
 }
 
-/// Which image axis `fov` spans (Mitsuba's `fov_axis`).
+/// The window of the film that is rendered (Mitsuba's `crop_offset_x/y`, `crop_width/height`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Crop {
+    /// Left column.
+    pub x: u32,
+    /// Top row.
+    pub y: u32,
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+}
+
+/// The channels of the output image (Mitsuba's `pixel_format`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum FovAxis {
-    /// Horizontal.
+pub enum PixelFormat {
+    /// Luminance (Rec. 709 weights).
+    Luminance,
+    /// Luminance and alpha.
+    LuminanceAlpha,
+    /// Linear sRGB.
     #[default]
-    X,
-    /// Vertical.
-    Y,
-    /// The smaller image axis.
-    Smaller,
-    /// The larger image axis.
-    Larger,
-    /// The image diagonal.
-    Diagonal,
+    Rgb,
+    /// Linear sRGB and alpha.
+    Rgba,
+    /// CIE XYZ.
+    Xyz,
+    /// CIE XYZ and alpha.
+    Xyza,
 }
 
-/// Reconstruction filter of the film.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub enum FilterDesc {
-    /// One-pixel box.
-    #[default]
-    Box,
-    /// Mitsuba's tent of radius 1 pixel.
-    Tent,
-    /// Mitsuba's Gaussian (stddev 0.5 pixel, radius 2 pixels).
-    Gaussian,
+impl PixelFormat {
+    /// Whether the format has an alpha channel.
+    pub fn has_alpha(self) -> bool {
+        matches!(self, PixelFormat::LuminanceAlpha | PixelFormat::Rgba | PixelFormat::Xyza)
+    }
 }
 
-/// A `perspective` sensor with its film and sampler.
-#[derive(Clone, Debug, PartialEq)]
+/// The `hdrfilm` of a sensor.
+#[derive(Clone, Debug)]
+pub struct FilmDesc {
+    /// Full width in pixels.
+    pub width: u32,
+    /// Full height in pixels.
+    pub height: u32,
+    /// The window that is rendered and written.
+    pub crop: Crop,
+    /// The reconstruction filter.
+    pub filter: Arc<dyn Kernel>,
+    /// Whether samples are also taken outside the window, so its edge pixels see the whole filter.
+    pub sample_border: bool,
+    /// The channels written.
+    pub pixel_format: PixelFormat,
+}
+
+impl FilmDesc {
+    /// A `width` x `height` film without crop window, with `filter` and RGB output.
+    pub fn new(width: u32, height: u32, filter: Arc<dyn Kernel>) -> Self {
+        let crop = Crop { x: 0, y: 0, width, height };
+        Self { width, height, crop, filter, sample_border: false, pixel_format: PixelFormat::Rgb }
+    }
+}
+
+/// A projective sensor with its film and sampler.
+#[derive(Clone, Debug)]
 pub struct CameraDesc {
     /// Camera to world; the camera looks along local +z with +y up (Mitsuba's convention).
     pub to_world: Affine3A,
-    /// Field of view in degrees along `fov_axis`.
-    pub fov: f32,
-    /// Axis that `fov` refers to.
-    pub fov_axis: FovAxis,
+    /// The sensor plugin's projection.
+    pub projection: Arc<dyn Projection>,
     /// Near clip distance.
     pub near_clip: f32,
     /// Far clip distance.
     pub far_clip: f32,
-    /// Image width in pixels.
-    pub width: u32,
-    /// Image height in pixels.
-    pub height: u32,
-    /// Reconstruction filter.
-    pub filter: FilterDesc,
+    /// The film.
+    pub film: FilmDesc,
     /// Samples per pixel.
     pub spp: u32,
     /// Sampler seed.

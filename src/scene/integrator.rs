@@ -6,7 +6,7 @@ use super::props::{Obj, Props};
 use super::xml::Ctx;
 
 /// Builds `<integrator type="path">` or `<integrator type="fiveterm">`.
-pub(crate) fn build_integrator(ctx: &Ctx, obj: Obj) -> Result<IntegratorDesc> {
+pub(crate) fn build_integrator<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<IntegratorDesc> {
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
     match p.ty.as_str() {

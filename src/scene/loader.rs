@@ -7,11 +7,11 @@ use super::integrator::build_integrator;
 use super::props::{Obj, Props};
 use super::sensor::build_camera;
 use super::shapes::build_shape;
-use super::xml::{too_deep, Ctx, MAX_XML_DEPTH};
+use super::xml::{key, Arenas, Ctx, Key};
 use glam::{DVec3, Vec3};
-use roxmltree::{Node, NodeId};
+use roxmltree::Node;
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
 
 /// Collects BSDFs so that one declared with an `id` is stored once however often it is referenced.
@@ -19,20 +19,20 @@ pub(crate) struct Builder<'c, 'a, 'i> {
     /// The document.
     pub ctx: &'c Ctx<'a, 'i>,
     bsdfs: Vec<BsdfDesc>,
-    by_node: HashMap<NodeId, usize>,
+    by_node: HashMap<Key, usize>,
     default: Option<usize>,
 }
 
-impl Builder<'_, '_, '_> {
+impl<'a, 'i> Builder<'_, 'a, 'i> {
     /// Index of the BSDF `obj` in [`SceneDesc::bsdfs`].
-    pub fn bsdf_index(&mut self, obj: Obj) -> Result<usize> {
-        if let Some(&i) = self.by_node.get(&obj.node.id()) {
+    pub fn bsdf_index(&mut self, obj: Obj<'a, 'i>) -> Result<usize> {
+        if let Some(&i) = self.by_node.get(&key(obj.node)) {
             return Ok(i);
         }
         let b = build_bsdf(self.ctx, obj)?;
         self.bsdfs.push(b);
         let i = self.bsdfs.len() - 1;
-        self.by_node.insert(obj.node.id(), i);
+        self.by_node.insert(key(obj.node), i);
         Ok(i)
     }
 
@@ -45,7 +45,8 @@ impl Builder<'_, '_, '_> {
     }
 }
 
-/// Loads a Mitsuba 3 XML scene; `defines` are `-D name=value` overrides of its `<default>`s.
+/// Loads a Mitsuba 3 XML scene and the files it includes; `defines` are `-D name=value` overrides of its
+/// `<default>`s.
 pub fn load_scene(path: &Path, defines: &[(String, String)]) -> Result<SceneDesc> {
     let at_start = || SourceLoc { file: Arc::new(path.to_path_buf()), line: 1, col: 1 };
     let bytes = std::fs::read(path).map_err(|e| SceneError::new(at_start(), format!("cannot read scene file: {e}")))?;
@@ -53,89 +54,25 @@ pub fn load_scene(path: &Path, defines: &[(String, String)]) -> Result<SceneDesc
         let msg = format!("not a text file: invalid UTF-8 at byte {}", e.utf8_error().valid_up_to());
         SceneError::new(at_start(), msg)
     })?;
-    load_scene_str(&text, path, defines)
+    load(text, path, defines)
 }
 
-/// Loads a scene from a string; `virtual_path` names it in errors and anchors relative mesh paths.
+/// Loads a scene from a string; `virtual_path` names it in errors and anchors relative file names.
 pub fn load_scene_str(xml: &str, virtual_path: &Path, defines: &[(String, String)]) -> Result<SceneDesc> {
-    let file = Arc::new(virtual_path.to_path_buf());
-    if let Some(pos) = too_deep(xml, MAX_XML_DEPTH) {
-        let line = xml[..pos].matches('\n').count() as u32 + 1;
-        let col = xml[..pos].rsplit('\n').next().map_or(0, |l| l.chars().count()) as u32 + 1;
-        let msg = format!("elements are nested more than {MAX_XML_DEPTH} deep");
-        return Err(SceneError::new(SourceLoc { file, line, col }, msg));
-    }
-    let opts = roxmltree::ParsingOptions { allow_dtd: false, nodes_limit: 50_000_000 };
-    let doc = roxmltree::Document::parse_with_options(xml, opts).map_err(|e| {
-        let p = e.pos();
-        let full = e.to_string();
-        let msg = full.rsplit_once(" at ").map_or(full.as_str(), |(m, _)| m).to_string();
-        SceneError::new(SourceLoc { file: file.clone(), line: p.row, col: p.col }, format!("malformed XML: {msg}"))
-    })?;
-    let dir = virtual_path.parent().map_or_else(PathBuf::new, Path::to_path_buf);
-    let mut ctx = Ctx::new(&doc, file, dir);
-    let root = doc.root_element();
-    if root.tag_name().name() != "scene" {
-        return Err(ctx
-            .err(root, format!("expected <scene version=\"3.0.0\"> as the root, found <{}>", root.tag_name().name())));
-    }
-    ctx.check_attrs(root, &["version"])?;
-    read_defaults(&mut ctx, root, defines)?;
-    check_version(&ctx, root)?;
-    collect_ids(&mut ctx, root)?;
-    let ctx = ctx;
+    load(xml.to_string(), virtual_path, defines)
+}
+
+fn load(text: String, path: &Path, defines: &[(String, String)]) -> Result<SceneDesc> {
+    let arenas = Arenas::new();
+    let (ctx, root) = Ctx::read(&arenas, text, path, defines)?;
     build_scene(&ctx, root)
 }
 
-fn check_version(ctx: &Ctx, root: Node) -> Result<()> {
-    let v = ctx.req_attr(root, "version")?;
-    match v.split('.').next().and_then(|m| m.trim().parse::<u32>().ok()) {
-        Some(2 | 3) => Ok(()),
-        Some(_) => Err(ctx.attr_err(
-            root,
-            "version",
-            format!("scene version \"{v}\" is not Mitsuba 3's dialect; expected \"3.x.y\""),
-        )),
-        None => Err(ctx.attr_err(root, "version", format!("expected a version such as \"3.0.0\", found \"{v}\""))),
-    }
-}
-
-/// `<default name= value=>` children of the scene; `-D` overrides win.
-fn read_defaults(ctx: &mut Ctx, root: Node, defines: &[(String, String)]) -> Result<()> {
-    ctx.params.extend(defines.iter().cloned());
-    let mut seen = HashMap::new();
-    for c in root.children().filter(|c| c.has_tag_name("default")) {
-        ctx.check_attrs(c, &["name", "value"])?;
-        let (Some(name), Some(value)) = (c.attribute("name"), c.attribute("value")) else {
-            return Err(ctx.err(c, "<default> needs `name` and `value`"));
-        };
-        if name.is_empty() || !name.chars().all(|ch| ch.is_ascii_alphanumeric() || ch == '_') {
-            return Err(ctx.attr_err(c, "name", format!("parameter name \"{name}\" must be letters, digits and _")));
-        }
-        if seen.insert(name.to_string(), ()).is_some() {
-            return Err(ctx.attr_err(c, "name", format!("<default> for `{name}` is given twice")));
-        }
-        ctx.params.entry(name.to_string()).or_insert_with(|| value.to_string());
-    }
-    Ok(())
-}
-
-fn collect_ids<'a, 'i>(ctx: &mut Ctx<'a, 'i>, root: Node<'a, 'i>) -> Result<()> {
-    for n in root.descendants().filter(|n| n.is_element() && !n.has_tag_name("ref")) {
-        if let Some(id) = ctx.attr(n, "id")? {
-            if ctx.ids.insert(id.clone(), n).is_some() {
-                return Err(ctx.attr_err(n, "id", format!("id \"{id}\" is declared twice")));
-            }
-        }
-    }
-    Ok(())
-}
-
-fn build_scene(ctx: &Ctx, root: Node) -> Result<SceneDesc> {
+fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
     let mut b = Builder { ctx, bsdfs: Vec::new(), by_node: HashMap::new(), default: None };
     let (mut shapes, mut point_lights) = (Vec::new(), Vec::new());
     let (mut camera, mut integrator) = (None, None);
-    for c in root.children() {
+    for c in ctx.children(root) {
         if c.is_text() && c.text().is_some_and(|t| !t.trim().is_empty()) {
             return Err(ctx.err(c, "unexpected text inside <scene>"));
         }
@@ -144,7 +81,7 @@ fn build_scene(ctx: &Ctx, root: Node) -> Result<SceneDesc> {
         }
         let obj = Obj { node: c, at: c };
         match c.tag_name().name() {
-            "default" => {}
+            "alias" => {}
             "shape" => shapes.push(build_shape(&mut b, obj)?),
             "bsdf" => {
                 b.bsdf_index(obj)?;
@@ -171,7 +108,7 @@ fn build_scene(ctx: &Ctx, root: Node) -> Result<SceneDesc> {
 }
 
 /// A top-level `<emitter type="point">`.
-fn point_light(ctx: &Ctx, obj: Obj) -> Result<PointLightDesc> {
+fn point_light<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<PointLightDesc> {
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
     match p.ty.as_str() {

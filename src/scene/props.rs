@@ -3,7 +3,7 @@
 use super::desc::Rgb;
 use super::error::Result;
 use super::transform::parse_transform;
-use super::values::{parse_bool, parse_f32, parse_int, parse_vec3};
+use super::values::{parse_bool, parse_f32, parse_int, parse_list};
 use super::xml::Ctx;
 use glam::{DMat4, Vec3};
 use roxmltree::Node;
@@ -38,11 +38,16 @@ pub(crate) struct Props<'c, 'a, 'i> {
 impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
     /// Collects the children of `node`; rejects unknown tags, duplicate names and stray text.
     pub fn new(ctx: &'c Ctx<'a, 'i>, node: Node<'a, 'i>) -> Result<Self> {
-        ctx.check_attrs(node, &["type", "id", "name"])?;
+        // The root of an included file may carry its `version`.
+        let included_root = node.parent().is_some_and(|p| p.is_root());
+        ctx.check_attrs(
+            node,
+            if included_root { &["type", "id", "name", "version"] } else { &["type", "id", "name"] },
+        )?;
         let ty = ctx.req_attr(node, "type")?;
         let mut props: Vec<(String, Node, Cell<bool>)> = Vec::new();
         let mut objects = Vec::new();
-        for c in node.children() {
+        for c in ctx.children(node) {
             if c.is_text() && c.text().is_some_and(|t| !t.trim().is_empty()) {
                 return Err(ctx.err(c, "unexpected text; expected only elements"));
             }
@@ -51,7 +56,7 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
             }
             let tag = c.tag_name().name();
             if PROPERTY_TAGS.contains(&tag) {
-                let name = ctx.req_attr(c, "name")?;
+                let name = ctx.param_name(c)?;
                 if props.iter().any(|(n, _, _)| *n == name) {
                     return Err(ctx.attr_err(c, "name", format!("parameter `{name}` is given twice")));
                 }
@@ -61,8 +66,10 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
             } else if tag == "ref" {
                 ctx.check_attrs(c, &["id", "name"])?;
                 objects.push((Obj { node: ctx.lookup(c)?, at: c }, Cell::new(false)));
-            } else if tag == "default" {
-                return Err(ctx.err(c, "<default> is only allowed directly inside <scene>"));
+            } else if tag == "alias" {
+                continue;
+            } else if tag == "default" || tag == "path" {
+                return Err(ctx.err(c, format!("<{tag}> is only allowed directly inside <scene>")));
             } else {
                 return Err(ctx.err(
                     c,
@@ -160,7 +167,12 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
     pub fn color(&self, name: &str, default: Rgb, ok: impl Fn(f32) -> bool, range: &str) -> Result<Rgb> {
         let Some(n) = self.get(name, &["rgb", "spectrum", "float"])? else { return Ok(default) };
         let c = match n.tag_name().name() {
-            "rgb" => Vec3::from(self.value(n, parse_vec3)?),
+            // Mitsuba 3: one value or three.
+            "rgb" => self.value(n, |s| match parse_list(s)?.as_slice() {
+                &[v] => Ok(Vec3::splat(v)),
+                &[r, g, b] => Ok(Vec3::new(r, g, b)),
+                other => Err(format!("expected one or three numbers, found {} in \"{s}\"", other.len())),
+            })?,
             "spectrum" => Vec3::splat(self.value(n, |s| {
                 parse_f32(s).map_err(|_| {
                     format!("expected a single grey value (wavelength:value spectra are not supported), found \"{s}\"")
@@ -174,19 +186,31 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
         Ok(c)
     }
 
-    /// A `<point>` or `<vector>` (`value="x, y, z"` or `x`, `y`, `z` attributes).
+    /// A `<point>` or `<vector>`: `value="x, y, z"` (or one value for all three) or `x`, `y`, `z` attributes,
+    /// missing ones 0 (Mitsuba 3's `expand_value_to_xyz` and `parse_vector`).
     pub fn point(&self, name: &str) -> Result<Option<(Vec3, Node<'a, 'i>)>> {
         let Some(n) = self.get(name, &["point", "vector"])? else { return Ok(None) };
         self.ctx.check_attrs(n, &["name", "value", "x", "y", "z"])?;
         if let Some(v) = self.ctx.attr(n, "value")? {
-            let p = parse_vec3(&v).map_err(|m| self.ctx.attr_err(n, "value", format!("`{name}`: {m}")))?;
-            return Ok(Some((Vec3::from(p), n)));
+            if n.has_attribute("x") || n.has_attribute("y") || n.has_attribute("z") {
+                return Err(self.ctx.err(n, format!("`{name}`: give either `value` or x, y, z, not both")));
+            }
+            let list = parse_list(&v).map_err(|m| self.ctx.attr_err(n, "value", format!("`{name}`: {m}")))?;
+            let p = match *list.as_slice() {
+                [v] => Vec3::splat(v),
+                [x, y, z] => Vec3::new(x, y, z),
+                _ => {
+                    let m = format!("`{name}`: expected three numbers \"x, y, z\" (or one), found \"{v}\"");
+                    return Err(self.ctx.attr_err(n, "value", m));
+                }
+            };
+            return Ok(Some((p, n)));
         }
         let mut p = [0.0; 3];
         for (i, a) in ["x", "y", "z"].into_iter().enumerate() {
-            let v =
-                self.ctx.attr(n, a)?.ok_or_else(|| self.ctx.err(n, format!("`{name}` needs `value` or x, y and z")))?;
-            p[i] = parse_f32(&v).map_err(|m| self.ctx.attr_err(n, a, format!("`{name}`: {m}")))?;
+            if let Some(v) = self.ctx.attr(n, a)? {
+                p[i] = parse_f32(&v).map_err(|m| self.ctx.attr_err(n, a, format!("`{name}`: {m}")))?;
+            }
         }
         Ok(Some((Vec3::from(p), n)))
     }

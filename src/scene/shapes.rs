@@ -10,7 +10,7 @@ use crate::geometry::{Quad, Shape, Sphere};
 use glam::{DMat3, DMat4, DVec3, Vec3};
 
 /// Builds the `<shape>` element `obj` in world space.
-pub(crate) fn build_shape(b: &mut Builder, obj: Obj) -> Result<ShapeDesc> {
+pub(crate) fn build_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>) -> Result<ShapeDesc> {
     let ctx = b.ctx;
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
@@ -72,7 +72,7 @@ pub(crate) fn build_shape(b: &mut Builder, obj: Obj) -> Result<ShapeDesc> {
             };
             let face_normals = p.bool_or("face_normals", false)?;
             let _ = p.bool_or("flip_tex_coords", true)?;
-            let path = ctx.dir.join(&file);
+            let path = ctx.resolve(&file);
             let mut mesh = read_obj(&path).map_err(|msg| ctx.attr_err(fnode, "value", msg))?;
             if face_normals {
                 mesh.normals = None;
@@ -128,7 +128,11 @@ pub(crate) fn build_shape(b: &mut Builder, obj: Obj) -> Result<ShapeDesc> {
 /// An `<emitter type="area">` nested in a shape. Besides Mitsuba's `radiance`, caustic accepts `flux`, the
 /// total emitted power in watts (the report works in flux), turned into the radiance `flux / (pi A)` of a
 /// one-sided Lambertian emitter of area `A`; Mitsuba 3 does not know this parameter.
-fn area_emitter(shape: &Props, e: Obj, geometry: &crate::geometry::Shape) -> Result<AreaEmitterDesc> {
+fn area_emitter<'a, 'i>(
+    shape: &Props<'_, 'a, 'i>,
+    e: Obj<'a, 'i>,
+    geometry: &crate::geometry::Shape,
+) -> Result<AreaEmitterDesc> {
     let ctx = shape.ctx;
     let _guard = ctx.enter(e.node, e.at)?;
     let p = Props::new(ctx, e.node)?;

@@ -7,10 +7,10 @@ use glam::{DMat3, DMat4, DVec3, DVec4, Vec3};
 use roxmltree::Node;
 
 /// The matrix of a `<transform>` element: each child `T` makes the current matrix `T * M`.
-pub(crate) fn parse_transform(ctx: &Ctx, node: Node) -> Result<DMat4> {
+pub(crate) fn parse_transform<'a, 'i>(ctx: &Ctx<'a, 'i>, node: Node<'a, 'i>) -> Result<DMat4> {
     ctx.check_attrs(node, &["name"])?;
     let mut m = DMat4::IDENTITY;
-    for c in node.children() {
+    for c in ctx.children(node) {
         if c.is_text() && c.text().is_some_and(|t| !t.trim().is_empty()) {
             return Err(ctx.err(c, "unexpected text inside <transform>"));
         }
@@ -23,6 +23,8 @@ pub(crate) fn parse_transform(ctx: &Ctx, node: Node) -> Result<DMat4> {
             "rotate" => rotate(ctx, c)?,
             "matrix" => matrix(ctx, c)?,
             "lookat" => look_at(ctx, c)?,
+            // Mitsuba 3 upgrades the `lookAt` of files older than 2.0.
+            "lookAt" if ctx.legacy(c) => look_at(ctx, c)?,
             other => {
                 return Err(ctx.err(
                     c,

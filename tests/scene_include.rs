@@ -1,0 +1,108 @@
+//! Scenes split over files: `<include>`, `<path>`, `<alias>`, `<default>`s of included files, and files
+//! written for Mitsuba before 2.0 (camelCase names, upgraded as Mitsuba 3 does).
+
+use caustic::scene::desc::{BsdfDesc, SceneDesc};
+use caustic::scene::load_scene_str;
+use glam::Vec3;
+use std::path::{Path, PathBuf};
+
+fn data(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(name)
+}
+
+const SENSOR: &str = r#"<sensor type="perspective"><float name="fov" value="40"/></sensor>"#;
+
+fn load(body: &str) -> Result<SceneDesc, caustic::scene::SceneError> {
+    load_scene_str(&format!("<scene version=\"3.0.0\">{SENSOR}{body}</scene>"), &data("main.xml"), &[])
+}
+
+#[test]
+fn included_objects_defaults_and_nested_includes_are_spliced_in() {
+    let s = load(
+        r#"<include filename="include/materials.xml"/>
+           <shape type="sphere"><ref id="grey"/></shape>"#,
+    )
+    .unwrap();
+    // The rectangle light of the nested include, then the sphere with the included BSDF.
+    assert_eq!(s.shapes.len(), 2);
+    assert_eq!(s.shapes[0].emitter.as_ref().unwrap().radiance, Vec3::splat(4.0));
+    assert_eq!(s.bsdfs[s.shapes[1].bsdf], BsdfDesc::Diffuse { reflectance: Vec3::splat(0.25) });
+    // A -D value (or the including file's own <default>) wins over the included file's default.
+    let xml = format!(
+        "<scene version=\"3.0.0\">{SENSOR}<include filename=\"include/materials.xml\"/><shape type=\"sphere\"><ref id=\"grey\"/></shape></scene>"
+    );
+    let s = load_scene_str(&xml, &data("main.xml"), &[("albedo".into(), "0.5".into())]).unwrap();
+    assert_eq!(s.bsdfs[s.shapes[1].bsdf], BsdfDesc::Diffuse { reflectance: Vec3::splat(0.5) });
+}
+
+#[test]
+fn an_included_object_takes_the_place_of_the_include() {
+    let s = load(r#"<shape type="sphere"><include filename="include/bsdf_only.xml"/></shape>"#).unwrap();
+    assert_eq!(s.bsdfs[s.shapes[0].bsdf], BsdfDesc::Diffuse { reflectance: Vec3::new(0.5, 0.25, 0.125) });
+}
+
+#[test]
+fn path_adds_a_search_folder_for_later_file_names() {
+    let mesh = r#"<shape type="obj"><string name="filename" value="tri.obj"/></shape>"#;
+    let err = load(mesh).unwrap_err().to_string();
+    assert!(err.contains("cannot read mesh file"), "{err}");
+    let s = load(&format!(r#"<path value="include/meshes"/>{mesh}"#)).unwrap();
+    assert_eq!(s.shapes.len(), 1);
+    // Includes are found through the search folders too.
+    let s = load(r#"<path value="include"/><include filename="light.xml"/>"#).unwrap();
+    assert_eq!(s.shapes.len(), 1);
+}
+
+#[test]
+fn alias_names_an_object_twice() {
+    let s = load(
+        r#"<bsdf type="diffuse" id="a"><rgb name="reflectance" value="0.1"/></bsdf>
+           <alias id="a" as="b"/>
+           <shape type="sphere"><ref id="b"/></shape>
+           <shape type="sphere"><ref id="a"/></shape>"#,
+    )
+    .unwrap();
+    assert_eq!(s.shapes[0].bsdf, s.shapes[1].bsdf, "one BSDF under two names");
+    let err = load(r#"<bsdf type="diffuse" id="a"/><bsdf type="diffuse" id="b"/><alias id="a" as="b"/>"#).unwrap_err();
+    assert!(err.to_string().contains("id \"b\" is declared twice"), "{err}");
+}
+
+#[test]
+fn include_cycles_and_errors_inside_included_files_are_located_there() {
+    let err = load(r#"<include filename="include/cycle_a.xml"/>"#).unwrap_err();
+    let shown = err.to_string();
+    assert!(shown.contains("<include> cycle"), "{shown}");
+    assert!(err.loc.file.ends_with("include/cycle_b.xml") && err.loc.line == 2, "{shown}");
+    let err = load(r#"<include filename="include/bad_inner.xml"/>"#).unwrap_err();
+    assert!(err.loc.file.ends_with("include/bad_inner.xml") && err.loc.line == 3, "{err}");
+    assert!(err.to_string().contains("`radius` must be positive"), "{err}");
+    let err = load(r#"<include filename="include/light.xml"/><include filename="include/light.xml"/>"#);
+    assert_eq!(err.unwrap().shapes.len(), 2, "including one file twice is not a cycle");
+}
+
+#[test]
+fn files_older_than_mitsuba_2_are_upgraded() {
+    let xml = r#"<scene version="0.5.0">
+        <sensor type="perspective">
+            <float name="fov" value="40"/>
+            <float name="nearClip" value="0.5"/>
+            <transform name="toWorld"><lookAt origin="0, 0, 5" target="0, 0, 0" up="0, 1, 0"/></transform>
+            <sampler type="independent"><integer name="sampleCount" value="9"/></sampler>
+        </sensor>
+        <shape type="sphere">
+            <bsdf type="diffuse"><rgb name="diffuseReflectance" value="0.3"/></bsdf>
+        </shape>
+        <shape type="sphere">
+            <bsdf type="dielectric"><float name="intIOR" value="1.33"/></bsdf>
+        </shape>
+    </scene>"#;
+    let s = load_scene_str(xml, &data("old.xml"), &[]).unwrap();
+    assert_eq!((s.camera.spp, s.camera.near_clip), (9, 0.5));
+    assert!(Vec3::from(s.camera.to_world.translation).abs_diff_eq(Vec3::new(0.0, 0.0, 5.0), 1e-6));
+    assert_eq!(s.bsdfs[s.shapes[0].bsdf], BsdfDesc::Diffuse { reflectance: Vec3::splat(0.3) });
+    let BsdfDesc::Dielectric { int_ior, .. } = s.bsdfs[s.shapes[1].bsdf] else { panic!() };
+    assert_eq!(int_ior, 1.33);
+    // A current file is not upgraded: camelCase names stay unknown parameters.
+    let err = load(r#"<shape type="sphere"><float name="radiusScale" value="1"/></shape>"#).unwrap_err();
+    assert!(err.to_string().contains("`radiusScale` is not a parameter"), "{err}");
+}

@@ -1,0 +1,36 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!-- A crop window of the film, its output formats named, and the default (Gaussian) filter. Compared with Mitsuba 3 by scripts/compare-mitsuba (tests/scenes/README.md). -->
+<scene version="3.0.0">
+    <default name="spp" value="64"/>
+    <default name="res_x" value="64"/>
+    <default name="res_y" value="48"/>
+    <path value="include"/>
+
+    <sensor type="perspective">
+        <float name="fov" value="39.3"/>
+        <string name="fov_axis" value="smaller"/>
+        <transform name="to_world">
+            <lookat origin="0, 0, 3.9" target="0, 0, 0" up="0, 1, 0"/>
+        </transform>
+        <sampler type="independent">
+            <integer name="sample_count" value="$spp"/>
+        </sampler>
+        <film type="hdrfilm">
+            <integer name="width" value="$res_x"/>
+            <integer name="height" value="$res_y"/>
+            <integer name="crop_offset_x" value="12"/>
+            <integer name="crop_offset_y" value="6"/>
+            <integer name="crop_width" value="40"/>
+            <integer name="crop_height" value="30"/>
+            <string name="file_format" value="openexr"/>
+            <string name="pixel_format" value="rgb"/>
+            <string name="component_format" value="float32"/>
+        </film>
+    </sensor>
+
+    <include filename="room.xml"/>
+
+    <integrator type="path">
+        <integer name="max_depth" value="6"/>
+    </integrator>
+</scene>

@@ -1,0 +1,31 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!-- A perspective camera with its principal point shifted and a focal length. Compared with Mitsuba 3 by scripts/compare-mitsuba (tests/scenes/README.md). -->
+<scene version="3.0.0">
+    <default name="spp" value="64"/>
+    <default name="res_x" value="64"/>
+    <default name="res_y" value="48"/>
+    <path value="include"/>
+
+    <sensor type="perspective">
+        <string name="focal_length" value="40mm"/>
+        <float name="principal_point_offset_x" value="0.1"/>
+        <float name="principal_point_offset_y" value="-0.05"/>
+        <transform name="to_world">
+            <lookat origin="0, 0, 3.9" target="0, 0, 0" up="0, 1, 0"/>
+        </transform>
+        <sampler type="independent">
+            <integer name="sample_count" value="$spp"/>
+        </sampler>
+        <film type="hdrfilm">
+            <integer name="width" value="$res_x"/>
+            <integer name="height" value="$res_y"/>
+            <rfilter type="box"/>
+        </film>
+    </sensor>
+
+    <include filename="room.xml"/>
+
+    <integrator type="path">
+        <integer name="max_depth" value="6"/>
+    </integrator>
+</scene>
