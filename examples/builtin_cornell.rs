@@ -13,7 +13,7 @@ fn main() {
     let mut desc = cornell_box(128, 128, spp);
     desc.camera.seed = 1;
     if which == "path" {
-        desc.integrator = IntegratorDesc::Path { max_depth: -1, rr_depth: 5 };
+        desc.integrator = IntegratorDesc::path(-1, 5);
     }
     let t = std::time::Instant::now();
     let r = render(&desc, &RenderSettings::on(Backend::Brute), None).expect("render");

@@ -14,6 +14,7 @@ pub mod bench;
 pub mod bsdf;
 pub mod camera;
 pub mod cli;
+pub mod color;
 pub mod film;
 pub mod filter;
 pub mod geometry;

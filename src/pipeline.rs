@@ -5,7 +5,7 @@
 
 use crate::accel::{AccelError, Backend, BuildHints, BuildQuality};
 use crate::film::Film;
-use crate::integrator::{FiveTerm, PathTracer};
+use crate::integrator::{DirectLighting, FiveTerm, PathTracer};
 use crate::photon::{CausticTotals, ProgressiveCaustics, Skip};
 use crate::render::{self, Progress, RenderOptions, RenderStats};
 use crate::scene::desc::{FiveTermDesc, IntegratorDesc, SceneDesc};
@@ -143,8 +143,20 @@ fn render_here(
     let mut photons = CausticTotals::default();
     let mut photon_skip = None;
     let (film, stats) = match &desc.integrator {
-        IntegratorDesc::Path { max_depth, rr_depth } => {
-            let it = Arc::new(PathTracer { no_skip, ..PathTracer::new(*max_depth, *rr_depth) });
+        IntegratorDesc::Path { max_depth, rr_depth, hide_emitters } => {
+            let it = Arc::new(PathTracer {
+                no_skip,
+                hide_emitters: *hide_emitters,
+                ..PathTracer::new(*max_depth, *rr_depth)
+            });
+            render::render(&scene, &mut |_| it.clone(), opts, progress)
+        }
+        IntegratorDesc::Direct { emitter_samples, bsdf_samples, hide_emitters } => {
+            let it = Arc::new(DirectLighting {
+                emitter_samples: *emitter_samples,
+                bsdf_samples: *bsdf_samples,
+                hide_emitters: *hide_emitters,
+            });
             render::render(&scene, &mut |_| it.clone(), opts, progress)
         }
         IntegratorDesc::FiveTerm(p) => {

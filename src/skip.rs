@@ -148,6 +148,8 @@ impl fmt::Display for Skipped {
 pub fn build_hints(camera: &CameraDesc, integrator: &IntegratorDesc, spp: Option<u32>) -> BuildHints {
     let per_sample = match integrator {
         IntegratorDesc::FiveTerm(_) => FIVETERM_RAYS_PER_SAMPLE,
+        // The camera ray, a shadow ray per light sample and a ray per BSDF sample.
+        IntegratorDesc::Direct { emitter_samples, bsdf_samples, .. } => 1 + (*emitter_samples + *bsdf_samples) as u64,
         IntegratorDesc::Path { .. } => PATH_RAYS_PER_SAMPLE,
     };
     let pixels = camera.film.crop.width as u64 * camera.film.crop.height as u64;

@@ -3,19 +3,37 @@
 //! stored flux never exceeds the emitted, and the pass is independent of the thread count.
 
 use caustic::accel::Backend;
+use caustic::light::Spot;
 use caustic::photon::{plan, trace_photons_with, Casters, Photon, PhotonMap, TraceOptions};
 use caustic::scene::builtin::glass_sphere_caustic;
-use caustic::scene::desc::{PointLightDesc, Rgb, SourceLoc};
+use caustic::scene::desc::{DirectionalLightDesc, PointLightDesc, Rgb, SourceLoc};
 use caustic::scene::render_scene::RenderScene;
-use glam::{DVec3, Vec3};
+use glam::{DVec3, Mat3, Vec3};
 
 const UNAIMED: TraceOptions = TraceOptions { store_direct: false, aim: false };
 
 fn scene_with_point_light() -> RenderScene {
+    scene_with_light(None)
+}
+
+/// The glass sphere's scene with a point light besides its area light, or a spot light pointing at the
+/// sphere whose cone is about as wide as the sphere seen from it.
+fn scene_with_light(spot: Option<f32>) -> RenderScene {
     let mut desc = glass_sphere_caustic(8, 8, 1);
+    let position = Vec3::new(1.5, 2.0, 0.5);
+    let spot = spot.map(|cutoff_deg| {
+        let z = (Vec3::new(0.0, 0.5, 0.0) - position).normalize();
+        let x = z.any_orthonormal_vector();
+        Spot {
+            frame: Mat3::from_cols(x, z.cross(x), z),
+            cutoff: cutoff_deg.to_radians(),
+            beam: 0.5 * cutoff_deg.to_radians(),
+        }
+    });
     desc.point_lights.push(PointLightDesc {
-        position: Vec3::new(1.5, 2.0, 0.5),
+        position,
         intensity: Rgb::new(0.1, 0.4, 0.05),
+        spot,
         loc: SourceLoc::default(),
     });
     RenderScene::build(&desc, Backend::Brute).expect("scene")
@@ -60,7 +78,20 @@ fn stored_stats(map: &PhotonMap, n: u64) -> (DVec3, DVec3) {
 
 #[test]
 fn aiming_keeps_the_caustic_flux_and_stored_flux_stays_below_emitted() {
-    let scene = scene_with_point_light();
+    for spot in [None, Some(12.0)] {
+        aiming_keeps_the_caustic_flux(scene_with_light(spot));
+    }
+    // A distant light instead, from above and to the side.
+    let mut desc = glass_sphere_caustic(8, 8, 1);
+    desc.directional_lights.push(DirectionalLightDesc {
+        direction: Vec3::new(-0.3, -1.0, 0.2).normalize(),
+        irradiance: Rgb::new(0.5, 0.2, 0.1),
+        loc: SourceLoc::default(),
+    });
+    aiming_keeps_the_caustic_flux(RenderScene::build(&desc, Backend::Brute).expect("scene"));
+}
+
+fn aiming_keeps_the_caustic_flux(scene: RenderScene) {
     let params = caustic::scene::desc::FiveTermDesc::default();
     let casters = plan(&scene, &params, 1).expect("the sphere is a caster");
     let (na, nu) = (200_000, 2_000_000);

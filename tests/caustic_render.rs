@@ -35,7 +35,7 @@ fn reference() -> &'static Reference {
     static REF: OnceLock<Reference> = OnceLock::new();
     REF.get_or_init(|| {
         let mut path = desc();
-        path.integrator = IntegratorDesc::Path { max_depth: -1, rr_depth: 5 };
+        path.integrator = IntegratorDesc::path(-1, 5);
         let film = render_desc(&path, Backend::Brute, 16384, 100);
         let sharp = FiveTermDesc { caustic_photons: 200_000, radius: Some(0.01), k_nearest: 0, ..Default::default() };
         let five = five_term(Some(&sharp), 1, 101);

@@ -2,7 +2,8 @@
 
 mod common;
 use caustic::accel::Backend;
-use caustic::film::{luminance, srgb_to_xyz, write_image};
+use caustic::color::{luminance, srgb_to_xyz};
+use caustic::film::write_image;
 use caustic::pipeline::RenderSettings;
 use caustic::scene::desc::SceneDesc;
 use caustic::scene::load_scene_str;

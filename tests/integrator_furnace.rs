@@ -4,8 +4,9 @@
 mod common;
 use caustic::accel::Backend;
 use caustic::scene::builtin::furnace;
-use caustic::scene::desc::{FiveTermDesc, IntegratorDesc};
+use caustic::scene::desc::{DirectionalLightDesc, FiveTermDesc, IntegratorDesc, Rgb, SourceLoc};
 use common::{image_mean, render_desc};
+use glam::Vec3;
 
 const SPP: u32 = 64;
 
@@ -23,7 +24,7 @@ fn check(label: &str, integrator: IntegratorDesc, expected: f32) {
 
 #[test]
 fn path_tracer_converges_to_one() {
-    check("path", IntegratorDesc::Path { max_depth: -1, rr_depth: 5 }, 1.0);
+    check("path", IntegratorDesc::path(-1, 5), 1.0);
 }
 
 #[test]
@@ -35,7 +36,7 @@ fn five_terms_sum_to_one() {
 fn fixed_depth_gives_geometric_partial_sums() {
     // Path with max_depth d counts d segments: sum_{k<d} 0.5^(k+1) = 1 - 0.5^d.
     for d in 1..=4 {
-        check(&format!("path depth {d}"), IntegratorDesc::Path { max_depth: d, rr_depth: 100 }, 1.0 - 0.5f32.powi(d));
+        check(&format!("path depth {d}"), IntegratorDesc::path(d, 100), 1.0 - 0.5f32.powi(d));
     }
     // Five-term with n diffuse vertices: emission plus n reflections, 1 - 0.5^(n+1).
     for n in 1..=4u32 {
@@ -50,5 +51,44 @@ fn each_term_matches_its_share() {
     for (term, expected) in [(1u8, 0.5f32), (2, 0.25), (3, 0.25)] {
         let p = FiveTermDesc { terms: 1 << (term - 1), ..FiveTermDesc::default() };
         check(&format!("term {term}"), IntegratorDesc::FiveTerm(p), expected);
+    }
+}
+
+#[test]
+fn direct_lighting_sees_the_emission_and_one_reflection_of_it() {
+    // Mitsuba's `direct`: 0.5 seen plus 0.5 * 0.5 reflected once, by light samples, BSDF samples or both.
+    for (lights, bsdfs) in [(1, 1), (1, 0), (0, 1), (2, 3)] {
+        let d = IntegratorDesc::Direct { emitter_samples: lights, bsdf_samples: bsdfs, hide_emitters: false };
+        check(&format!("direct {lights}/{bsdfs}"), d, 0.75);
+    }
+    let hidden = IntegratorDesc::Direct { emitter_samples: 1, bsdf_samples: 1, hide_emitters: true };
+    check("direct, emitters hidden", hidden, 0.25);
+    let hidden = IntegratorDesc::Path { max_depth: -1, rr_depth: 5, hide_emitters: true };
+    check("path, emitters hidden", hidden, 0.5);
+}
+
+/// A distant light of irradiance E at 36.9 degrees from the normal of a Lambertian plane of albedo 0.5:
+/// every integrator sees the radiance `0.5 E cos(theta) / pi` on the plane.
+#[test]
+fn a_distant_light_lights_a_plane_by_lamberts_law() {
+    let mut desc = caustic::scene::builtin::point_over_plane(1.0, Rgb::ZERO, 50.0);
+    desc.point_lights.clear();
+    let direction = Vec3::new(0.6, 0.0, -0.8);
+    desc.directional_lights.push(DirectionalLightDesc {
+        direction,
+        irradiance: Rgb::splat(2.0),
+        loc: SourceLoc::default(),
+    });
+    let expected = 0.5 * 2.0 * 0.8 / std::f32::consts::PI;
+    for integrator in [
+        IntegratorDesc::path(-1, 5),
+        IntegratorDesc::Direct { emitter_samples: 1, bsdf_samples: 1, hide_emitters: false },
+        IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+    ] {
+        desc.integrator = integrator.clone();
+        let m = image_mean(&render_desc(&desc, Backend::Brute, 4, 3));
+        for c in 0..3 {
+            assert!((m[c] - expected).abs() < 1e-4 * expected, "{integrator:?}: {} vs {expected}", m[c]);
+        }
     }
 }

@@ -13,7 +13,7 @@ fn five_term_sum_matches_path_tracer() {
     let mut five = cornell_box(20, 20, 0);
     five.integrator = IntegratorDesc::FiveTerm(FiveTermDesc::default());
     let mut path = five.clone();
-    path.integrator = IntegratorDesc::Path { max_depth: -1, rr_depth: 5 };
+    path.integrator = IntegratorDesc::path(-1, 5);
     let a = render_desc(&five, Backend::Brute, 1024, 1);
     let b = render_desc(&path, Backend::Brute, 1024, 2);
     let z = z_test(&a, &b, 0.01);

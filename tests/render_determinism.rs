@@ -26,7 +26,7 @@ fn assert_identical(a: &Film, b: &Film) {
 
 #[test]
 fn thread_count_does_not_change_the_image() {
-    for integrator in [None, Some(IntegratorDesc::Path { max_depth: -1, rr_depth: 5 })] {
+    for integrator in [None, Some(IntegratorDesc::path(-1, 5))] {
         let mut desc = cornell_box(24, 20, 0);
         if let Some(i) = integrator {
             desc.integrator = i;
@@ -85,7 +85,7 @@ fn specular_boxes() -> Vec<SceneDesc> {
         p.caustic_photons = 2000;
     }
     let mut path_traced = five.clone();
-    path_traced.integrator = IntegratorDesc::Path { max_depth: -1, rr_depth: 5 };
+    path_traced.integrator = IntegratorDesc::path(-1, 5);
     vec![five, path_traced]
 }
 
@@ -154,7 +154,7 @@ fn splatting_films_do_not_depend_on_threads_batches_or_ranges() {
 /// The box path-traced, with a crop window.
 fn path_box(crop: Option<Crop>) -> SceneDesc {
     let mut desc = cornell_box(24, 20, 0);
-    desc.integrator = IntegratorDesc::Path { max_depth: -1, rr_depth: 5 };
+    desc.integrator = IntegratorDesc::path(-1, 5);
     if let Some(c) = crop {
         desc.camera.film.crop = c;
     }

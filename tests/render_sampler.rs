@@ -49,7 +49,7 @@ fn squared_error(f: &Film, reference: &Film) -> f64 {
 fn direct_light_box(sampler: SamplerKind) -> caustic::scene::desc::SceneDesc {
     let mut desc = cornell_box(24, 18, 0);
     // Direct light only: the dimensions the sampler stratifies best (pixel, light point).
-    desc.integrator = IntegratorDesc::Path { max_depth: 2, rr_depth: 5 };
+    desc.integrator = IntegratorDesc::path(2, 5);
     desc.camera.sampler = sampler;
     desc
 }

@@ -71,7 +71,7 @@ fn kinds(desc: &SceneDesc, no_skip: SkipSet) -> Vec<SkipKind> {
 
 #[test]
 fn specular_shadow_rays_are_skipped_without_changing_the_image() {
-    let path = IntegratorDesc::Path { max_depth: -1, rr_depth: 5 };
+    let path = IntegratorDesc::path(-1, 5);
     for integrator in [IntegratorDesc::FiveTerm(FiveTermDesc::default()), path] {
         let mut desc = specular_box();
         desc.integrator = integrator.clone();
@@ -131,7 +131,7 @@ fn single_light_shortcut_returns_what_the_cdf_returns() {
         sampler: AreaSampler::new(&quad),
         flip: false,
     };
-    let point = |i: f32| Light::Point { position: Vec3::ZERO, intensity: Rgb::new(i, 0.3 * i, 0.0) };
+    let point = |i: f32| Light::Point { position: Vec3::ZERO, intensity: Rgb::new(i, 0.3 * i, 0.0), spot: None };
     let sets =
         [vec![area(3.7)], vec![point(0.1)], vec![area(0.0), point(2.5), area(0.0)], vec![point(0.0), area(1e-30)]];
     let mut us: Vec<f32> = (0..=4096).map(|i| i as f32 / 4096.0).collect();

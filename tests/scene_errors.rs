@@ -54,14 +54,13 @@ fn malformed_inputs_give_located_errors() {
         // tags, plugins, parameters
         (scene("§<foo/>"), "unsupported tag <foo>"),
         (scene("<shape type=\"§torus\"/>"), "unsupported shape type \"torus\""),
-        (scene("<shape type=\"§ply\"/>"), "PLY meshes are not supported"),
+        (scene("§<shape type=\"cylinder\"><point name=\"p1\" value=\"0\"/></shape>"), "`p0` and `p1` coincide"),
         (scene("<shape type=\"sphere\" §foo=\"1\"/>"), "unexpected attribute `foo`"),
         (sphere("<float name=\"§radus\" value=\"1\"/>"), "`radus` is not a parameter of <shape type=\"sphere\">"),
         (sphere("§<floaty name=\"radius\" value=\"1\"/>"), "unknown tag <floaty>"),
         (sphere("§<string name=\"radius\" value=\"1\"/>"), "`radius` must be <float> or <integer>, found <string>"),
         (sphere("<float name=\"radius\" value=\"1\"/>\n<float name=\"§radius\" value=\"2\"/>"), "given twice"),
         (sphere("§<default name=\"r\" value=\"1\"/>"), "only allowed directly inside <scene>"),
-        (scene("<emitter type=\"§spot\"/>"), "unsupported emitter type \"spot\""),
         (scene("§<emitter type=\"area\"/>"), "must be nested inside a <shape>"),
         (scene("<integrator type=\"§bdpt\"/>"), "unsupported integrator type \"bdpt\""),
         // values
@@ -74,7 +73,6 @@ fn malformed_inputs_give_located_errors() {
         (sphere("<point name=\"center\" value=\"§1, 2\"/>"), "expected three numbers"),
         (sphere("<boolean name=\"flip_normals\" value=\"§yes\"/>"), "expected \"true\" or \"false\""),
         (sphere("<bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"§1.5, 0, 0\"/></bsdf>"), "in [0, 1] in every channel"),
-        (sphere("<bsdf type=\"diffuse\"><spectrum name=\"reflectance\" value=\"§400:0.5\"/></bsdf>"), "single grey value"),
         // transforms
         (sphere("<transform name=\"to_world\">§<rotate angle=\"30\"/></transform>"), "zero-length axis"),
         (sphere("<transform name=\"to_world\"><lookat origin=\"0,0,0\" target=\"0,0,-1\" up=\"§0,0,0\"/></transform>"), "up vector is zero"),
@@ -111,6 +109,12 @@ fn malformed_inputs_give_located_errors() {
         ("<scene version=\"3.0.0\"><sensor type=\"§radiancemeter\"/></scene>".into(), "unsupported sensor type \"radiancemeter\""),
         ("<scene version=\"3.0.0\">§<sensor type=\"thinlens\"><float name=\"focus_distance\" value=\"1\"/></sensor></scene>".into(), "needs <float name=\"aperture_radius\">"),
         (scene("<include filename=\"§missing.xml\"/>"), "included file \"missing.xml\" not found"),
+        (scene("<emitter type=\"spot\"><float name=\"beam_width\" value=\"§30\"/></emitter>"), "`beam_width` must be in [0, cutoff_angle] degrees"),
+        (scene("<emitter type=\"§envmap\"/>"), "unsupported emitter type \"envmap\""),
+        (sphere("<bsdf type=\"diffuse\"><spectrum name=\"reflectance\" value=\"§500:0.2, 450:0.3\"/></bsdf>"), "wavelengths must increase"),
+        (sphere("<bsdf type=\"diffuse\"><spectrum name=\"reflectance\" value=\"§500:0.2\"/></bsdf>"), "at least two wavelength:value pairs"),
+        (sphere("<bsdf type=\"diffuse\"><spectrum name=\"reflectance\" filename=\"§missing.spd\"/></bsdf>"), "cannot read spectrum file"),
+        (scene("<emitter type=\"directional\">§<vector name=\"direction\" value=\"0, 0, 0\"/></emitter>"), "direction is zero"),
         (scene("<path value=\"§no_such_folder\"/>"), "<path>: folder"),
         (scene("<alias id=\"§nothing\" as=\"x\"/>"), "<alias> of unknown id \"nothing\""),
         (sphere("§<path value=\".\"/>"), "<path> is only allowed directly inside <scene>"),
@@ -129,6 +133,11 @@ fn malformed_inputs_give_located_errors() {
         (scene("<shape type=\"obj\"><string name=\"filename\" value=\"§empty.obj\"/></shape>"), "has no faces"),
         (scene("<shape type=\"obj\"><string name=\"filename\" value=\"§binary.obj\"/></shape>"), "is not a text OBJ file"),
         (scene("§<shape type=\"obj\"/>"), "needs <string name=\"filename\">"),
+        (scene("<shape type=\"serialized\"><string name=\"filename\" value=\"§shapes.serialized\"/><integer name=\"shape_index\" value=\"5\"/></shape>"), "shape_index 5 is out of range: the file holds 2 shape(s)"),
+        (scene("<shape type=\"serialized\"><string name=\"filename\" value=\"§corrupt.serialized\"/></shape>"), "corrupt or truncated shape data"),
+        (scene("<shape type=\"serialized\"><string name=\"filename\" value=\"§bad_face.ply\"/></shape>"), "bad magic number"),
+        (scene("<shape type=\"ply\"><string name=\"filename\" value=\"§bad_face.ply\"/></shape>"), "face refers to vertex 5, but only 3 are defined"),
+        (scene("<shape type=\"ply\"><string name=\"filename\" value=\"§empty.obj\"/></shape>"), "not a PLY file"),
     ];
     assert!(cases.len() >= 30);
     let failures: Vec<String> = cases

@@ -1,7 +1,7 @@
 //! Scenes split over files: `<include>`, `<path>`, `<alias>`, `<default>`s of included files, and files
 //! written for Mitsuba before 2.0 (camelCase names, upgraded as Mitsuba 3 does).
 
-use caustic::scene::desc::{BsdfDesc, SceneDesc};
+use caustic::scene::desc::{BsdfDesc, IntegratorDesc, SceneDesc};
 use caustic::scene::load_scene_str;
 use glam::Vec3;
 use std::path::{Path, PathBuf};
@@ -105,4 +105,20 @@ fn files_older_than_mitsuba_2_are_upgraded() {
     // A current file is not upgraded: camelCase names stay unknown parameters.
     let err = load(r#"<shape type="sphere"><float name="radiusScale" value="1"/></shape>"#).unwrap_err();
     assert!(err.to_string().contains("`radiusScale` is not a parameter"), "{err}");
+}
+
+#[test]
+fn integrators_read_mitsubas_parameters() {
+    let integrator = |body: &str| load(body).map(|s| s.integrator);
+    let d = integrator(
+        r#"<integrator type="direct"><integer name="shading_samples" value="4"/><integer name="bsdf_samples" value="2"/></integrator>"#,
+    );
+    assert_eq!(d.unwrap(), IntegratorDesc::Direct { emitter_samples: 4, bsdf_samples: 2, hide_emitters: false });
+    let m = integrator(
+        r#"<integrator type="moment"><integrator type="path"><boolean name="hide_emitters" value="true"/></integrator></integrator>"#,
+    );
+    assert_eq!(m.unwrap(), IntegratorDesc::Path { max_depth: -1, rr_depth: 5, hide_emitters: true });
+    let two =
+        integrator(r#"<integrator type="moment"><integrator type="path"/><integrator type="direct"/></integrator>"#);
+    assert!(two.unwrap_err().to_string().contains("exactly one nested integrator"));
 }

@@ -65,7 +65,7 @@ fn defines_override_defaults() {
     let d = |k: &str, v: &str| (k.to_string(), v.to_string());
     let s = load_scene(&path, &[d("spp", "7"), d("res_x", "40"), d("res_y", "30"), d("integrator", "path")]).unwrap();
     assert_eq!((s.camera.spp, s.camera.film.width, s.camera.film.height), (7, 40, 30));
-    assert_eq!(s.integrator, IntegratorDesc::Path { max_depth: -1, rr_depth: 5 });
+    assert_eq!(s.integrator, IntegratorDesc::path(-1, 5));
     let s = load("cornell.xml");
     assert_eq!((s.camera.spp, s.camera.film.width, s.camera.film.height), (400, 256, 192));
     assert!(matches!(s.integrator, IntegratorDesc::FiveTerm(_)));
@@ -79,4 +79,27 @@ fn furnace_sphere_faces_inwards_around_the_camera() {
     assert!(sh.flip_normals);
     let Shape::Sphere(sp) = sh.shape else { panic!("expected a sphere") };
     assert!(sp.center.distance(s.camera.to_world.translation.into()) < 1e-6 && sp.radius == 1.0);
+}
+
+/// The scenes compared with Mitsuba (`tests/scenes/`) load and render at one sample per pixel on the
+/// native backends.
+#[test]
+fn mitsuba_comparison_scenes_load_and_render() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes");
+    let defines = [("res_x", "64"), ("res_y", "48"), ("spp", "1")].map(|(k, v)| (k.to_string(), v.to_string()));
+    let mut n = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "xml") {
+            let s = load_scene(&path, &defines).unwrap_or_else(|e| panic!("{e}"));
+            for backend in [caustic::accel::Backend::Brute, caustic::accel::Backend::Octree] {
+                let settings = caustic::pipeline::RenderSettings::on(backend);
+                let r = caustic::pipeline::render(&s, &settings, None).unwrap();
+                assert_eq!((r.film.width, r.film.height), (s.camera.film.crop.width, s.camera.film.crop.height));
+                assert_eq!(r.stats.nan_samples, 0, "{}", path.display());
+            }
+            n += 1;
+        }
+    }
+    assert!(n >= 14, "only {n} scene files");
 }

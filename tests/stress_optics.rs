@@ -18,7 +18,7 @@ use glam::{Vec2, Vec3};
 const RES: u32 = 16;
 
 fn path(desc: &mut SceneDesc) {
-    desc.integrator = IntegratorDesc::Path { max_depth: -1, rr_depth: 5 };
+    desc.integrator = IntegratorDesc::path(-1, 5);
 }
 
 fn glass(int_ior: f32, ext_ior: f32) -> BsdfDesc {
@@ -219,6 +219,7 @@ fn lights_of_zero_area_or_zero_power_change_nothing() {
     with.point_lights.push(PointLightDesc {
         position: Vec3::new(0.0, 0.5, 0.0),
         intensity: Rgb::ZERO,
+        spot: None,
         loc: SourceLoc::default(),
     });
     for backend in backends() {

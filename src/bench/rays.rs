@@ -147,7 +147,7 @@ fn native_width() -> usize {
 pub fn ray_bench(desc: &SceneDesc, opts: &RayBenchOptions) -> Result<RayBenchReport, BenchError> {
     let mut desc = desc.clone();
     desc.camera.seed = 1;
-    desc.integrator = IntegratorDesc::Path { max_depth: -1, rr_depth: 5 };
+    desc.integrator = IntegratorDesc::path(-1, 5);
     let width = native_width();
     // The scene's own octree answers the recorded queries; an empty placeholder stands in while it moves.
     let mut scene = RenderScene::build(&desc, Backend::Octree)?;

@@ -131,8 +131,10 @@ fn apply_overrides(desc: &mut SceneDesc, a: &RenderArgs) -> Result<(), CliError>
         desc.camera.seed = seed;
     }
     match (a.integrator.as_deref(), &desc.integrator) {
-        (Some("path"), IntegratorDesc::FiveTerm(_)) => desc.integrator = IntegratorDesc::default(),
-        (Some("fiveterm"), IntegratorDesc::Path { .. }) => {
+        (Some("path"), IntegratorDesc::FiveTerm(_) | IntegratorDesc::Direct { .. }) => {
+            desc.integrator = IntegratorDesc::default()
+        }
+        (Some("fiveterm"), IntegratorDesc::Path { .. } | IntegratorDesc::Direct { .. }) => {
             desc.integrator = IntegratorDesc::FiveTerm(FiveTermDesc::default())
         }
         _ => {}
@@ -144,6 +146,13 @@ fn apply_overrides(desc: &mut SceneDesc, a: &RenderArgs) -> Result<(), CliError>
             }
             if a.terms.is_some() || a.rr.is_some() || a.photons.is_some() {
                 return Err(usage("--terms, --rr and --photons apply to the fiveterm integrator only"));
+            }
+        }
+        IntegratorDesc::Direct { .. } => {
+            if a.depth.is_some() || a.terms.is_some() || a.rr.is_some() || a.photons.is_some() {
+                return Err(usage(
+                    "--depth, --terms, --rr and --photons do not apply to the scene's direct integrator",
+                ));
             }
         }
         IntegratorDesc::FiveTerm(p) => {
@@ -211,7 +220,12 @@ fn light_summary(scene: &RenderScene) -> Vec<LightSummary> {
         .map(|l| {
             let p = l.power();
             LightSummary {
-                kind: if matches!(l, Light::Point { .. }) { "point" } else { "area" },
+                kind: match l {
+                    Light::Point { spot: None, .. } => "point",
+                    Light::Point { spot: Some(_), .. } => "spot",
+                    Light::Area { .. } => "area",
+                    Light::Directional(_) => "directional",
+                },
                 flux_rgb: p.to_array(),
                 flux: (p.x + p.y + p.z) / 3.0,
             }
@@ -306,6 +320,7 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
         output: output.display().to_string(),
         integrator: match desc.integrator {
             IntegratorDesc::Path { .. } => "path".into(),
+            IntegratorDesc::Direct { .. } => "direct".into(),
             IntegratorDesc::FiveTerm(_) => "fiveterm".into(),
         },
         backend: r.scene.accel.name().into(),
@@ -327,6 +342,7 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
         lights: light_summary(&r.scene),
         photons: match (&desc.integrator, r.photon_skip) {
             (IntegratorDesc::Path { .. }, _) => "not used by the path integrator".into(),
+            (IntegratorDesc::Direct { .. }, _) => "not used by the direct integrator".into(),
             (_, Some(skip)) => skip.to_string(),
             (_, None) => r.photons.note(),
         },

@@ -12,7 +12,7 @@
 
 mod output;
 
-pub use output::{luminance, srgb_to_xyz, write_image, OutputError};
+pub use output::{write_image, OutputError};
 
 use crate::filter::Kernel;
 use crate::scene::desc::Rgb;

@@ -8,7 +8,8 @@
 //! Files are written to a temporary name and renamed, so a failed write leaves no partial output.
 
 use super::{Film, TERMS};
-use crate::scene::desc::{PixelFormat, Rgb};
+use crate::color::{luminance, srgb_to_xyz, Rgb};
+use crate::scene::desc::PixelFormat;
 use std::path::{Path, PathBuf};
 
 /// Layer names of the five terms, in order.
@@ -39,20 +40,6 @@ pub fn linear_to_srgb(v: f32) -> f32 {
     } else {
         (1.055 * v.powf(1.0 / 2.4) - 0.055).min(1.0)
     }
-}
-
-/// Luminance of linear sRGB (Rec. 709 weights, Mitsuba's `luminance`).
-pub fn luminance(c: Rgb) -> f32 {
-    0.212_671 * c.x + 0.715_160 * c.y + 0.072_169 * c.z
-}
-
-/// CIE XYZ of linear sRGB with a D65 white (Mitsuba's `srgb_to_xyz`).
-pub fn srgb_to_xyz(c: Rgb) -> Rgb {
-    Rgb::new(
-        0.412_453 * c.x + 0.357_580 * c.y + 0.180_423 * c.z,
-        0.212_671 * c.x + 0.715_160 * c.y + 0.072_169 * c.z,
-        0.019_334 * c.x + 0.119_193 * c.y + 0.950_227 * c.z,
-    )
 }
 
 /// Writes `film` to `path` with the channels of `format`; the file format follows the extension. `terms`

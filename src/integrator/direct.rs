@@ -1,83 +1,110 @@
-//! Next-event estimation: shadow rays to points chosen on the lights.
+//! Mitsuba 3's `direct` integrator: the light that reaches the first surface straight from an emitter,
+//! estimated with `emitter_samples` light samples and `bsdf_samples` BSDF samples combined by the power
+//! heuristic over the two sample counts (Veach's thesis, section 9.2.4, with `n_i p_i` in place of `p_i`).
+//! Emitters seen by the camera ray count as they are (unless hidden).
 
+use super::nee::{light_pdf, sample_light};
+use super::{Integrator, Shading, Walker, ROLE_MAIN};
 use crate::accel::RayQuery;
-use crate::light::Light;
+use crate::bsdf::{Lobes, Transport};
 use crate::sampler::SampleStream;
+use crate::sampling::power_heuristic;
 use crate::scene::desc::Rgb;
-use crate::scene::render_scene::{Intersection, RenderScene};
+use crate::scene::render_scene::Intersection;
 use glam::Vec3;
 
-/// Random-stream tag of the shadow rays forced at vertices without a diffuse lobe
-/// (`--no-skip specular-shadow`).
-pub(super) const FORCED_SHADOW: u64 = 0x5bec_5a0d;
-
-/// Light arriving at a point from one sampled point on a light.
-#[derive(Clone, Copy, Debug)]
-pub struct LightSample {
-    /// Unit direction to the light, world space.
-    pub wi: Vec3,
-    /// Incident radiance divided by the solid-angle pdf (for point lights: intensity / (d^2 pmf)).
-    pub weight: Rgb,
-    /// Solid-angle pdf of `wi` (the pick probability for point lights).
-    pub pdf: f32,
-    /// True for point lights.
-    pub delta: bool,
+/// Mitsuba's `direct` with its sample counts.
+#[derive(Clone, Debug)]
+pub struct DirectLighting {
+    /// Light samples at the first vertex.
+    pub emitter_samples: u32,
+    /// BSDF samples at the first vertex.
+    pub bsdf_samples: u32,
+    /// Emitters hit by camera rays are not seen.
+    pub hide_emitters: bool,
 }
 
-/// Picks a light in proportion to its power and a point uniformly on it. Unless `f(wi)` (the BSDF times
-/// the cosine, say) is zero for the light's direction and `force` is false, returns the sample, `f(wi)` and
-/// the shadow ray that must arrive for the sample to count.
-///
-/// The solid angle of the area element is `dA cos(alpha) / d^2` (the report's equation 14), so
-/// `weight = L / pdf = L A cos(alpha) / (d^2 p_light)` as in its equation 15.
-pub fn sample_light(
-    scene: &RenderScene,
-    its: &Intersection,
-    rng: &mut SampleStream,
-    f: impl FnOnce(Vec3) -> Rgb,
-    force: bool,
-) -> Option<(LightSample, Rgb, RayQuery)> {
-    let (index, pmf, u_pick) = scene.lights.pick(rng.next_1d())?;
-    let light = &scene.lights.lights[index];
-    let lp = light.sample_point(&scene.geometry, u_pick, rng.next_2d());
-    let d = lp.p - its.sp.p;
-    let dist2 = d.length_squared();
-    if !(dist2 > 0.0) || !dist2.is_finite() {
-        return None;
+/// A camera ray, or one BSDF sample's ray from the first vertex.
+#[derive(Clone, Debug)]
+pub enum DirectState {
+    /// The camera ray, with the sample's random stream.
+    Camera(SampleStream),
+    /// A BSDF sample: what an emitter it finds is multiplied by (BSDF weight over the sample count), the
+    /// sample's solid-angle pdf (0 for a Dirac lobe) and the vertex it left.
+    Bsdf {
+        /// BSDF weight `f cos / pdf`, divided by the number of BSDF samples.
+        weight: Rgb,
+        /// Solid-angle pdf; 0 for a Dirac lobe.
+        pdf: f32,
+        /// The first vertex.
+        from: Vec3,
+    },
+}
+
+impl DirectLighting {
+    /// The sample counts as fractions of all samples, the weights of the power heuristic.
+    fn fractions(&self) -> (f32, f32) {
+        let n = (self.emitter_samples + self.bsdf_samples).max(1) as f32;
+        (self.emitter_samples as f32 / n, self.bsdf_samples as f32 / n)
     }
-    let wi = d / dist2.sqrt();
-    let (weight, pdf, delta) = match light {
-        Light::Area { .. } => {
-            let cos_l = -wi.dot(lp.n);
-            if !(cos_l > 0.0) {
-                return None;
+}
+
+impl Integrator for DirectLighting {
+    type State = DirectState;
+
+    fn groups(&self) -> usize {
+        1
+    }
+
+    fn start(&self, camera: RayQuery, rng: SampleStream) -> Walker<DirectState> {
+        Walker { query: camera, role: ROLE_MAIN, state: DirectState::Camera(rng) }
+    }
+
+    fn shade(&self, w: &mut Walker<DirectState>, its: Option<Intersection>, out: &mut Shading<DirectState>) -> bool {
+        let Some(its) = its else { return false };
+        let scene = out.scene;
+        let wo_world = -w.query.ray.d;
+        let (frac_light, frac_bsdf) = self.fractions();
+        let rng = match &mut w.state {
+            DirectState::Bsdf { weight, pdf, from } => {
+                let le = scene.emitted(&its, wo_world);
+                if le != Rgb::ZERO {
+                    let light = if *pdf > 0.0 { light_pdf(scene, &its, *from) } else { 0.0 };
+                    let mis = if *pdf > 0.0 { power_heuristic(*pdf * frac_bsdf, light * frac_light) } else { 1.0 };
+                    out.add(0, *weight * le * mis);
+                }
+                return false;
             }
-            let pdf = pmf * lp.pdf_area * dist2 / cos_l;
-            (lp.emission / pdf, pdf, false)
+            DirectState::Camera(rng) => rng,
+        };
+        if !self.hide_emitters {
+            out.add(0, scene.emitted(&its, wo_world));
         }
-        Light::Point { .. } => (lp.emission / (dist2 * pmf), pmf, true),
-    };
-    if !(pdf > 0.0) || !pdf.is_finite() || weight == Rgb::ZERO {
-        return None;
+        let bsdf = scene.bsdf(&its);
+        let frame = its.sp.frame();
+        let wo = frame.to_local(wo_world);
+        let eval = |wi: Vec3| bsdf.eval(wo, frame.to_local(wi), Lobes::ALL);
+        for _ in 0..self.emitter_samples {
+            if let Some((ls, f, shadow)) = sample_light(scene, &its, rng, eval, false) {
+                let wi = frame.to_local(ls.wi);
+                let mis = if ls.delta {
+                    1.0
+                } else {
+                    power_heuristic(ls.pdf * frac_light, bsdf.pdf(wo, wi, Lobes::ALL) * frac_bsdf)
+                };
+                let value = f * wi.z.abs() * ls.weight * mis / self.emitter_samples as f32;
+                out.shadow(shadow, ROLE_MAIN, 0, value);
+            }
+        }
+        for _ in 0..self.bsdf_samples {
+            let Some(bs) = bsdf.sample(wo, rng.next_1d(), rng.next_2d(), Lobes::ALL, Transport::Radiance) else {
+                continue;
+            };
+            let pdf = if bs.lobe.intersects(Lobes::SPECULAR) { 0.0 } else { bs.pdf };
+            let weight = bs.weight / self.bsdf_samples as f32;
+            let query = RayQuery::new(its.sp.spawn(frame.to_world(bs.wi)), f32::INFINITY);
+            out.spawn(Walker { query, role: ROLE_MAIN, state: DirectState::Bsdf { weight, pdf, from: its.sp.p } });
+        }
+        false
     }
-    let value = f(wi);
-    if value == Rgb::ZERO && !force {
-        return None;
-    }
-    let (ray, t_max) = its.sp.spawn_to(lp.p, lp.p_err, lp.n);
-    Some((LightSample { wi, weight, pdf, delta }, value, RayQuery::new(ray, t_max)))
-}
-
-/// Solid-angle pdf with which [`sample_light`] would choose the point `its` on an area light, seen from
-/// `from` (for multiple importance sampling).
-pub fn light_pdf(scene: &RenderScene, its: &Intersection, from: Vec3) -> f32 {
-    let Some(li) = its.info.light else { return 0.0 };
-    let Light::Area { sampler, .. } = &scene.lights.lights[li as usize] else { return 0.0 };
-    let d = its.sp.p - from;
-    let dist2 = d.length_squared();
-    let cos_l = (d.normalize_or_zero().dot(its.sp.ng)).abs();
-    if !(cos_l > 0.0) {
-        return 0.0;
-    }
-    scene.lights.pmf(li as usize) / sampler.area() * dist2 / cos_l
 }

@@ -30,7 +30,7 @@
 //! Work the scene cannot use is skipped (see [`crate::skip`]): the estimators of terms not asked for, with
 //! the rays only they trace, and shadow rays from vertices without a diffuse lobe. `no_skip` forces both.
 
-use super::direct::{sample_light, FORCED_SHADOW};
+use super::nee::{sample_light, FORCED_SHADOW};
 use super::{Integrator, Shading, Walker, ROLE_MAIN};
 use crate::accel::RayQuery;
 use crate::bsdf::{Bsdf, Lobes, Transport};

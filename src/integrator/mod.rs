@@ -10,10 +10,12 @@
 
 mod direct;
 mod fiveterm;
+mod nee;
 mod path;
 
-pub use direct::{light_pdf, sample_light, LightSample};
+pub use direct::DirectLighting;
 pub use fiveterm::{CausticLookup, FiveTerm, FiveTermState};
+pub use nee::{light_pdf, sample_light, LightSample};
 pub use path::{PathState, PathTracer};
 
 use crate::accel::RayQuery;

@@ -2,7 +2,7 @@
 //! chapter 9), with Mitsuba 3's `max_depth` / `rr_depth` meaning: the reference for the five-term split.
 //! Vertices without a diffuse lobe trace no shadow ray (their BSDF is zero for any light direction).
 
-use super::direct::{light_pdf, sample_light, FORCED_SHADOW};
+use super::nee::{light_pdf, sample_light, FORCED_SHADOW};
 use super::{Integrator, Shading, Walker, ROLE_MAIN};
 use crate::accel::RayQuery;
 use crate::bsdf::{Lobes, Transport};
@@ -26,6 +26,8 @@ pub struct PathTracer {
     pub rr_depth: i32,
     /// Skips turned off: [`SkipKind::SpecularShadowRays`] traces shadow rays from specular vertices too.
     pub no_skip: SkipSet,
+    /// Emitters hit by camera rays are not seen (Mitsuba's `hide_emitters`).
+    pub hide_emitters: bool,
 }
 
 /// A path between two vertices.
@@ -45,7 +47,7 @@ pub struct PathState {
 impl PathTracer {
     /// Mitsuba's `path` with `max_depth` and `rr_depth`, skipping all it can.
     pub fn new(max_depth: i32, rr_depth: i32) -> Self {
-        Self { max_depth, rr_depth, no_skip: SkipSet::NONE }
+        Self { max_depth, rr_depth, no_skip: SkipSet::NONE, hide_emitters: false }
     }
 
     fn max_depth(&self) -> u32 {
@@ -77,7 +79,7 @@ impl Integrator for PathTracer {
         let wo_world = -w.query.ray.d;
         // Emission found by BSDF sampling, weighted against light sampling.
         let le = scene.emitted(&its, wo_world);
-        if le != Rgb::ZERO {
+        if le != Rgb::ZERO && !(s.depth == 0 && self.hide_emitters) {
             let mis = if s.depth == 0 || s.prev_delta {
                 1.0
             } else {

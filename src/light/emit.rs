@@ -2,7 +2,9 @@
 
 use super::{Light, LightPoint};
 use crate::geometry::{Frame, Geometry};
-use crate::sampling::{cosine_hemisphere_pdf, square_to_cosine_hemisphere, square_to_uniform_sphere};
+use crate::sampling::{
+    cosine_hemisphere_pdf, square_to_cosine_hemisphere, square_to_uniform_cone, square_to_uniform_sphere,
+};
 use crate::scene::desc::Rgb;
 use glam::{Vec2, Vec3};
 use std::f32::consts::PI;
@@ -39,7 +41,10 @@ impl Light {
     pub fn emitted_toward(&self, point: &LightPoint, d: Vec3) -> Rgb {
         match self {
             Light::Area { .. } => point.emission * point.n.dot(d).max(0.0),
-            Light::Point { .. } => point.emission,
+            Light::Point { spot: None, .. } => point.emission,
+            Light::Point { spot: Some(s), .. } => point.emission * s.falloff(d),
+            // A Dirac delta in direction: all of it along the light's direction, taken with density 1.
+            Light::Directional(_) => point.emission,
         }
     }
 
@@ -52,7 +57,14 @@ impl Light {
                 let local = square_to_cosine_hemisphere(u_dir);
                 (Frame::from_normal(point.n).to_world(local), cosine_hemisphere_pdf(local.z))
             }
-            Light::Point { .. } => (square_to_uniform_sphere(u_dir), 1.0 / (4.0 * PI)),
+            Light::Point { spot: None, .. } => (square_to_uniform_sphere(u_dir), 1.0 / (4.0 * PI)),
+            // Mitsuba's spot: uniform in the cutoff cone.
+            Light::Point { spot: Some(s), .. } => {
+                let cos_max = s.cutoff.cos();
+                let d = s.frame.mul_vec3(square_to_uniform_cone(u_dir, cos_max));
+                (d, 1.0 / (2.0 * PI * (1.0 - cos_max)))
+            }
+            Light::Directional(l) => (l.direction, 1.0),
         };
         EmissionSample { point, d, pdf_dir, emitted: self.emitted_toward(&point, d) }
     }

@@ -1,11 +1,15 @@
-//! Light sources: Lambertian area lights on shapes and isotropic point lights, chosen in proportion to
-//! their power.
+//! Light sources: Lambertian area lights on shapes, point lights (isotropic or spot) and distant lights,
+//! chosen in proportion to their power.
 
 mod area;
+pub(crate) mod directional;
 mod emit;
+pub(crate) mod spot;
 
 pub use area::AreaSampler;
+pub use directional::Directional;
 pub use emit::EmissionSample;
+pub use spot::Spot;
 
 use crate::geometry::{Geometry, Shape};
 use crate::scene::desc::Rgb;
@@ -26,13 +30,17 @@ pub enum Light {
         /// True when the shape's normals are flipped (emission on the other side).
         flip: bool,
     },
-    /// An isotropic point light.
+    /// A point light: isotropic, or a spot light with an angular falloff.
     Point {
         /// Position.
         position: Vec3,
-        /// Radiant intensity, W/sr.
+        /// Radiant intensity, W/sr (on the axis of a spot light).
         intensity: Rgb,
+        /// The spot light's profile.
+        spot: Option<Spot>,
     },
+    /// A distant light from one direction.
+    Directional(Directional),
 }
 
 /// A point chosen on a light.
@@ -42,11 +50,12 @@ pub struct LightPoint {
     pub p: Vec3,
     /// Rounding-error bound of `p`.
     pub p_err: Vec3,
-    /// Unit normal of the emitting side; zero for point lights.
+    /// Unit normal of the emitting side (the travel direction of a distant light); zero for point lights.
     pub n: Vec3,
-    /// Radiance leaving an area light on its front side, or the intensity of a point light.
+    /// Radiance leaving an area light on its front side, the (on-axis) intensity of a point light, or the
+    /// irradiance of a distant light.
     pub emission: Rgb,
-    /// Area-measure density of `p` (1 for point lights, which are Dirac).
+    /// Area-measure density of `p` (1 for point lights, which are Dirac; over its disk for a distant light).
     pub pdf_area: f32,
 }
 
@@ -56,13 +65,15 @@ impl Light {
     pub fn power(&self) -> Rgb {
         match self {
             Light::Area { radiance, sampler, .. } => PI * sampler.area() * *radiance,
-            Light::Point { intensity, .. } => 4.0 * PI * *intensity,
+            Light::Point { intensity, spot: None, .. } => 4.0 * PI * *intensity,
+            Light::Point { intensity, spot: Some(s), .. } => s.weighted_solid_angle() * *intensity,
+            Light::Directional(d) => d.disk_area() * d.irradiance,
         }
     }
 
     /// True for lights that cannot be hit by a ray.
     pub fn is_delta(&self) -> bool {
-        matches!(self, Light::Point { .. })
+        matches!(self, Light::Point { .. } | Light::Directional(_))
     }
 
     /// A point on the light, uniform in area.
@@ -73,9 +84,16 @@ impl Light {
                 let n = if *flip { -s.n } else { s.n };
                 LightPoint { p: s.p, p_err: s.p_err, n, emission: *radiance, pdf_area: 1.0 / sampler.area() }
             }
-            Light::Point { position, intensity } => {
+            Light::Point { position, intensity, .. } => {
                 LightPoint { p: *position, p_err: Vec3::ZERO, n: Vec3::ZERO, emission: *intensity, pdf_area: 1.0 }
             }
+            Light::Directional(d) => LightPoint {
+                p: d.sample_disk(u),
+                p_err: Vec3::ZERO,
+                n: d.direction,
+                emission: d.irradiance,
+                pdf_area: 1.0 / d.disk_area(),
+            },
         }
     }
 }

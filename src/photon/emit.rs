@@ -9,7 +9,7 @@
 
 use crate::bsdf::Lobes;
 use crate::geometry::{offset_origin, Frame, Ray, Shape};
-use crate::light::{AreaSampler, EmissionSample, Light};
+use crate::light::{AreaSampler, Directional, EmissionSample, Light, LightPoint};
 use crate::sampler::SampleStream;
 use crate::scene::render_scene::RenderScene;
 use glam::{Vec2, Vec3};
@@ -121,10 +121,11 @@ impl Casters {
                 let lp = light.sample_point(&scene.geometry, u_pick, rng.next_2d());
                 let q = sampler.sample(shape, rng.next_1d(), rng.next_2d()).p;
                 let d = q - lp.p;
-                let o = match light {
+                let (o, d) = match light {
                     Light::Area { .. } if lp.n.dot(d) <= 0.0 => continue,
-                    Light::Area { .. } => offset_origin(lp.p, lp.p_err, lp.n, d),
-                    Light::Point { .. } => lp.p,
+                    Light::Area { .. } => (offset_origin(lp.p, lp.p_err, lp.n, d), d),
+                    Light::Point { .. } => (lp.p, d),
+                    Light::Directional(l) => (l.upstream(q), l.direction),
                 };
                 if let Some(its) = scene.intersect(&Ray::new(o, d), f32::INFINITY) {
                     reached[its.hit.shape as usize] = true;
@@ -171,6 +172,9 @@ impl Casters {
     ) -> Option<EmissionSample> {
         let scratch = &mut scratch.0;
         let (u_pos, u_cone, u_dir) = (rng.next_2d(), rng.next_1d(), rng.next_2d());
+        if let Light::Directional(l) = light {
+            return self.sample_distant(l, u_cone, u_dir);
+        }
         let point = light.sample_point(&scene.geometry, u_pick, u_pos);
         let n = matches!(light, Light::Area { .. }).then_some(point.n);
         self.cones(point.p, n, scratch);
@@ -190,6 +194,47 @@ impl Casters {
         let holding = 1 + scratch.iter().enumerate().filter(|&(j, c)| j != chosen && c.contains(d)).count();
         let pdf_dir = holding as f32 / total;
         Some(EmissionSample { point, d, pdf_dir, emitted: light.emitted_toward(&point, d) })
+    }
+}
+
+impl Casters {
+    /// An emission from a distant light aimed at the casters: a point of its plane drawn from the mixture of
+    /// the casters' bounding spheres projected onto it (density: the number of disks holding the point over
+    /// their total area), travelling along the light.
+    fn sample_distant(&self, l: &Directional, u_disk: f32, u: Vec2) -> Option<EmissionSample> {
+        let frame = Frame::from_normal(l.direction);
+        let plane = l.centre - l.direction * l.radius;
+        let discs: Vec<(Vec2, f32)> = self
+            .spheres
+            .iter()
+            .map(|&(c, r)| {
+                let local = frame.to_local(c - plane);
+                (Vec2::new(local.x, local.y), r)
+            })
+            .collect();
+        let total: f32 = discs.iter().map(|(_, r)| std::f32::consts::PI * r * r).sum();
+        if !(total > 0.0) {
+            return None;
+        }
+        let mut target = u_disk * total;
+        let chosen = discs
+            .iter()
+            .position(|(_, r)| {
+                target -= std::f32::consts::PI * r * r;
+                target < 0.0
+            })
+            .unwrap_or(discs.len() - 1);
+        let (c, r) = discs[chosen];
+        let offset = c + r * crate::sampling::square_to_disk(u);
+        let holding = discs.iter().filter(|(c, r)| (offset - *c).length_squared() <= r * r).count().max(1);
+        let point = LightPoint {
+            p: l.plane_point(offset),
+            p_err: Vec3::ZERO,
+            n: l.direction,
+            emission: l.irradiance,
+            pdf_area: holding as f32 / total,
+        };
+        Some(EmissionSample { point, d: l.direction, pdf_dir: 1.0, emitted: l.irradiance })
     }
 }
 

@@ -11,8 +11,7 @@ use std::fmt;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-/// Linear RGB, one float per channel.
-pub type Rgb = Vec3;
+pub use crate::color::Rgb;
 
 /// A place in a scene file.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -96,13 +95,26 @@ pub struct ShapeDesc {
     pub loc: SourceLoc,
 }
 
-/// An isotropic point light.
+/// A point light, isotropic (`point`) or a `spot`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PointLightDesc {
     /// Position.
     pub position: Vec3,
-    /// Radiant intensity, W/sr.
+    /// Radiant intensity, W/sr (on the axis of a spot light).
     pub intensity: Rgb,
+    /// For a `spot` light: its angular profile.
+    pub spot: Option<crate::light::Spot>,
+    /// Where it was declared.
+    pub loc: SourceLoc,
+}
+
+/// A distant light (`directional`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DirectionalLightDesc {
+    /// Unit direction the light travels in.
+    pub direction: Vec3,
+    /// Irradiance on a surface facing the light, W/m^2.
+    pub irradiance: Rgb,
     /// Where it was declared.
     pub loc: SourceLoc,
 }
@@ -253,14 +265,33 @@ pub enum IntegratorDesc {
         max_depth: i32,
         /// Depth at which Russian roulette starts.
         rr_depth: i32,
+        /// Emitters hit by camera rays are not seen (Mitsuba's `hide_emitters`).
+        hide_emitters: bool,
+    },
+    /// Mitsuba's `direct`: light from emitters at the first vertex only, by light and BSDF samples weighted
+    /// by multiple importance sampling.
+    Direct {
+        /// Light samples per camera sample.
+        emitter_samples: u32,
+        /// BSDF samples per camera sample.
+        bsdf_samples: u32,
+        /// Emitters hit by camera rays are not seen.
+        hide_emitters: bool,
     },
     /// The report's five-term split.
     FiveTerm(FiveTermDesc),
 }
 
+impl IntegratorDesc {
+    /// Mitsuba's `path` with these depths, emitters visible.
+    pub fn path(max_depth: i32, rr_depth: i32) -> Self {
+        IntegratorDesc::Path { max_depth, rr_depth, hide_emitters: false }
+    }
+}
+
 impl Default for IntegratorDesc {
     fn default() -> Self {
-        IntegratorDesc::Path { max_depth: -1, rr_depth: 5 }
+        IntegratorDesc::path(-1, 5)
     }
 }
 
@@ -271,8 +302,10 @@ pub struct SceneDesc {
     pub shapes: Vec<ShapeDesc>,
     /// BSDFs referenced by the shapes.
     pub bsdfs: Vec<BsdfDesc>,
-    /// Point lights.
+    /// Point and spot lights.
     pub point_lights: Vec<PointLightDesc>,
+    /// Distant lights.
+    pub directional_lights: Vec<DirectionalLightDesc>,
     /// The sensor.
     pub camera: CameraDesc,
     /// The integrator.

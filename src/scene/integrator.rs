@@ -1,11 +1,12 @@
-//! Integrator plugins: Mitsuba's `path` and the project's own `fiveterm`.
+//! Integrator plugins: Mitsuba's `path`, `direct` and `moment` (which renders its nested integrator; the
+//! moment images are not made), and the project's own `fiveterm`.
 
 use super::desc::{FiveTermDesc, IntegratorDesc, PhotonFilter};
 use super::error::Result;
 use super::props::{Obj, Props};
 use super::xml::Ctx;
 
-/// Builds `<integrator type="path">` or `<integrator type="fiveterm">`.
+/// Builds an `<integrator>`.
 pub(crate) fn build_integrator<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<IntegratorDesc> {
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
@@ -14,8 +15,31 @@ pub(crate) fn build_integrator<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> R
             // Mitsuba 3 path.cpp: max_depth -1 (unlimited), rr_depth 5.
             let max_depth = p.int_in("max_depth", -1, -1, i32::MAX as i64)? as i32;
             let rr_depth = p.int_in("rr_depth", 5, 1, i32::MAX as i64)? as i32;
-            p.finish(&["max_depth", "rr_depth"])?;
-            Ok(IntegratorDesc::Path { max_depth, rr_depth })
+            let hide_emitters = p.bool_or("hide_emitters", false)?;
+            p.finish(&["max_depth", "rr_depth", "hide_emitters"])?;
+            Ok(IntegratorDesc::Path { max_depth, rr_depth, hide_emitters })
+        }
+        "direct" => {
+            // Mitsuba 3 direct.cpp: `shading_samples` (default 1) sets both counts unless they are given.
+            let shading = p.int_in("shading_samples", 1, 0, 1 << 20)?;
+            let emitter_samples = p.int_in("emitter_samples", shading, 0, 1 << 20)? as u32;
+            let bsdf_samples = p.int_in("bsdf_samples", shading, 0, 1 << 20)? as u32;
+            let hide_emitters = p.bool_or("hide_emitters", false)?;
+            p.finish(&["shading_samples", "emitter_samples", "bsdf_samples", "hide_emitters"])?;
+            Ok(IntegratorDesc::Direct { emitter_samples, bsdf_samples, hide_emitters })
+        }
+        "moment" => {
+            let nested = p.objects("integrator");
+            let [inner] = nested.as_slice() else {
+                let msg = format!(
+                    "moment needs exactly one nested integrator here (caustic renders one image), found {}",
+                    nested.len()
+                );
+                return Err(ctx.err(obj.node, msg));
+            };
+            let inner = build_integrator(ctx, *inner)?;
+            p.finish(&[])?;
+            Ok(inner)
         }
         "fiveterm" => {
             let d = FiveTermDesc::default();
@@ -79,7 +103,7 @@ pub(crate) fn build_integrator<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> R
         other => Err(ctx.attr_err(
             obj.node,
             "type",
-            format!("unsupported integrator type \"{other}\"; expected \"path\" or \"fiveterm\""),
+            format!("unsupported integrator type \"{other}\"; expected path, direct, moment or fiveterm"),
         )),
     }
 }

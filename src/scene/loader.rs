@@ -1,7 +1,7 @@
 //! Reading a whole Mitsuba 3 scene file: parameters, ids, top-level objects and the integrator default.
 
 use super::bsdf::build_bsdf;
-use super::desc::{BsdfDesc, PointLightDesc, SceneDesc, SourceLoc};
+use super::desc::{BsdfDesc, DirectionalLightDesc, PointLightDesc, SceneDesc, SourceLoc};
 use super::error::{Result, SceneError};
 use super::integrator::build_integrator;
 use super::props::{Obj, Props};
@@ -70,7 +70,7 @@ fn load(text: String, path: &Path, defines: &[(String, String)]) -> Result<Scene
 
 fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
     let mut b = Builder { ctx, bsdfs: Vec::new(), by_node: HashMap::new(), default: None };
-    let (mut shapes, mut point_lights) = (Vec::new(), Vec::new());
+    let (mut shapes, mut point_lights, mut directional_lights) = (Vec::new(), Vec::new(), Vec::new());
     let (mut camera, mut integrator) = (None, None);
     for c in ctx.children(root) {
         if c.is_text() && c.text().is_some_and(|t| !t.trim().is_empty()) {
@@ -86,7 +86,10 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
             "bsdf" => {
                 b.bsdf_index(obj)?;
             }
-            "emitter" => point_lights.push(point_light(ctx, obj)?),
+            "emitter" => match emitter(ctx, obj)? {
+                Emitter::Point(p) => point_lights.push(p),
+                Emitter::Directional(d) => directional_lights.push(d),
+            },
             "sensor" if camera.is_some() => return Err(ctx.err(c, "only one <sensor> is supported")),
             "sensor" => camera = Some(build_camera(ctx, obj)?),
             "integrator" if integrator.is_some() => return Err(ctx.err(c, "only one <integrator> is allowed")),
@@ -104,21 +107,37 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
     };
     // Mitsuba 3 scene.cpp: a scene without an integrator uses "path" with its defaults.
     let integrator = integrator.unwrap_or_default();
-    Ok(SceneDesc { shapes, bsdfs: b.bsdfs, point_lights, camera, integrator })
+    Ok(SceneDesc { shapes, bsdfs: b.bsdfs, point_lights, directional_lights, camera, integrator })
 }
 
-/// A top-level `<emitter type="point">`.
-fn point_light<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<PointLightDesc> {
+/// A top-level emitter.
+enum Emitter {
+    Point(PointLightDesc),
+    Directional(DirectionalLightDesc),
+}
+
+/// A top-level `<emitter type="point">`, `"spot"` or `"directional"`.
+fn emitter<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<Emitter> {
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
     match p.ty.as_str() {
         "point" => {}
+        "spot" => {
+            let (position, intensity, spot) = crate::light::spot::build(&p)?;
+            return Ok(Emitter::Point(PointLightDesc { position, intensity, spot: Some(spot), loc: ctx.loc(obj.at) }));
+        }
+        "directional" => {
+            let (direction, irradiance) = crate::light::directional::build(&p)?;
+            return Ok(Emitter::Directional(DirectionalLightDesc { direction, irradiance, loc: ctx.loc(obj.at) }));
+        }
         "area" => return Err(ctx.err(obj.node, "an area emitter must be nested inside a <shape>")),
         other => {
             return Err(ctx.attr_err(
                 obj.node,
                 "type",
-                format!("unsupported emitter type \"{other}\"; expected \"point\" (or \"area\" inside a shape)"),
+                format!(
+                "unsupported emitter type \"{other}\"; expected point, spot or directional (or area inside a shape)"
+            ),
             ))
         }
     }
@@ -131,5 +150,5 @@ fn point_light<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<PointLight
         (None, None) => Vec3::ZERO,
     };
     p.finish(&["intensity", "position", "to_world"])?;
-    Ok(PointLightDesc { position, intensity, loc: ctx.loc(obj.at) })
+    Ok(Emitter::Point(PointLightDesc { position, intensity, spot: None, loc: ctx.loc(obj.at) }))
 }

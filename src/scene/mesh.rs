@@ -46,6 +46,32 @@ pub(crate) fn disk() -> TriangleMesh {
     TriangleMesh { positions, indices, normals: None }
 }
 
+/// Segments around a tessellated `cylinder`: the polygon lies within `1 - cos(pi / 512)`, 1.9e-5 of the
+/// radius, of the circle, and the radial vertex normals are exact.
+const CYLINDER_SEGMENTS: u32 = 512;
+
+/// Mitsuba's `cylinder` in its local frame: the open tube of radius 1 from z = 0 to z = 1, wound and with
+/// vertex normals facing outwards.
+pub(crate) fn cylinder() -> TriangleMesh {
+    let n = CYLINDER_SEGMENTS;
+    let mut positions = Vec::with_capacity(2 * n as usize);
+    let mut normals = Vec::with_capacity(2 * n as usize);
+    for i in 0..n {
+        let phi = std::f64::consts::TAU * i as f64 / n as f64;
+        let (s, c) = (phi.sin() as f32, phi.cos() as f32);
+        positions.extend([Vec3::new(c, s, 0.0), Vec3::new(c, s, 1.0)]);
+        normals.extend([Vec3::new(c, s, 0.0); 2]);
+    }
+    let indices = (0..n)
+        .flat_map(|i| {
+            let j = (i + 1) % n;
+            let (b0, t0, b1, t1) = (2 * i, 2 * i + 1, 2 * j, 2 * j + 1);
+            [[b0, b1, t1], [b0, t1, t0]]
+        })
+        .collect();
+    TriangleMesh { positions, indices, normals: Some(normals) }
+}
+
 /// Applies `m` to positions and its inverse transpose to normals (renormalised).
 pub(crate) fn transform_mesh(mesh: &mut TriangleMesh, m: &DMat4) {
     for p in &mut mesh.positions {

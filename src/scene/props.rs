@@ -5,6 +5,7 @@ use super::error::Result;
 use super::transform::parse_transform;
 use super::values::{parse_bool, parse_f32, parse_int, parse_list};
 use super::xml::Ctx;
+use crate::color::{spectrum_to_srgb, SpectrumKind};
 use glam::{DMat4, Vec3};
 use roxmltree::Node;
 use std::cell::Cell;
@@ -163,7 +164,8 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
         }
     }
 
-    /// A colour: `<rgb>` (linear), single-valued `<spectrum>` or `<float>` (both grey); each channel checked by `ok`.
+    /// A colour: `<rgb>` (linear, one value or three), `<spectrum>` (see [`Props::spectrum`]) or `<float>`
+    /// (grey); each channel checked by `ok`.
     pub fn color(&self, name: &str, default: Rgb, ok: impl Fn(f32) -> bool, range: &str) -> Result<Rgb> {
         let Some(n) = self.get(name, &["rgb", "spectrum", "float"])? else { return Ok(default) };
         let c = match n.tag_name().name() {
@@ -173,17 +175,60 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
                 &[r, g, b] => Ok(Vec3::new(r, g, b)),
                 other => Err(format!("expected one or three numbers, found {} in \"{s}\"", other.len())),
             })?,
-            "spectrum" => Vec3::splat(self.value(n, |s| {
-                parse_f32(s).map_err(|_| {
-                    format!("expected a single grey value (wavelength:value spectra are not supported), found \"{s}\"")
-                })
-            })?),
+            "spectrum" => self.spectrum(n, name)?,
             _ => Vec3::splat(self.value(n, parse_f32)?),
         };
         if !c.to_array().into_iter().all(&ok) {
             return Err(self.ctx.attr_err(n, "value", format!("`{name}` must be {range} in every channel, found {c}")));
         }
         Ok(c)
+    }
+
+    /// A `<spectrum>` as Mitsuba 3 reads it in RGB mode: one value (grey), `wavelength:value` pairs, or the
+    /// `filename` of a `.spd` file of such pairs (one per line); emitted radiance and the unbounded
+    /// `eta`, `k`, `int_ior`, `ext_ior` are integrated without the D65 weighting of reflectances.
+    fn spectrum(&self, n: Node<'a, 'i>, name: &str) -> Result<Rgb> {
+        let ctx = self.ctx;
+        ctx.check_attrs(n, &["name", "value", "filename"])?;
+        let (value, file) = (ctx.attr(n, "value")?, ctx.attr(n, "filename")?);
+        let (text, attr) = match (value, file) {
+            (Some(v), None) => (v, "value"),
+            (None, Some(f)) => {
+                let path = ctx.resolve(&f);
+                let text = std::fs::read_to_string(&path)
+                    .map_err(|e| ctx.attr_err(n, "filename", format!("cannot read spectrum file \"{f}\": {e}")))?;
+                let pairs: Vec<String> = text
+                    .lines()
+                    .map(|l| l.split('#').next().unwrap_or("").trim())
+                    .filter(|l| !l.is_empty())
+                    .map(|l| l.split_whitespace().collect::<Vec<_>>().join(":"))
+                    .collect();
+                (pairs.join(" "), "filename")
+            }
+            _ => return Err(ctx.err(n, "<spectrum> needs either `value` or `filename`")),
+        };
+        let bad = |m: String| ctx.attr_err(n, attr, format!("`{name}`: {m}"));
+        if !text.contains(':') {
+            return Ok(Vec3::splat(parse_f32(&text).map_err(bad)?));
+        }
+        let (mut wavelengths, mut values) = (Vec::new(), Vec::new());
+        for token in text.split(|c: char| c == ',' || c.is_whitespace()).filter(|t| !t.is_empty()) {
+            let Some((w, v)) = token.split_once(':') else {
+                return Err(bad(format!("expected wavelength:value pairs, found \"{token}\"")));
+            };
+            let (w, v) = (parse_f32(w).map_err(bad)?, parse_f32(v).map_err(bad)?);
+            if wavelengths.last().is_some_and(|&last| w <= last) {
+                return Err(bad("wavelengths must increase".into()));
+            }
+            wavelengths.push(w);
+            values.push(v);
+        }
+        if wavelengths.len() < 2 {
+            return Err(bad("a spectrum needs at least two wavelength:value pairs".into()));
+        }
+        let unbounded = self.node.has_tag_name("emitter") || matches!(name, "eta" | "k" | "int_ior" | "ext_ior");
+        let kind = if unbounded { SpectrumKind::Unbounded } else { SpectrumKind::Reflectance };
+        Ok(spectrum_to_srgb(&wavelengths, &values, kind))
     }
 
     /// A `<point>` or `<vector>`: `value="x, y, z"` (or one value for all three) or `x`, `y`, `z` attributes,

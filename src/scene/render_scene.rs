@@ -5,7 +5,7 @@ use crate::accel::{self, Accel, AccelError, Backend, BuildHints, BuildQuality};
 use crate::bsdf::{build_bsdf, Bsdf, Lobes};
 use crate::camera::Camera;
 use crate::geometry::{Aabb, Geometry, Hit, Ray, Shape, SurfacePoint};
-use crate::light::{Light, LightSet};
+use crate::light::{Directional, Light, LightSet};
 use crate::skip::{SkipKind, SkipSet};
 use std::time::{Duration, Instant};
 
@@ -91,7 +91,18 @@ impl RenderScene {
             });
             shapes.push(ShapeInfo { bsdf: s.bsdf as u32, light, flip: s.flip_normals });
         }
-        lights.extend(desc.point_lights.iter().map(|p| Light::Point { position: p.position, intensity: p.intensity }));
+        lights.extend(desc.point_lights.iter().map(|p| Light::Point {
+            position: p.position,
+            intensity: p.intensity,
+            spot: p.spot,
+        }));
+        let scene_bounds = geometry.bounds();
+        let (centre, radius) = (scene_bounds.center(), 0.5 * scene_bounds.extent().length());
+        lights.extend(
+            desc.directional_lights
+                .iter()
+                .map(|d| Light::Directional(Directional::new(d.direction, d.irradiance, centre, radius))),
+        );
         let lights = LightSet::new(lights);
         let lights = if no_skip.contains(SkipKind::LightSelection) { lights.without_shortcut() } else { lights };
         let bounds = geometry.bounds();
@@ -152,6 +163,7 @@ impl RenderScene {
             .map(|l| match l {
                 Light::Area { radiance, .. } => radiance.max_element(),
                 Light::Point { intensity, .. } => intensity.max_element() / (0.01 * diag).powi(2),
+                Light::Directional(d) => d.irradiance.max_element(),
             })
             .filter(|v| v.is_finite())
             .fold(0.0f32, f32::max)

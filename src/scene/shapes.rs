@@ -1,11 +1,14 @@
-//! Shape plugins: rectangle, cube, disk, sphere and obj, each with its optional BSDF and area emitter.
+//! Shape plugins: rectangle, cube, disk, sphere and the mesh files (obj, ply, serialized), each with its
+//! optional BSDF and area emitter.
 
 use super::desc::{AreaEmitterDesc, ShapeDesc};
 use super::error::Result;
 use super::loader::Builder;
-use super::mesh::{cube, disk, flip, transform_mesh, vertex_normals};
+use super::mesh::{cube, cylinder, disk, flip, transform_mesh, vertex_normals};
 use super::obj::read_obj;
+use super::ply::read_ply;
 use super::props::{Obj, Props};
+use super::serialized::read_serialized;
 use crate::geometry::{Quad, Shape, Sphere};
 use glam::{DMat3, DMat4, DVec3, Vec3};
 
@@ -47,6 +50,34 @@ pub(crate) fn build_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>)
             }
             (Shape::Mesh(mesh), &["to_world", "flip_normals"])
         }
+        "cylinder" => {
+            // Mitsuba 3 cylinder.cpp: p0 (0, 0, 0), p1 (0, 0, 1), radius 1; an open tube, tessellated here.
+            let p0 = p.point("p0")?.map_or(Vec3::ZERO, |(v, _)| v).as_dvec3();
+            let p1 = p.point("p1")?.map_or(Vec3::Z, |(v, _)| v).as_dvec3();
+            let radius = p.float_in("radius", 1.0, |r| r > 0.0, "positive")? as f64;
+            let axis = p1 - p0;
+            if !(axis.length() > 0.0) {
+                return Err(ctx.err(obj.node, "the cylinder's `p0` and `p1` coincide"));
+            }
+            let z = axis.normalize();
+            let x = z.any_orthonormal_vector();
+            let frame = DMat4::from_cols(
+                (x * radius).extend(0.0),
+                (z.cross(x) * radius).extend(0.0),
+                axis.extend(0.0),
+                p0.extend(1.0),
+            );
+            let mut mesh = cylinder();
+            transform_mesh(&mut mesh, &(m * frame));
+            if det < 0.0 {
+                // A mirror reverses the winding; the tube stays facing outwards, as its normals do.
+                mesh.indices.iter_mut().for_each(|t| t.swap(1, 2));
+            }
+            if flip_normals {
+                flip(&mut mesh);
+            }
+            (Shape::Mesh(mesh), &["p0", "p1", "radius", "to_world", "flip_normals"])
+        }
         "sphere" => {
             // Mitsuba 3 sphere.cpp: to_world * translate(center) * scale(radius), center 0 and radius 1 by default.
             let center = p.point("center")?.map_or(Vec3::ZERO, |(c, _)| c);
@@ -66,50 +97,14 @@ pub(crate) fn build_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>)
             let s = Sphere { center: full.transform_point3(DVec3::ZERO).as_vec3(), radius: r as f32 };
             (Shape::Sphere(s), &["center", "radius", "to_world", "flip_normals"])
         }
-        "obj" => {
-            let Some((file, fnode)) = p.string("filename")? else {
-                return Err(ctx.err(obj.node, "an obj shape needs <string name=\"filename\">"));
-            };
-            let face_normals = p.bool_or("face_normals", false)?;
-            let _ = p.bool_or("flip_tex_coords", true)?;
-            let path = ctx.resolve(&file);
-            let mut mesh = read_obj(&path).map_err(|msg| ctx.attr_err(fnode, "value", msg))?;
-            if face_normals {
-                mesh.normals = None;
-            }
-            transform_mesh(&mut mesh, &m);
-            if !mesh.positions.iter().all(|p| p.is_finite()) {
-                return Err(ctx.attr_err(
-                    fnode,
-                    "value",
-                    format!("mesh \"{file}\" has vertices that are not finite after `to_world`"),
-                ));
-            }
-            if let Some(n) = &mesh.normals {
-                if n.iter().any(|n| *n == Vec3::ZERO || !n.is_finite()) {
-                    return Err(ctx.attr_err(
-                        fnode,
-                        "value",
-                        format!("mesh \"{file}\" has a zero or invalid vertex normal"),
-                    ));
-                }
-            }
-            if !face_normals && mesh.normals.is_none() {
-                mesh.normals = Some(vertex_normals(&mesh.positions, &mesh.indices));
-            }
-            if flip_normals {
-                flip(&mut mesh);
-            }
-            (Shape::Mesh(mesh), &["filename", "face_normals", "flip_normals", "flip_tex_coords", "to_world"])
-        }
-        "ply" => {
-            return Err(ctx.attr_err(obj.node, "type", "PLY meshes are not supported yet; convert the mesh to OBJ"))
-        }
+        "obj" | "ply" | "serialized" => (Shape::Mesh(mesh_file(&p, &m)?), MESH_FILE_PARAMS),
         other => {
             return Err(ctx.attr_err(
                 obj.node,
                 "type",
-                format!("unsupported shape type \"{other}\"; expected rectangle, cube, disk, sphere or obj"),
+                format!(
+                "unsupported shape type \"{other}\"; expected rectangle, cube, disk, sphere, obj, ply or serialized"
+            ),
             ))
         }
     };
@@ -123,6 +118,53 @@ pub(crate) fn build_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>)
     };
     p.finish(accepted)?;
     Ok(ShapeDesc { shape, bsdf, emitter, flip_normals: sphere_flip, loc: ctx.loc(obj.at) })
+}
+
+/// Parameters of the mesh-file shapes (`shape_index` only for `serialized`).
+const MESH_FILE_PARAMS: &[&str] =
+    &["filename", "face_normals", "flip_normals", "flip_tex_coords", "shape_index", "to_world"];
+
+/// `obj`, `ply` and `serialized` (Mitsuba 3: `filename`, `face_normals` false, `flip_tex_coords` true,
+/// `shape_index` 0): the mesh in world space, with vertex normals computed where the file has none.
+fn mesh_file(p: &Props, m: &DMat4) -> Result<crate::geometry::TriangleMesh> {
+    let ctx = p.ctx;
+    let Some((file, fnode)) = p.string("filename")? else {
+        return Err(ctx.err(p.node, format!("a {} shape needs <string name=\"filename\">", p.ty)));
+    };
+    let face_normals = p.bool_or("face_normals", false)?;
+    let flip_normals = p.bool_or("flip_normals", false)?;
+    // Texture coordinates are not used yet, so their orientation does not matter.
+    let _ = p.bool_or("flip_tex_coords", true)?;
+    let path = ctx.resolve(&file);
+    let read = match p.ty.as_str() {
+        "obj" => read_obj(&path),
+        "ply" => read_ply(&path),
+        _ => {
+            let index = p.int_in("shape_index", 0, 0, u32::MAX as i64)? as u32;
+            read_serialized(&path, index)
+        }
+    };
+    let mut mesh = read.map_err(|msg| ctx.attr_err(fnode, "value", msg))?;
+    if face_normals {
+        mesh.normals = None;
+    }
+    transform_mesh(&mut mesh, m);
+    if !mesh.positions.iter().all(|p| p.is_finite()) {
+        let msg = format!("mesh \"{file}\" has vertices that are not finite after `to_world`");
+        return Err(ctx.attr_err(fnode, "value", msg));
+    }
+    if let Some(n) = &mesh.normals {
+        if n.iter().any(|n| *n == Vec3::ZERO || !n.is_finite()) {
+            return Err(ctx.attr_err(fnode, "value", format!("mesh \"{file}\" has a zero or invalid vertex normal")));
+        }
+    }
+    if !face_normals && mesh.normals.is_none() {
+        mesh.normals = Some(vertex_normals(&mesh.positions, &mesh.indices));
+    }
+    if flip_normals {
+        flip(&mut mesh);
+    }
+    Ok(mesh)
 }
 
 /// An `<emitter type="area">` nested in a shape. Besides Mitsuba's `radiance`, caustic accepts `flux`, the

@@ -1,0 +1,299 @@
+//! Stanford PLY meshes (ASCII and binary of either byte order), as Mitsuba 3's `ply` reads them: vertex
+//! positions, optional normals (`nx`, `ny`, `nz`) and texture coordinates (`u`/`v`, `s`/`t` or
+//! `texture_u`/`texture_v`, read and not used until textures are), and polygonal faces (`vertex_indices`
+//! or `vertex_index`), split into triangle fans. Other elements and properties are skipped.
+
+use crate::geometry::TriangleMesh;
+use glam::Vec3;
+use std::path::Path;
+
+/// A scalar type of the format.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Scalar {
+    I8,
+    U8,
+    I16,
+    U16,
+    I32,
+    U32,
+    F32,
+    F64,
+}
+
+impl Scalar {
+    fn parse(s: &str) -> Option<Self> {
+        Some(match s {
+            "char" | "int8" => Scalar::I8,
+            "uchar" | "uint8" => Scalar::U8,
+            "short" | "int16" => Scalar::I16,
+            "ushort" | "uint16" => Scalar::U16,
+            "int" | "int32" => Scalar::I32,
+            "uint" | "uint32" => Scalar::U32,
+            "float" | "float32" => Scalar::F32,
+            "double" | "float64" => Scalar::F64,
+            _ => return None,
+        })
+    }
+
+    fn size(self) -> usize {
+        match self {
+            Scalar::I8 | Scalar::U8 => 1,
+            Scalar::I16 | Scalar::U16 => 2,
+            Scalar::I32 | Scalar::U32 | Scalar::F32 => 4,
+            Scalar::F64 => 8,
+        }
+    }
+}
+
+/// One property of an element: a scalar, or a list with its count type.
+#[derive(Clone, Debug)]
+struct Property {
+    name: String,
+    ty: Scalar,
+    list_count: Option<Scalar>,
+}
+
+#[derive(Clone, Debug)]
+struct Element {
+    name: String,
+    count: usize,
+    props: Vec<Property>,
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum Format {
+    Ascii,
+    Little,
+    Big,
+}
+
+/// Where the values of an element's rows come from.
+struct Reader<'a> {
+    format: Format,
+    bytes: &'a [u8],
+    pos: usize,
+    tokens: std::str::SplitAsciiWhitespace<'a>,
+}
+
+impl Reader<'_> {
+    fn value(&mut self, ty: Scalar) -> Result<f64, String> {
+        if self.format == Format::Ascii {
+            let t = self.tokens.next().ok_or("the file ends before its elements do")?;
+            return t.parse::<f64>().map_err(|_| format!("expected a number, found \"{t}\""));
+        }
+        let n = ty.size();
+        let raw = self.bytes.get(self.pos..self.pos + n).ok_or("the file ends before its elements do")?;
+        self.pos += n;
+        let mut b = [0u8; 8];
+        b[..n].copy_from_slice(raw);
+        if self.format == Format::Big {
+            b[..n].reverse();
+        }
+        Ok(match ty {
+            Scalar::I8 => b[0] as i8 as f64,
+            Scalar::U8 => b[0] as f64,
+            Scalar::I16 => i16::from_le_bytes([b[0], b[1]]) as f64,
+            Scalar::U16 => u16::from_le_bytes([b[0], b[1]]) as f64,
+            Scalar::I32 => i32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
+            Scalar::U32 => u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
+            Scalar::F32 => f32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
+            Scalar::F64 => f64::from_le_bytes(b),
+        })
+    }
+}
+
+/// Reads a PLY file in object space; normals as stored (if any).
+pub(crate) fn read_ply(path: &Path) -> Result<TriangleMesh, String> {
+    let name = path.display();
+    let bytes = std::fs::read(path).map_err(|e| format!("cannot read mesh file \"{name}\": {e}"))?;
+    parse(&bytes).map_err(|m| format!("PLY file \"{name}\": {m}"))
+}
+
+/// The largest element count accepted (a guard against absurd headers before allocating).
+const MAX_COUNT: usize = 1 << 31;
+
+fn parse(bytes: &[u8]) -> Result<TriangleMesh, String> {
+    let end = find(bytes, b"end_header").ok_or("not a PLY file (no end_header)")?;
+    let header = std::str::from_utf8(&bytes[..end]).map_err(|_| "the header is not text")?;
+    let mut body = end + b"end_header".len();
+    // The header ends with its line's end: "\n" or "\r\n".
+    if bytes.get(body) == Some(&b'\r') {
+        body += 1;
+    }
+    if bytes.get(body) == Some(&b'\n') {
+        body += 1;
+    }
+    let mut lines = header.lines();
+    if lines.next().map(str::trim) != Some("ply") {
+        return Err("not a PLY file (it does not start with \"ply\")".into());
+    }
+    let mut format = None;
+    let mut elements: Vec<Element> = Vec::new();
+    for line in lines {
+        let words: Vec<&str> = line.split_whitespace().collect();
+        match words.as_slice() {
+            [] | ["comment", ..] | ["obj_info", ..] => {}
+            ["format", f, _version] => {
+                format = Some(match *f {
+                    "ascii" => Format::Ascii,
+                    "binary_little_endian" => Format::Little,
+                    "binary_big_endian" => Format::Big,
+                    other => return Err(format!("unknown format \"{other}\"")),
+                })
+            }
+            ["element", n, count] => {
+                let count: usize = count.parse().map_err(|_| format!("bad element count \"{count}\""))?;
+                if count > MAX_COUNT {
+                    return Err(format!("element \"{n}\" has {count} rows, more than {MAX_COUNT}"));
+                }
+                elements.push(Element { name: n.to_string(), count, props: Vec::new() });
+            }
+            ["property", "list", c, t, n] => {
+                let (Some(c), Some(t)) = (Scalar::parse(c), Scalar::parse(t)) else {
+                    return Err(format!("unknown property type in \"{line}\""));
+                };
+                let e = elements.last_mut().ok_or("a property before any element")?;
+                e.props.push(Property { name: n.to_string(), ty: t, list_count: Some(c) });
+            }
+            ["property", t, n] => {
+                let t = Scalar::parse(t).ok_or_else(|| format!("unknown property type in \"{line}\""))?;
+                let e = elements.last_mut().ok_or("a property before any element")?;
+                e.props.push(Property { name: n.to_string(), ty: t, list_count: None });
+            }
+            _ => return Err(format!("unexpected header line \"{line}\"")),
+        }
+    }
+    let format = format.ok_or("the header has no format line")?;
+    let text = if format == Format::Ascii {
+        std::str::from_utf8(&bytes[body..]).map_err(|_| "the ASCII body is not text")?
+    } else {
+        ""
+    };
+    let mut r = Reader { format, bytes, pos: body, tokens: text.split_ascii_whitespace() };
+    let mut mesh = TriangleMesh::default();
+    let mut normals = Vec::new();
+    let mut faces: Vec<Vec<u32>> = Vec::new();
+    for e in &elements {
+        let find_prop = |names: &[&str]| e.props.iter().position(|p| names.contains(&p.name.as_str()));
+        let xyz = [find_prop(&["x"]), find_prop(&["y"]), find_prop(&["z"])];
+        let nxyz = [find_prop(&["nx"]), find_prop(&["ny"]), find_prop(&["nz"])];
+        let face_list = find_prop(&["vertex_indices", "vertex_index"]);
+        let is_vertex = e.name == "vertex";
+        let is_face = e.name == "face";
+        if is_vertex && xyz.iter().any(Option::is_none) {
+            return Err("the vertex element lacks x, y or z".into());
+        }
+        if is_face && face_list.is_none() {
+            return Err("the face element lacks vertex_indices".into());
+        }
+        let with_normals = is_vertex && nxyz.iter().all(Option::is_some);
+        let mut row = vec![0.0f64; e.props.len()];
+        for _ in 0..e.count {
+            for (i, p) in e.props.iter().enumerate() {
+                match p.list_count {
+                    None => row[i] = r.value(p.ty)?,
+                    Some(c) => {
+                        let n = r.value(c)?;
+                        if !(0.0..=1e6).contains(&n) || n.fract() != 0.0 {
+                            return Err(format!("bad list length {n}"));
+                        }
+                        let mut list = Vec::with_capacity(n as usize);
+                        for _ in 0..n as usize {
+                            list.push(r.value(p.ty)?);
+                        }
+                        if is_face && Some(i) == face_list {
+                            let mut idx = Vec::with_capacity(list.len());
+                            for v in list {
+                                if v < 0.0 || v.fract() != 0.0 || v > u32::MAX as f64 {
+                                    return Err(format!("face refers to vertex {v}"));
+                                }
+                                idx.push(v as u32);
+                            }
+                            faces.push(idx);
+                        }
+                    }
+                }
+            }
+            if is_vertex {
+                let v = |k: [Option<usize>; 3]| {
+                    Vec3::new(row[k[0].unwrap()] as f32, row[k[1].unwrap()] as f32, row[k[2].unwrap()] as f32)
+                };
+                mesh.positions.push(v(xyz));
+                if with_normals {
+                    normals.push(v(nxyz));
+                }
+            }
+        }
+    }
+    let n = mesh.positions.len() as u32;
+    for f in &faces {
+        if f.len() < 3 {
+            return Err(format!("a face needs at least three vertices, found {}", f.len()));
+        }
+        if let Some(&bad) = f.iter().find(|&&i| i >= n) {
+            return Err(format!("face refers to vertex {bad}, but only {n} are defined"));
+        }
+        for k in 1..f.len() - 1 {
+            mesh.indices.push([f[0], f[k], f[k + 1]]);
+        }
+    }
+    if mesh.indices.is_empty() {
+        return Err("the mesh has no faces".into());
+    }
+    if !normals.is_empty() {
+        mesh.normals = Some(normals);
+    }
+    Ok(mesh)
+}
+
+fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
+    hay.windows(needle.len()).take(1 << 16).position(|w| w == needle)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse;
+
+    const QUAD: &str = "ply\nformat ascii 1.0\ncomment a unit square\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nproperty float nx\nproperty float ny\nproperty float nz\nproperty float u\nproperty float v\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0 0 0 1 0 0\n1 0 0 0 0 1 1 0\n1 1 0 0 0 1 1 1\n0 1 0 0 0 1 0 1\n4 0 1 2 3\n";
+
+    #[test]
+    fn ascii_polygons_become_triangle_fans() {
+        let m = parse(QUAD.as_bytes()).unwrap();
+        assert_eq!(m.positions.len(), 4);
+        assert_eq!(m.indices, vec![[0, 1, 2], [0, 2, 3]]);
+        assert_eq!(m.normals.unwrap()[2], glam::Vec3::Z);
+    }
+
+    #[test]
+    fn binary_files_of_both_byte_orders_read_alike() {
+        for (fmt, big) in [("binary_little_endian", false), ("binary_big_endian", true)] {
+            let mut b = format!("ply\nformat {fmt} 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar uint vertex_indices\nend_header\n").into_bytes();
+            for v in [0.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 2.0, 0.0] {
+                b.extend(if big { v.to_be_bytes() } else { v.to_le_bytes() });
+            }
+            b.push(3);
+            for i in [0u32, 1, 2] {
+                b.extend(if big { i.to_be_bytes() } else { i.to_le_bytes() });
+            }
+            let m = parse(&b).unwrap();
+            assert_eq!(m.positions[2], glam::Vec3::new(0.0, 2.0, 0.0), "{fmt}");
+            assert_eq!(m.indices, vec![[0, 1, 2]]);
+            assert!(m.normals.is_none());
+        }
+    }
+
+    #[test]
+    fn bad_files_are_errors() {
+        let truncated = &QUAD[..QUAD.len() - 6];
+        for (text, want) in [
+            ("solid\n", "not a PLY file"),
+            (truncated, "ends before"),
+            (&QUAD.replace("4 0 1 2 3", "4 0 1 2 9"), "refers to vertex 9"),
+            (&QUAD.replace("4 0 1 2 3", "2 0 1"), "at least three"),
+            (&QUAD.replace("format ascii", "format weird"), "unknown format"),
+        ] {
+            let e = parse(text.as_bytes()).unwrap_err();
+            assert!(e.contains(want), "{e}");
+        }
+    }
+}
