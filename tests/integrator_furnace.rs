@@ -4,7 +4,7 @@
 mod common;
 use caustic::accel::Backend;
 use caustic::scene::builtin::furnace;
-use caustic::scene::desc::{DirectionalLightDesc, FiveTermDesc, IntegratorDesc, Rgb, SourceLoc};
+use caustic::scene::desc::{DirectionalLightDesc, EnvironmentDesc, FiveTermDesc, IntegratorDesc, Rgb, SourceLoc};
 use common::{image_mean, render_desc};
 use glam::Vec3;
 
@@ -89,6 +89,28 @@ fn a_distant_light_lights_a_plane_by_lamberts_law() {
         let m = image_mean(&render_desc(&desc, Backend::Brute, 4, 3));
         for c in 0..3 {
             assert!((m[c] - expected).abs() < 1e-4 * expected, "{integrator:?}: {} vs {expected}", m[c]);
+        }
+    }
+}
+
+/// A constant environment of radiance L over a Lambertian plane of albedo 0.5: the plane sees the sky over
+/// its whole hemisphere, so every integrator finds `0.5 L` on it (and L where the camera sees the sky).
+#[test]
+fn a_constant_environment_lights_a_plane_with_its_albedo() {
+    let mut desc = caustic::scene::builtin::point_over_plane(1.0, Rgb::ZERO, 50.0);
+    desc.point_lights.clear();
+    desc.environment = Some(EnvironmentDesc { radiance: Rgb::splat(0.8), loc: SourceLoc::default() });
+    for integrator in [
+        IntegratorDesc::path(-1, 5),
+        IntegratorDesc::Direct { emitter_samples: 1, bsdf_samples: 1, hide_emitters: false },
+        IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+    ] {
+        desc.integrator = integrator.clone();
+        // 2048 samples in each of 64 pixels: the five-term's uniform light samples (half of them below the
+        // horizon) leave a relative standard error of 0.36%, the others less; the bound is four of it.
+        let m = image_mean(&render_desc(&desc, Backend::Brute, 2048, 5));
+        for c in 0..3 {
+            assert!((m[c] - 0.4).abs() < 0.015 * 0.4, "{integrator:?}: {} vs 0.4", m[c]);
         }
     }
 }

@@ -111,6 +111,7 @@ fn malformed_inputs_give_located_errors() {
         (scene("<include filename=\"§missing.xml\"/>"), "included file \"missing.xml\" not found"),
         (scene("<emitter type=\"spot\"><float name=\"beam_width\" value=\"§30\"/></emitter>"), "`beam_width` must be in [0, cutoff_angle] degrees"),
         (scene("<emitter type=\"§envmap\"/>"), "unsupported emitter type \"envmap\""),
+        (scene("<emitter type=\"constant\"/>\n§<emitter type=\"constant\"/>"), "only one environment emitter"),
         (sphere("<bsdf type=\"diffuse\"><spectrum name=\"reflectance\" value=\"§500:0.2, 450:0.3\"/></bsdf>"), "wavelengths must increase"),
         (sphere("<bsdf type=\"diffuse\"><spectrum name=\"reflectance\" value=\"§500:0.2\"/></bsdf>"), "at least two wavelength:value pairs"),
         (sphere("<bsdf type=\"diffuse\"><spectrum name=\"reflectance\" filename=\"§missing.spd\"/></bsdf>"), "cannot read spectrum file"),

@@ -225,6 +225,7 @@ fn light_summary(scene: &RenderScene) -> Vec<LightSummary> {
                     Light::Point { spot: Some(_), .. } => "spot",
                     Light::Area { .. } => "area",
                     Light::Directional(_) => "directional",
+                    Light::Environment(_) => "constant",
                 },
                 flux_rgb: p.to_array(),
                 flux: (p.x + p.y + p.z) / 3.0,

@@ -3,7 +3,7 @@
 //! heuristic over the two sample counts (Veach's thesis, section 9.2.4, with `n_i p_i` in place of `p_i`).
 //! Emitters seen by the camera ray count as they are (unless hidden).
 
-use super::nee::{light_pdf, sample_light};
+use super::nee::{escaped, light_pdf, sample_light};
 use super::{Integrator, Shading, Walker, ROLE_MAIN};
 use crate::accel::RayQuery;
 use crate::bsdf::{Lobes, Transport};
@@ -61,10 +61,23 @@ impl Integrator for DirectLighting {
     }
 
     fn shade(&self, w: &mut Walker<DirectState>, its: Option<Intersection>, out: &mut Shading<DirectState>) -> bool {
-        let Some(its) = its else { return false };
         let scene = out.scene;
-        let wo_world = -w.query.ray.d;
         let (frac_light, frac_bsdf) = self.fractions();
+        let Some(its) = its else {
+            if let Some((le, env_pdf)) = escaped(scene) {
+                match &w.state {
+                    DirectState::Camera(_) if !self.hide_emitters => out.add(0, le),
+                    DirectState::Camera(_) => {}
+                    DirectState::Bsdf { weight, pdf, .. } => {
+                        let mis =
+                            if *pdf > 0.0 { power_heuristic(*pdf * frac_bsdf, env_pdf * frac_light) } else { 1.0 };
+                        out.add(0, *weight * le * mis);
+                    }
+                }
+            }
+            return false;
+        };
+        let wo_world = -w.query.ray.d;
         let rng = match &mut w.state {
             DirectState::Bsdf { weight, pdf, from } => {
                 let le = scene.emitted(&its, wo_world);

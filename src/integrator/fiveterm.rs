@@ -370,7 +370,18 @@ impl Integrator for FiveTerm {
         its: Option<Intersection>,
         out: &mut Shading<FiveTermState>,
     ) -> bool {
-        let Some(its) = its else { return false };
+        let Some(its) = its else {
+            // The environment is emission at infinity: seen along the same paths as a surface's.
+            let Some((le, _)) = super::nee::escaped(out.scene) else { return false };
+            match w.state.stage {
+                Stage::Primary { .. } if self.on(1) => self.add(out, 0, w.state.throughput * le),
+                Stage::Indirect { depth, group, .. } if depth >= 2 && w.state.specular > 0 => {
+                    self.add(out, group as usize, w.state.weight * (w.state.throughput * le))
+                }
+                _ => {}
+            }
+            return false;
+        };
         let emitted = out.scene.emitted(&its, -w.query.ray.d);
         let v = Vertex::new(out.scene, its, &w.query.ray);
         match w.state.stage {

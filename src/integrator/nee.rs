@@ -3,9 +3,11 @@
 use crate::accel::RayQuery;
 use crate::light::Light;
 use crate::sampler::SampleStream;
+use crate::sampling::square_to_uniform_sphere;
 use crate::scene::desc::Rgb;
 use crate::scene::render_scene::{Intersection, RenderScene};
 use glam::Vec3;
+use std::f32::consts::PI;
 
 /// Random-stream tag of the shadow rays forced at vertices without a diffuse lobe
 /// (`--no-skip specular-shadow`).
@@ -50,6 +52,16 @@ pub fn sample_light(
         let sample = LightSample { wi, weight: d.irradiance / pmf, pdf: pmf, delta: true };
         return Some((sample, value, RayQuery::new(its.sp.spawn(wi), f32::INFINITY)));
     }
+    if let Light::Environment(e) = light {
+        let wi = square_to_uniform_sphere(u);
+        let value = f(wi);
+        if (value == Rgb::ZERO && !force) || e.radiance == Rgb::ZERO {
+            return None;
+        }
+        let pdf = pmf / (4.0 * PI);
+        let sample = LightSample { wi, weight: e.radiance / pdf, pdf, delta: false };
+        return Some((sample, value, RayQuery::new(its.sp.spawn(wi), f32::INFINITY)));
+    }
     let lp = light.sample_point(&scene.geometry, u_pick, u);
     let d = lp.p - its.sp.p;
     let dist2 = d.length_squared();
@@ -67,7 +79,7 @@ pub fn sample_light(
             (lp.emission / pdf, pdf, false)
         }
         Light::Point { .. } => (light.emitted_toward(&lp, -wi) / (dist2 * pmf), pmf, true),
-        Light::Directional(_) => unreachable!("distant lights return above"),
+        Light::Directional(_) | Light::Environment(_) => unreachable!("lights at infinity return above"),
     };
     if !(pdf > 0.0) || !pdf.is_finite() || weight == Rgb::ZERO {
         return None;
@@ -78,6 +90,13 @@ pub fn sample_light(
     }
     let (ray, t_max) = its.sp.spawn_to(lp.p, lp.p_err, lp.n);
     Some((LightSample { wi, weight, pdf, delta }, value, RayQuery::new(ray, t_max)))
+}
+
+/// The radiance a ray leaving the scene sees (the environment's), and the solid-angle pdf with which
+/// [`sample_light`] would have chosen its direction.
+pub fn escaped(scene: &RenderScene) -> Option<(Rgb, f32)> {
+    let (i, e) = scene.environment()?;
+    Some((e.radiance, scene.lights.pmf(i) / (4.0 * PI)))
 }
 
 /// Solid-angle pdf with which [`sample_light`] would choose the point `its` on an area light, seen from

@@ -2,7 +2,7 @@
 //! chapter 9), with Mitsuba 3's `max_depth` / `rr_depth` meaning: the reference for the five-term split.
 //! Vertices without a diffuse lobe trace no shadow ray (their BSDF is zero for any light direction).
 
-use super::nee::{light_pdf, sample_light, FORCED_SHADOW};
+use super::nee::{escaped, light_pdf, sample_light, FORCED_SHADOW};
 use super::{Integrator, Shading, Walker, ROLE_MAIN};
 use crate::accel::RayQuery;
 use crate::bsdf::{Lobes, Transport};
@@ -73,9 +73,18 @@ impl Integrator for PathTracer {
     }
 
     fn shade(&self, w: &mut Walker<PathState>, its: Option<Intersection>, out: &mut Shading<PathState>) -> bool {
-        let Some(its) = its else { return false };
         let scene = out.scene;
         let s = &mut w.state;
+        let Some(its) = its else {
+            // The environment, weighted against light sampling as emission found on a surface is.
+            if let Some((le, pdf)) = escaped(scene) {
+                if !(s.depth == 0 && self.hide_emitters) {
+                    let mis = if s.depth == 0 || s.prev_delta { 1.0 } else { power_heuristic(s.prev_pdf, pdf) };
+                    out.add(0, s.throughput * mis * le);
+                }
+            }
+            return false;
+        };
         let wo_world = -w.query.ray.d;
         // Emission found by BSDF sampling, weighted against light sampling.
         let le = scene.emitted(&its, wo_world);

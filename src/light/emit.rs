@@ -44,13 +44,22 @@ impl Light {
             Light::Point { spot: None, .. } => point.emission,
             Light::Point { spot: Some(s), .. } => point.emission * s.falloff(d),
             // A Dirac delta in direction: all of it along the light's direction, taken with density 1.
-            Light::Directional(_) => point.emission,
+            Light::Directional(_) | Light::Environment(_) => point.emission,
         }
     }
 
     /// A point uniform in area and a direction: cosine-distributed about the emitting normal for a
     /// Lambertian area light, uniform on the sphere for a point light.
     pub fn sample_emission(&self, geometry: &Geometry, u_pick: f32, u_pos: Vec2, u_dir: Vec2) -> EmissionSample {
+        if let Light::Environment(e) = self {
+            // A uniform direction, then a uniform point of the disk facing it.
+            let d = square_to_uniform_sphere(u_dir);
+            let disk = e.towards(d);
+            let p = disk.sample_disk(u_pos);
+            let point =
+                LightPoint { p, p_err: Vec3::ZERO, n: d, emission: e.radiance, pdf_area: 1.0 / disk.disk_area() };
+            return EmissionSample { point, d, pdf_dir: 1.0 / (4.0 * PI), emitted: e.radiance };
+        }
         let point = self.sample_point(geometry, u_pick, u_pos);
         let (d, pdf_dir) = match self {
             Light::Area { .. } => {
@@ -65,6 +74,7 @@ impl Light {
                 (d, 1.0 / (2.0 * PI * (1.0 - cos_max)))
             }
             Light::Directional(l) => (l.direction, 1.0),
+            Light::Environment(_) => unreachable!("environments return above"),
         };
         EmissionSample { point, d, pdf_dir, emitted: self.emitted_toward(&point, d) }
     }

@@ -4,11 +4,13 @@
 mod area;
 pub(crate) mod directional;
 mod emit;
+pub(crate) mod environment;
 pub(crate) mod spot;
 
 pub use area::AreaSampler;
 pub use directional::Directional;
 pub use emit::EmissionSample;
+pub use environment::Environment;
 pub use spot::Spot;
 
 use crate::geometry::{Geometry, Shape};
@@ -41,6 +43,8 @@ pub enum Light {
     },
     /// A distant light from one direction.
     Directional(Directional),
+    /// A constant environment.
+    Environment(Environment),
 }
 
 /// A point chosen on a light.
@@ -68,6 +72,7 @@ impl Light {
             Light::Point { intensity, spot: None, .. } => 4.0 * PI * *intensity,
             Light::Point { intensity, spot: Some(s), .. } => s.weighted_solid_angle() * *intensity,
             Light::Directional(d) => d.disk_area() * d.irradiance,
+            Light::Environment(e) => 4.0 * PI * e.towards(Vec3::Z).disk_area() * e.radiance,
         }
     }
 
@@ -86,6 +91,18 @@ impl Light {
             }
             Light::Point { position, intensity, .. } => {
                 LightPoint { p: *position, p_err: Vec3::ZERO, n: Vec3::ZERO, emission: *intensity, pdf_area: 1.0 }
+            }
+            // The centre of the disk facing a uniform direction, which is the point's normal.
+            Light::Environment(e) => {
+                let d = crate::sampling::square_to_uniform_sphere(u);
+                let disk = e.towards(d);
+                LightPoint {
+                    p: disk.plane_point(Vec2::ZERO),
+                    p_err: Vec3::ZERO,
+                    n: d,
+                    emission: e.radiance,
+                    pdf_area: 1.0 / disk.disk_area(),
+                }
             }
             Light::Directional(d) => LightPoint {
                 p: d.sample_disk(u),

@@ -126,6 +126,7 @@ impl Casters {
                     Light::Area { .. } => (offset_origin(lp.p, lp.p_err, lp.n, d), d),
                     Light::Point { .. } => (lp.p, d),
                     Light::Directional(l) => (l.upstream(q), l.direction),
+                    Light::Environment(e) => (e.towards(lp.n).upstream(q), lp.n),
                 };
                 if let Some(its) = scene.intersect(&Ray::new(o, d), f32::INFINITY) {
                     reached[its.hit.shape as usize] = true;
@@ -174,6 +175,12 @@ impl Casters {
         let (u_pos, u_cone, u_dir) = (rng.next_2d(), rng.next_1d(), rng.next_2d());
         if let Light::Directional(l) = light {
             return self.sample_distant(l, u_cone, u_dir);
+        }
+        if let Light::Environment(e) = light {
+            // A uniform direction, then the distant light along it.
+            let d = crate::sampling::square_to_uniform_sphere(u_pos);
+            let es = self.sample_distant(&e.towards(d), u_cone, u_dir)?;
+            return Some(EmissionSample { pdf_dir: 1.0 / (4.0 * std::f32::consts::PI), ..es });
         }
         let point = light.sample_point(&scene.geometry, u_pick, u_pos);
         let n = matches!(light, Light::Area { .. }).then_some(point.n);

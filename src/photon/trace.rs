@@ -213,7 +213,7 @@ fn trace_one(
     }
     let o = match light {
         Light::Area { .. } => offset_origin(es.point.p, es.point.p_err, es.point.n, es.d),
-        Light::Point { .. } | Light::Directional(_) => es.point.p,
+        Light::Point { .. } | Light::Directional(_) | Light::Environment(_) => es.point.p,
     };
     let mut ray = Ray::new(o, es.d);
     let mut beta = Rgb::ONE;

@@ -119,6 +119,15 @@ pub struct DirectionalLightDesc {
     pub loc: SourceLoc,
 }
 
+/// A constant environment (`constant`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnvironmentDesc {
+    /// Radiance from every direction.
+    pub radiance: Rgb,
+    /// Where it was declared.
+    pub loc: SourceLoc,
+}
+
 /// The window of the film that is rendered (Mitsuba's `crop_offset_x/y`, `crop_width/height`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Crop {
@@ -306,6 +315,8 @@ pub struct SceneDesc {
     pub point_lights: Vec<PointLightDesc>,
     /// Distant lights.
     pub directional_lights: Vec<DirectionalLightDesc>,
+    /// The environment, if any.
+    pub environment: Option<EnvironmentDesc>,
     /// The sensor.
     pub camera: CameraDesc,
     /// The integrator.

@@ -1,7 +1,7 @@
 //! Reading a whole Mitsuba 3 scene file: parameters, ids, top-level objects and the integrator default.
 
 use super::bsdf::build_bsdf;
-use super::desc::{BsdfDesc, DirectionalLightDesc, PointLightDesc, SceneDesc, SourceLoc};
+use super::desc::{BsdfDesc, DirectionalLightDesc, EnvironmentDesc, PointLightDesc, SceneDesc, SourceLoc};
 use super::error::{Result, SceneError};
 use super::integrator::build_integrator;
 use super::props::{Obj, Props};
@@ -71,6 +71,7 @@ fn load(text: String, path: &Path, defines: &[(String, String)]) -> Result<Scene
 fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
     let mut b = Builder { ctx, bsdfs: Vec::new(), by_node: HashMap::new(), default: None };
     let (mut shapes, mut point_lights, mut directional_lights) = (Vec::new(), Vec::new(), Vec::new());
+    let mut environment: Option<EnvironmentDesc> = None;
     let (mut camera, mut integrator) = (None, None);
     for c in ctx.children(root) {
         if c.is_text() && c.text().is_some_and(|t| !t.trim().is_empty()) {
@@ -89,6 +90,10 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
             "emitter" => match emitter(ctx, obj)? {
                 Emitter::Point(p) => point_lights.push(p),
                 Emitter::Directional(d) => directional_lights.push(d),
+                Emitter::Environment(_) if environment.is_some() => {
+                    return Err(ctx.err(c, "a scene can have only one environment emitter (as in Mitsuba 3)"))
+                }
+                Emitter::Environment(e) => environment = Some(e),
             },
             "sensor" if camera.is_some() => return Err(ctx.err(c, "only one <sensor> is supported")),
             "sensor" => camera = Some(build_camera(ctx, obj)?),
@@ -107,16 +112,17 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
     };
     // Mitsuba 3 scene.cpp: a scene without an integrator uses "path" with its defaults.
     let integrator = integrator.unwrap_or_default();
-    Ok(SceneDesc { shapes, bsdfs: b.bsdfs, point_lights, directional_lights, camera, integrator })
+    Ok(SceneDesc { shapes, bsdfs: b.bsdfs, point_lights, directional_lights, environment, camera, integrator })
 }
 
 /// A top-level emitter.
 enum Emitter {
     Point(PointLightDesc),
     Directional(DirectionalLightDesc),
+    Environment(EnvironmentDesc),
 }
 
-/// A top-level `<emitter type="point">`, `"spot"` or `"directional"`.
+/// A top-level `<emitter type="point">`, `"spot"`, `"directional"` or `"constant"`.
 fn emitter<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<Emitter> {
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
@@ -125,6 +131,10 @@ fn emitter<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<Emitter> {
         "spot" => {
             let (position, intensity, spot) = crate::light::spot::build(&p)?;
             return Ok(Emitter::Point(PointLightDesc { position, intensity, spot: Some(spot), loc: ctx.loc(obj.at) }));
+        }
+        "constant" => {
+            let radiance = crate::light::environment::build(&p)?;
+            return Ok(Emitter::Environment(EnvironmentDesc { radiance, loc: ctx.loc(obj.at) }));
         }
         "directional" => {
             let (direction, irradiance) = crate::light::directional::build(&p)?;
@@ -136,7 +146,7 @@ fn emitter<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<Emitter> {
                 obj.node,
                 "type",
                 format!(
-                "unsupported emitter type \"{other}\"; expected point, spot or directional (or area inside a shape)"
+                "unsupported emitter type \"{other}\"; expected point, spot, directional or constant (or area inside a shape)"
             ),
             ))
         }

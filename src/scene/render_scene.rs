@@ -5,7 +5,7 @@ use crate::accel::{self, Accel, AccelError, Backend, BuildHints, BuildQuality};
 use crate::bsdf::{build_bsdf, Bsdf, Lobes};
 use crate::camera::Camera;
 use crate::geometry::{Aabb, Geometry, Hit, Ray, Shape, SurfacePoint};
-use crate::light::{Directional, Light, LightSet};
+use crate::light::{Directional, Environment, Light, LightSet};
 use crate::skip::{SkipKind, SkipSet};
 use std::time::{Duration, Instant};
 
@@ -103,6 +103,13 @@ impl RenderScene {
                 .iter()
                 .map(|d| Light::Directional(Directional::new(d.direction, d.irradiance, centre, radius))),
         );
+        if let Some(e) = &desc.environment {
+            lights.push(Light::Environment(Environment {
+                radiance: e.radiance,
+                centre,
+                radius: radius.max(f32::MIN_POSITIVE),
+            }));
+        }
         let lights = LightSet::new(lights);
         let lights = if no_skip.contains(SkipKind::LightSelection) { lights.without_shortcut() } else { lights };
         let bounds = geometry.bounds();
@@ -156,6 +163,18 @@ impl RenderScene {
     /// The brightest emitted radiance or point intensity over the scene's size squared: the film's
     /// fixed-point reference.
     pub fn radiance_scale(&self) -> f32 {
+        self.radiance_scale_of_lights()
+    }
+
+    /// The environment light and its index, if the scene has one.
+    pub fn environment(&self) -> Option<(usize, &Environment)> {
+        self.lights.lights.iter().enumerate().find_map(|(i, l)| match l {
+            Light::Environment(e) => Some((i, e)),
+            _ => None,
+        })
+    }
+
+    fn radiance_scale_of_lights(&self) -> f32 {
         let diag = self.bounds.extent().length().max(f32::MIN_POSITIVE);
         self.lights
             .lights
@@ -164,6 +183,7 @@ impl RenderScene {
                 Light::Area { radiance, .. } => radiance.max_element(),
                 Light::Point { intensity, .. } => intensity.max_element() / (0.01 * diag).powi(2),
                 Light::Directional(d) => d.irradiance.max_element(),
+                Light::Environment(e) => e.radiance.max_element(),
             })
             .filter(|v| v.is_finite())
             .fold(0.0f32, f32::max)
