@@ -12,7 +12,7 @@ pub use orthographic::Orthographic;
 pub use perspective::Perspective;
 pub use thinlens::ThinLens;
 
-use crate::filter::Kernel;
+use crate::film::Reconstruction;
 use crate::geometry::Ray;
 use crate::sampler::SamplerKind;
 use crate::scene::desc::{CameraDesc, Crop};
@@ -200,10 +200,11 @@ pub struct Camera {
     pub height: u32,
     /// The window of the film that is rendered.
     pub crop: Crop,
-    /// The film's reconstruction filter.
-    pub filter: Arc<dyn Kernel>,
-    /// Whether samples are also taken in a ring of pixels around the crop window (`sample_border`).
-    sample_border: bool,
+    /// How the film reconstructs pixels from samples (its filter).
+    pub reconstruction: Reconstruction,
+    /// Width of the ring of pixels around the crop window in which samples are taken too: with the film's
+    /// `sample_border` and a filter wider than a pixel, Mitsuba's `ceil(radius - 1/2)`, else 0.
+    pub sample_border: u32,
     /// The channels of the output image.
     pub pixel_format: crate::scene::desc::PixelFormat,
     /// Samples per pixel (the sensor's `<sampler>`).
@@ -218,6 +219,9 @@ impl Camera {
     /// The camera a scene describes.
     pub fn new(d: &CameraDesc) -> Self {
         let f = &d.film;
+        let reconstruction = Reconstruction::of(&f.filter);
+        let splats = matches!(reconstruction, Reconstruction::Splat(_));
+        let sample_border = if f.sample_border && splats { (f.filter.radius() - 0.5).ceil() as u32 } else { 0 };
         Self {
             projection: d.projection.clone(),
             view: View {
@@ -229,24 +233,12 @@ impl Camera {
             width: f.width,
             height: f.height,
             crop: f.crop,
-            filter: f.filter.clone(),
-            sample_border: f.sample_border,
+            reconstruction,
+            sample_border,
             pixel_format: f.pixel_format,
             spp: d.spp,
             seed: d.seed,
             sampler: d.sampler,
-        }
-    }
-
-    /// Width of the ring of pixels around the crop window in which samples are taken too: with the film's
-    /// `sample_border` and a filter wider than a pixel, Mitsuba's `ceil(radius - 1/2)`.
-    pub fn sample_border(&self) -> u32 {
-        if self.sample_border
-            && !matches!(crate::film::Reconstruction::of(&self.filter), crate::film::Reconstruction::Box)
-        {
-            (self.filter.radius() - 0.5).ceil() as u32
-        } else {
-            0
         }
     }
 

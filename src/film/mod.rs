@@ -108,6 +108,9 @@ pub struct FilmTile {
     weights: Option<Vec<i64>>,
     alpha: Option<Vec<i64>>,
     reconstruction: Reconstruction,
+    /// Scratch for a splat's filter weights along x and y (pixel step, weight), reused between samples.
+    weights_x: Vec<(i32, f32)>,
+    weights_y: Vec<(i32, f32)>,
     saturated: u64,
 }
 
@@ -162,6 +165,8 @@ impl Film {
             weights: self.weights.as_ref().map(|_| vec![0; n]),
             alpha: self.alpha.as_ref().map(|_| vec![0; n]),
             reconstruction: self.reconstruction.clone(),
+            weights_x: Vec::new(),
+            weights_y: Vec::new(),
             saturated: 0,
         }
     }
@@ -340,15 +345,17 @@ impl FilmTile {
             self.put((py * sw + px) as usize, values, 1.0, covered);
             return;
         };
-        let kernel = kernel.clone();
         // The sample lies `d` from its pixel's centre, so `d - k` from the centre of the pixel `k` further
         // on: the weights depend on the offset and integer steps only, the same wherever the pixel is.
         let (r, m) = (kernel.radius(), m as i32);
         let d = offset - Vec2::splat(0.5);
         let steps = |d: f32| ((d - r).ceil() as i32).max(-m)..=((d + r).floor() as i32).min(m);
-        let wx: Vec<(i32, f32)> = steps(d.x).map(|k| (k, kernel.eval(d.x - k as f32))).collect();
-        for ky in steps(d.y) {
-            let wy = kernel.eval(d.y - ky as f32);
+        let (mut wx, mut wy) = (std::mem::take(&mut self.weights_x), std::mem::take(&mut self.weights_y));
+        wx.clear();
+        wx.extend(steps(d.x).map(|k| (k, kernel.eval(d.x - k as f32))));
+        wy.clear();
+        wy.extend(steps(d.y).map(|k| (k, kernel.eval(d.y - k as f32))));
+        for &(ky, wy) in &wy {
             let row = (py as i32 + ky) as u32 * sw;
             for &(kx, wx) in &wx {
                 let w = wx * wy;
@@ -362,6 +369,7 @@ impl FilmTile {
                 }
             }
         }
+        (self.weights_x, self.weights_y) = (wx, wy);
     }
 }
 

@@ -3,7 +3,7 @@
 //! heuristic over the two sample counts (Veach's thesis, section 9.2.4, with `n_i p_i` in place of `p_i`).
 //! Emitters seen by the camera ray count as they are (unless hidden).
 
-use super::nee::{escaped, light_pdf, sample_light};
+use super::nee::{found_emission, sample_light};
 use super::{Integrator, Shading, Walker, ROLE_MAIN};
 use crate::accel::RayQuery;
 use crate::bsdf::{Lobes, Transport};
@@ -63,27 +63,14 @@ impl Integrator for DirectLighting {
     fn shade(&self, w: &mut Walker<DirectState>, its: Option<Intersection>, out: &mut Shading<DirectState>) -> bool {
         let scene = out.scene;
         let (frac_light, frac_bsdf) = self.fractions();
-        let Some(its) = its else {
-            if let Some((le, env_pdf)) = escaped(scene) {
-                match &w.state {
-                    DirectState::Camera(_) if !self.hide_emitters => out.add(0, le),
-                    DirectState::Camera(_) => {}
-                    DirectState::Bsdf { weight, pdf, .. } => {
-                        let mis =
-                            if *pdf > 0.0 { power_heuristic(*pdf * frac_bsdf, env_pdf * frac_light) } else { 1.0 };
-                        out.add(0, *weight * le * mis);
-                    }
-                }
-            }
-            return false;
-        };
-        let wo_world = -w.query.ray.d;
         let rng = match &mut w.state {
             DirectState::Bsdf { weight, pdf, from } => {
-                let le = scene.emitted(&its, wo_world);
+                // What the BSDF sample finds (on a surface or at infinity), weighted against light sampling.
+                let mis_from = (*pdf > 0.0).then_some(*from);
+                let (le, light) = found_emission(scene, its.as_ref(), w.query.ray.d, mis_from);
                 if le != Rgb::ZERO {
-                    let light = if *pdf > 0.0 { light_pdf(scene, &its, *from) } else { 0.0 };
-                    let mis = if *pdf > 0.0 { power_heuristic(*pdf * frac_bsdf, light * frac_light) } else { 1.0 };
+                    let mis =
+                        if mis_from.is_some() { power_heuristic(*pdf * frac_bsdf, light * frac_light) } else { 1.0 };
                     out.add(0, *weight * le * mis);
                 }
                 return false;
@@ -91,8 +78,10 @@ impl Integrator for DirectLighting {
             DirectState::Camera(rng) => rng,
         };
         if !self.hide_emitters {
-            out.add(0, scene.emitted(&its, wo_world));
+            out.add(0, found_emission(scene, its.as_ref(), w.query.ray.d, None).0);
         }
+        let Some(its) = its else { return false };
+        let wo_world = -w.query.ray.d;
         let bsdf = scene.bsdf(&its);
         let frame = its.sp.frame();
         let wo = frame.to_local(wo_world);

@@ -30,7 +30,7 @@
 //! Work the scene cannot use is skipped (see [`crate::skip`]): the estimators of terms not asked for, with
 //! the rays only they trace, and shadow rays from vertices without a diffuse lobe. `no_skip` forces both.
 
-use super::nee::{sample_light, FORCED_SHADOW};
+use super::nee::{found_emission, sample_light, FORCED_SHADOW};
 use super::{Integrator, Shading, Walker, ROLE_MAIN};
 use crate::accel::RayQuery;
 use crate::bsdf::{Bsdf, Lobes, Transport};
@@ -370,34 +370,21 @@ impl Integrator for FiveTerm {
         its: Option<Intersection>,
         out: &mut Shading<FiveTermState>,
     ) -> bool {
-        let Some(its) = its else {
-            // The environment is emission at infinity: seen along the same paths as a surface's.
-            let Some((le, _)) = super::nee::escaped(out.scene) else { return false };
-            match w.state.stage {
-                Stage::Primary { .. } if self.on(1) => self.add(out, 0, w.state.throughput * le),
-                Stage::Indirect { depth, group, .. } if depth >= 2 && w.state.specular > 0 => {
-                    self.add(out, group as usize, w.state.weight * (w.state.throughput * le))
-                }
-                _ => {}
+        // Emission the walker finds, on a surface or (the environment's) at infinity.
+        let (emitted, _) = found_emission(out.scene, its.as_ref(), w.query.ray.d, None);
+        match w.state.stage {
+            Stage::Primary { .. } if self.on(1) => self.add(out, 0, w.state.throughput * emitted),
+            // Caustics of deeper vertices (`x S+ L`) are traced, not looked up: see the module docs.
+            Stage::Indirect { depth, group, .. } if depth >= 2 && w.state.specular > 0 => {
+                self.add(out, group as usize, w.state.weight * (w.state.throughput * emitted))
             }
-            return false;
-        };
-        let emitted = out.scene.emitted(&its, -w.query.ray.d);
+            _ => {}
+        }
+        let Some(its) = its else { return false };
         let v = Vertex::new(out.scene, its, &w.query.ray);
         match w.state.stage {
-            Stage::Primary { .. } => {
-                if self.on(1) {
-                    self.add(out, 0, w.state.throughput * emitted);
-                }
-                self.shade_primary(w, v, out)
-            }
-            Stage::Indirect { depth, group, .. } => {
-                // Caustics of deeper vertices (`x S+ L`) are traced, not looked up: see the module docs.
-                if depth >= 2 && w.state.specular > 0 {
-                    self.add(out, group as usize, w.state.weight * (w.state.throughput * emitted));
-                }
-                self.shade_indirect(w, v, out)
-            }
+            Stage::Primary { .. } => self.shade_primary(w, v, out),
+            Stage::Indirect { .. } => self.shade_indirect(w, v, out),
         }
     }
 }

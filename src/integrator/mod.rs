@@ -15,7 +15,7 @@ mod path;
 
 pub use direct::DirectLighting;
 pub use fiveterm::{CausticLookup, FiveTerm, FiveTermState};
-pub use nee::{escaped, light_pdf, sample_light, LightSample};
+pub use nee::{found_emission, light_pdf, sample_light, LightSample};
 pub use path::{PathState, PathTracer};
 
 use crate::accel::RayQuery;

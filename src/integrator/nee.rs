@@ -42,25 +42,22 @@ pub fn sample_light(
     let (index, pmf, u_pick) = scene.lights.pick(rng.next_1d())?;
     let light = &scene.lights.lights[index];
     let u = rng.next_2d();
-    if let Light::Directional(d) = light {
-        // Irradiance E from direction -d: the shadow ray runs to infinity.
-        let wi = -d.direction;
+    // Lights at infinity: a direction, and a shadow ray that runs to infinity.
+    let at_infinity = match light {
+        // Irradiance E from -d: a Dirac delta in direction.
+        Light::Directional(d) => Some((-d.direction, d.irradiance / pmf, pmf, true)),
+        Light::Environment(e) => {
+            let pdf = pmf / (4.0 * PI);
+            Some((square_to_uniform_sphere(u), e.radiance / pdf, pdf, false))
+        }
+        _ => None,
+    };
+    if let Some((wi, weight, pdf, delta)) = at_infinity {
         let value = f(wi);
-        if (value == Rgb::ZERO && !force) || d.irradiance == Rgb::ZERO {
+        if (value == Rgb::ZERO && !force) || weight == Rgb::ZERO {
             return None;
         }
-        let sample = LightSample { wi, weight: d.irradiance / pmf, pdf: pmf, delta: true };
-        return Some((sample, value, RayQuery::new(its.sp.spawn(wi), f32::INFINITY)));
-    }
-    if let Light::Environment(e) = light {
-        let wi = square_to_uniform_sphere(u);
-        let value = f(wi);
-        if (value == Rgb::ZERO && !force) || e.radiance == Rgb::ZERO {
-            return None;
-        }
-        let pdf = pmf / (4.0 * PI);
-        let sample = LightSample { wi, weight: e.radiance / pdf, pdf, delta: false };
-        return Some((sample, value, RayQuery::new(its.sp.spawn(wi), f32::INFINITY)));
+        return Some((LightSample { wi, weight, pdf, delta }, value, RayQuery::new(its.sp.spawn(wi), f32::INFINITY)));
     }
     let lp = light.sample_point(&scene.geometry, u_pick, u);
     let d = lp.p - its.sp.p;
@@ -92,11 +89,24 @@ pub fn sample_light(
     Some((LightSample { wi, weight, pdf, delta }, value, RayQuery::new(ray, t_max)))
 }
 
-/// The radiance a ray leaving the scene sees (the environment's), and the solid-angle pdf with which
-/// [`sample_light`] would have chosen its direction.
-pub fn escaped(scene: &RenderScene) -> Option<(Rgb, f32)> {
-    let (i, e) = scene.environment()?;
-    Some((e.radiance, scene.lights.pmf(i) / (4.0 * PI)))
+/// The emission a ray along `d` finds: on the emitter it hit, or the environment's when it left the scene
+/// (`its` is `None`). With `mis_from`, the vertex the ray left, also the solid-angle pdf with which
+/// [`sample_light`] would have chosen that direction there (for multiple importance sampling); else 0.
+pub fn found_emission(scene: &RenderScene, its: Option<&Intersection>, d: Vec3, mis_from: Option<Vec3>) -> (Rgb, f32) {
+    match its {
+        Some(its) => {
+            let le = scene.emitted(its, -d);
+            let pdf = match mis_from {
+                Some(from) if le != Rgb::ZERO => light_pdf(scene, its, from),
+                _ => 0.0,
+            };
+            (le, pdf)
+        }
+        None => match scene.environment() {
+            Some((i, e)) => (e.radiance, if mis_from.is_some() { scene.lights.pmf(i) / (4.0 * PI) } else { 0.0 }),
+            None => (Rgb::ZERO, 0.0),
+        },
+    }
 }
 
 /// Solid-angle pdf with which [`sample_light`] would choose the point `its` on an area light, seen from

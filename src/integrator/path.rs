@@ -2,7 +2,7 @@
 //! chapter 9), with Mitsuba 3's `max_depth` / `rr_depth` meaning: the reference for the five-term split.
 //! Vertices without a diffuse lobe trace no shadow ray (their BSDF is zero for any light direction).
 
-use super::nee::{escaped, light_pdf, sample_light, FORCED_SHADOW};
+use super::nee::{found_emission, sample_light, FORCED_SHADOW};
 use super::{Integrator, Shading, Walker, ROLE_MAIN};
 use crate::accel::RayQuery;
 use crate::bsdf::{Lobes, Transport};
@@ -75,27 +75,15 @@ impl Integrator for PathTracer {
     fn shade(&self, w: &mut Walker<PathState>, its: Option<Intersection>, out: &mut Shading<PathState>) -> bool {
         let scene = out.scene;
         let s = &mut w.state;
-        let Some(its) = its else {
-            // The environment, weighted against light sampling as emission found on a surface is.
-            if let Some((le, pdf)) = escaped(scene) {
-                if !(s.depth == 0 && self.hide_emitters) {
-                    let mis = if s.depth == 0 || s.prev_delta { 1.0 } else { power_heuristic(s.prev_pdf, pdf) };
-                    out.add(0, s.throughput * mis * le);
-                }
-            }
-            return false;
-        };
-        let wo_world = -w.query.ray.d;
-        // Emission found by BSDF sampling, weighted against light sampling.
-        let le = scene.emitted(&its, wo_world);
+        // Emission found by BSDF sampling (on a surface or at infinity), weighted against light sampling.
+        let mis_from = (s.depth > 0 && !s.prev_delta).then_some(s.prev_p);
+        let (le, light_pdf) = found_emission(scene, its.as_ref(), w.query.ray.d, mis_from);
         if le != Rgb::ZERO && !(s.depth == 0 && self.hide_emitters) {
-            let mis = if s.depth == 0 || s.prev_delta {
-                1.0
-            } else {
-                power_heuristic(s.prev_pdf, light_pdf(scene, &its, s.prev_p))
-            };
+            let mis = if mis_from.is_some() { power_heuristic(s.prev_pdf, light_pdf) } else { 1.0 };
             out.add(0, s.throughput * mis * le);
         }
+        let Some(its) = its else { return false };
+        let wo_world = -w.query.ray.d;
         if s.depth + 1 >= self.max_depth() {
             return false;
         }

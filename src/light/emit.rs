@@ -52,13 +52,10 @@ impl Light {
     /// Lambertian area light, uniform on the sphere for a point light.
     pub fn sample_emission(&self, geometry: &Geometry, u_pick: f32, u_pos: Vec2, u_dir: Vec2) -> EmissionSample {
         if let Light::Environment(e) = self {
-            // A uniform direction, then a uniform point of the disk facing it.
-            let d = square_to_uniform_sphere(u_dir);
-            let disk = e.towards(d);
-            let p = disk.sample_disk(u_pos);
-            let point =
-                LightPoint { p, p_err: Vec3::ZERO, n: d, emission: e.radiance, pdf_area: 1.0 / disk.disk_area() };
-            return EmissionSample { point, d, pdf_dir: 1.0 / (4.0 * PI), emitted: e.radiance };
+            // A uniform direction (the point's normal), then a uniform point of the disk facing it.
+            let centre = self.sample_point(geometry, u_pick, u_dir);
+            let point = LightPoint { p: e.towards(centre.n).sample_disk(u_pos), ..centre };
+            return EmissionSample { point, d: point.n, pdf_dir: 1.0 / (4.0 * PI), emitted: e.radiance };
         }
         let point = self.sample_point(geometry, u_pick, u_pos);
         let (d, pdf_dir) = match self {

@@ -26,6 +26,11 @@ impl Environment {
     pub fn towards(&self, direction: Vec3) -> Directional {
         Directional::new(direction, self.radiance, self.centre, self.radius)
     }
+
+    /// Emitted flux: the radiance over every direction through the disk covering the scene, `4 pi L pi r^2`.
+    pub fn power(&self) -> Rgb {
+        4.0 * std::f32::consts::PI * self.towards(Vec3::Z).disk_area() * self.radiance
+    }
 }
 
 /// Reads a top-level `<emitter type="constant">`: its radiance.

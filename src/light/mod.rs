@@ -72,7 +72,7 @@ impl Light {
             Light::Point { intensity, spot: None, .. } => 4.0 * PI * *intensity,
             Light::Point { intensity, spot: Some(s), .. } => s.weighted_solid_angle() * *intensity,
             Light::Directional(d) => d.disk_area() * d.irradiance,
-            Light::Environment(e) => 4.0 * PI * e.towards(Vec3::Z).disk_area() * e.radiance,
+            Light::Environment(e) => e.power(),
         }
     }
 

@@ -128,7 +128,7 @@ fn render_pass<I: Integrator>(
 ) -> RenderStats {
     let (w, h) = (film.width as i32, film.height as i32);
     // Samples are taken in the film's pixels and, with the film's sample border, in a ring around them.
-    let b = scene.camera.sample_border() as i32;
+    let b = scene.camera.sample_border as i32;
     let (sw, sh) = ((w + 2 * b) as u32, (h + 2 * b) as u32);
     let tiles: Vec<(u32, u32)> =
         (0..sh.div_ceil(TILE)).flat_map(|ty| (0..sw.div_ceil(TILE)).map(move |tx| (tx, ty))).collect();
@@ -184,7 +184,7 @@ pub fn render<I: Integrator>(
     let first_pass = opts.first_sample / PASS_SAMPLES;
     let mut current = (first_pass, integrator_for_pass(first_pass));
     let crop = scene.camera.crop;
-    let reconstruction = crate::film::Reconstruction::of(&scene.camera.filter);
+    let reconstruction = scene.camera.reconstruction.clone();
     let alpha = scene.camera.pixel_format.has_alpha();
     let mut film =
         Film::new(crop.width, crop.height, current.1.groups(), scene.radiance_scale(), reconstruction, alpha);

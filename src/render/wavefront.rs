@@ -345,7 +345,7 @@ fn camera_walker<I: Integrator>(
     let pixel = if (0..w).contains(&fx) && (0..h).contains(&fy) {
         (fy * w + fx) as u64
     } else {
-        let b = camera.sample_border() as i64;
+        let b = camera.sample_border as i64;
         (w * h + (fy + b) * (w + 2 * b) + fx + b) as u64
     };
     let mut rng = SampleStream::with_kind(camera.sampler, camera.seed, pixel, s as u64);

@@ -175,18 +175,20 @@ fn parse(bytes: &[u8]) -> Result<TriangleMesh, String> {
     let mut faces: Vec<Vec<u32>> = Vec::new();
     for e in &elements {
         let find_prop = |names: &[&str]| e.props.iter().position(|p| names.contains(&p.name.as_str()));
-        let xyz = [find_prop(&["x"]), find_prop(&["y"]), find_prop(&["z"])];
-        let nxyz = [find_prop(&["nx"]), find_prop(&["ny"]), find_prop(&["nz"])];
+        // The columns of a vector's three properties, when all three are present.
+        let columns = |names: [&str; 3]| -> Option<[usize; 3]> {
+            Some([find_prop(&[names[0]])?, find_prop(&[names[1]])?, find_prop(&[names[2]])?])
+        };
+        let (xyz, nxyz) = (columns(["x", "y", "z"]), columns(["nx", "ny", "nz"]));
         let face_list = find_prop(&["vertex_indices", "vertex_index"]);
         let is_vertex = e.name == "vertex";
         let is_face = e.name == "face";
-        if is_vertex && xyz.iter().any(Option::is_none) {
+        if is_vertex && xyz.is_none() {
             return Err("the vertex element lacks x, y or z".into());
         }
         if is_face && face_list.is_none() {
             return Err("the face element lacks vertex_indices".into());
         }
-        let with_normals = is_vertex && nxyz.iter().all(Option::is_some);
         let mut row = vec![0.0f64; e.props.len()];
         for _ in 0..e.count {
             for (i, p) in e.props.iter().enumerate() {
@@ -214,12 +216,10 @@ fn parse(bytes: &[u8]) -> Result<TriangleMesh, String> {
                     }
                 }
             }
-            if is_vertex {
-                let v = |k: [Option<usize>; 3]| {
-                    Vec3::new(row[k[0].unwrap()] as f32, row[k[1].unwrap()] as f32, row[k[2].unwrap()] as f32)
-                };
+            if let (true, Some(xyz)) = (is_vertex, xyz) {
+                let v = |k: [usize; 3]| Vec3::new(row[k[0]] as f32, row[k[1]] as f32, row[k[2]] as f32);
                 mesh.positions.push(v(xyz));
-                if with_normals {
+                if let Some(nxyz) = nxyz {
                     normals.push(v(nxyz));
                 }
             }

@@ -97,7 +97,7 @@ pub(crate) fn build_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>)
             let s = Sphere { center: full.transform_point3(DVec3::ZERO).as_vec3(), radius: r as f32 };
             (Shape::Sphere(s), &["center", "radius", "to_world", "flip_normals"])
         }
-        "obj" | "ply" | "serialized" => (Shape::Mesh(mesh_file(&p, &m)?), MESH_FILE_PARAMS),
+        "obj" | "ply" | "serialized" => (Shape::Mesh(mesh_file(&p, &m, flip_normals)?), MESH_FILE_PARAMS),
         other => {
             return Err(ctx.attr_err(
                 obj.node,
@@ -126,13 +126,12 @@ const MESH_FILE_PARAMS: &[&str] =
 
 /// `obj`, `ply` and `serialized` (Mitsuba 3: `filename`, `face_normals` false, `flip_tex_coords` true,
 /// `shape_index` 0): the mesh in world space, with vertex normals computed where the file has none.
-fn mesh_file(p: &Props, m: &DMat4) -> Result<crate::geometry::TriangleMesh> {
+fn mesh_file(p: &Props, m: &DMat4, flip_normals: bool) -> Result<crate::geometry::TriangleMesh> {
     let ctx = p.ctx;
     let Some((file, fnode)) = p.string("filename")? else {
         return Err(ctx.err(p.node, format!("a {} shape needs <string name=\"filename\">", p.ty)));
     };
     let face_normals = p.bool_or("face_normals", false)?;
-    let flip_normals = p.bool_or("flip_normals", false)?;
     // Texture coordinates are not used yet, so their orientation does not matter.
     let _ = p.bool_or("flip_tex_coords", true)?;
     let path = ctx.resolve(&file);
