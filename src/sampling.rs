@@ -65,3 +65,51 @@ pub fn power_heuristic(pdf_a: f32, pdf_b: f32) -> f32 {
         0.0
     }
 }
+
+/// A piecewise-constant distribution over `n` bins (pbrt-v4's `PiecewiseConstant1D`, on bin indices).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Distribution1d {
+    /// Normalised cumulative weights, one per bin (the last is 1).
+    cdf: Vec<f32>,
+    /// Sum of the weights.
+    total: f64,
+}
+
+impl Distribution1d {
+    /// The distribution of the non-negative, finite `weights` (summed in double precision).
+    pub fn new(weights: impl IntoIterator<Item = f64>) -> Self {
+        let mut acc = 0.0f64;
+        let sums: Vec<f64> = weights
+            .into_iter()
+            .map(|w| {
+                acc += w.max(0.0);
+                acc
+            })
+            .collect();
+        let cdf = if acc > 0.0 { sums.iter().map(|s| (s / acc) as f32).collect() } else { vec![0.0; sums.len()] };
+        Self { cdf, total: acc }
+    }
+
+    /// Sum of the weights.
+    pub fn total(&self) -> f64 {
+        self.total
+    }
+
+    /// Probability of bin `i`.
+    pub fn pmf(&self, i: usize) -> f32 {
+        let lo = if i == 0 { 0.0 } else { self.cdf[i - 1] };
+        self.cdf.get(i).map_or(0.0, |hi| hi - lo)
+    }
+
+    /// The bin holding `u` in `[0, 1)` and `u` remapped to `[0, 1)` inside it; never a bin of weight 0.
+    /// `None` when all weights are 0.
+    pub fn sample(&self, u: f32) -> Option<(usize, f32)> {
+        if !(self.total > 0.0) {
+            return None;
+        }
+        let i = self.cdf.partition_point(|&c| c <= u).min(self.cdf.len() - 1);
+        let i = (i..self.cdf.len()).chain((0..i).rev()).find(|&j| self.pmf(j) > 0.0)?;
+        let lo = if i == 0 { 0.0 } else { self.cdf[i - 1] };
+        Some((i, ((u - lo) / self.pmf(i)).clamp(0.0, 1.0 - f32::EPSILON)))
+    }
+}

@@ -4,9 +4,10 @@
 
 use caustic::accel::Backend;
 use caustic::light::Spot;
+use caustic::light::{Directional, PointLight, SceneSphere, SpotLight};
 use caustic::photon::{plan, trace_photons_with, Casters, Photon, PhotonMap, TraceOptions};
 use caustic::scene::builtin::glass_sphere_caustic;
-use caustic::scene::desc::{DirectionalLightDesc, PointLightDesc, Rgb, SourceLoc};
+use caustic::scene::desc::{EmitterDesc, Rgb};
 use caustic::scene::render_scene::RenderScene;
 use glam::{DVec3, Mat3, Vec3};
 
@@ -30,11 +31,10 @@ fn scene_with_light(spot: Option<f32>) -> RenderScene {
             beam: 0.5 * cutoff_deg.to_radians(),
         }
     });
-    desc.point_lights.push(PointLightDesc {
-        position,
-        intensity: Rgb::new(0.1, 0.4, 0.05),
-        spot,
-        loc: SourceLoc::default(),
+    let intensity = Rgb::new(0.1, 0.4, 0.05);
+    desc.emitters.push(match spot {
+        Some(spot) => EmitterDesc::new(SpotLight { position, intensity, spot }),
+        None => EmitterDesc::new(PointLight { position, intensity }),
     });
     RenderScene::build(&desc, Backend::Brute).expect("scene")
 }
@@ -83,11 +83,8 @@ fn aiming_keeps_the_caustic_flux_and_stored_flux_stays_below_emitted() {
     }
     // A distant light instead, from above and to the side.
     let mut desc = glass_sphere_caustic(8, 8, 1);
-    desc.directional_lights.push(DirectionalLightDesc {
-        direction: Vec3::new(-0.3, -1.0, 0.2).normalize(),
-        irradiance: Rgb::new(0.5, 0.2, 0.1),
-        loc: SourceLoc::default(),
-    });
+    let direction = Vec3::new(-0.3, -1.0, 0.2).normalize();
+    desc.emitters.push(EmitterDesc::new(Directional::new(direction, Rgb::new(0.5, 0.2, 0.1), SceneSphere::default())));
     aiming_keeps_the_caustic_flux(RenderScene::build(&desc, Backend::Brute).expect("scene"));
 }
 

@@ -3,8 +3,9 @@
 
 mod common;
 use caustic::accel::Backend;
+use caustic::light::{Constant, Directional, SceneSphere};
 use caustic::scene::builtin::furnace;
-use caustic::scene::desc::{DirectionalLightDesc, EnvironmentDesc, FiveTermDesc, IntegratorDesc, Rgb, SourceLoc};
+use caustic::scene::desc::{EmitterDesc, FiveTermDesc, IntegratorDesc, Rgb};
 use common::{image_mean, render_desc};
 use glam::Vec3;
 
@@ -72,13 +73,8 @@ fn direct_lighting_sees_the_emission_and_one_reflection_of_it() {
 #[test]
 fn a_distant_light_lights_a_plane_by_lamberts_law() {
     let mut desc = caustic::scene::builtin::point_over_plane(1.0, Rgb::ZERO, 50.0);
-    desc.point_lights.clear();
     let direction = Vec3::new(0.6, 0.0, -0.8);
-    desc.directional_lights.push(DirectionalLightDesc {
-        direction,
-        irradiance: Rgb::splat(2.0),
-        loc: SourceLoc::default(),
-    });
+    desc.emitters = vec![EmitterDesc::new(Directional::new(direction, Rgb::splat(2.0), SceneSphere::default()))];
     let expected = 0.5 * 2.0 * 0.8 / std::f32::consts::PI;
     for integrator in [
         IntegratorDesc::path(-1, 5),
@@ -98,8 +94,7 @@ fn a_distant_light_lights_a_plane_by_lamberts_law() {
 #[test]
 fn a_constant_environment_lights_a_plane_with_its_albedo() {
     let mut desc = caustic::scene::builtin::point_over_plane(1.0, Rgb::ZERO, 50.0);
-    desc.point_lights.clear();
-    desc.environment = Some(EnvironmentDesc { radiance: Rgb::splat(0.8), loc: SourceLoc::default() });
+    desc.emitters = vec![EmitterDesc::new(Constant { radiance: Rgb::splat(0.8), sphere: SceneSphere::default() })];
     for integrator in [
         IntegratorDesc::path(-1, 5),
         IntegratorDesc::Direct { emitter_samples: 1, bsdf_samples: 1, hide_emitters: false },

@@ -5,7 +5,7 @@
 mod common;
 use caustic::accel::Backend;
 use caustic::film::Film;
-use caustic::light::{AreaSampler, Light, LightSet};
+use caustic::light::{AreaLight, AreaSampler, Light, LightSet, PointLight};
 use caustic::pipeline::RenderSettings;
 use caustic::render::RenderStats;
 use caustic::scene::builtin::cornell_box;
@@ -13,6 +13,7 @@ use caustic::scene::desc::{BsdfDesc, FiveTermDesc, IntegratorDesc, Rgb, SceneDes
 use caustic::scene::render_scene::RenderScene;
 use caustic::skip::{record, SkipKind, SkipSet};
 use glam::Vec3;
+use std::sync::Arc;
 
 const SIZE: u32 = 16;
 
@@ -125,13 +126,12 @@ fn single_light_shortcut_returns_what_the_cdf_returns() {
         edge_u: Vec3::X,
         edge_v: Vec3::Z,
     });
-    let area = |radiance: f32| Light::Area {
-        shape: 0,
-        radiance: Rgb::splat(radiance),
-        sampler: AreaSampler::new(&quad),
-        flip: false,
+    let area = |radiance: f32| -> Arc<dyn Light> {
+        Arc::new(AreaLight { shape: 0, radiance: Rgb::splat(radiance), sampler: AreaSampler::new(&quad), flip: false })
     };
-    let point = |i: f32| Light::Point { position: Vec3::ZERO, intensity: Rgb::new(i, 0.3 * i, 0.0), spot: None };
+    let point = |i: f32| -> Arc<dyn Light> {
+        Arc::new(PointLight { position: Vec3::ZERO, intensity: Rgb::new(i, 0.3 * i, 0.0) })
+    };
     let sets =
         [vec![area(3.7)], vec![point(0.1)], vec![area(0.0), point(2.5), area(0.0)], vec![point(0.0), area(1e-30)]];
     let mut us: Vec<f32> = (0..=4096).map(|i| i as f32 / 4096.0).collect();

@@ -110,7 +110,7 @@ fn malformed_inputs_give_located_errors() {
         ("<scene version=\"3.0.0\">§<sensor type=\"thinlens\"><float name=\"focus_distance\" value=\"1\"/></sensor></scene>".into(), "needs <float name=\"aperture_radius\">"),
         (scene("<include filename=\"§missing.xml\"/>"), "included file \"missing.xml\" not found"),
         (scene("<emitter type=\"spot\"><float name=\"beam_width\" value=\"§30\"/></emitter>"), "`beam_width` must be in [0, cutoff_angle] degrees"),
-        (scene("<emitter type=\"§envmap\"/>"), "unsupported emitter type \"envmap\""),
+        (scene("<emitter type=\"§projector\"/>"), "unsupported emitter type \"projector\""),
         (scene("<emitter type=\"constant\"/>\n§<emitter type=\"constant\"/>"), "only one environment emitter"),
         (sphere("<bsdf type=\"diffuse\"><spectrum name=\"reflectance\" value=\"§500:0.2, 450:0.3\"/></bsdf>"), "wavelengths must increase"),
         (sphere("<bsdf type=\"diffuse\"><spectrum name=\"reflectance\" value=\"§500:0.2\"/></bsdf>"), "at least two wavelength:value pairs"),
@@ -147,6 +147,45 @@ fn malformed_inputs_give_located_errors() {
         .map(|p| p.downcast_ref::<String>().cloned().unwrap_or_default())
         .collect();
     assert!(failures.is_empty(), "{} of {} cases failed:\n{}", failures.len(), cases.len(), failures.join("\n---\n"));
+}
+
+/// Environment maps that cannot be used: each a located error, before anything renders.
+#[test]
+fn bad_environment_maps_give_located_errors() {
+    let dir = std::env::temp_dir().join(format!("caustic-bad-envmaps-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("scratch folder");
+    let exr = |name: &str, w: usize, h: usize, v: f32| {
+        let path = dir.join(name);
+        exr::prelude::write_rgb_file(&path, w, h, |x, _| (if x == 1 { v } else { 0.5 }, 0.5, 0.5)).expect("exr");
+        path.display().to_string()
+    };
+    let text = dir.join("text.exr");
+    std::fs::write(&text, "not an image\n").expect("text file");
+    let (nan, inf, negative, small, good) = (
+        exr("nan.exr", 4, 3, f32::NAN),
+        exr("inf.exr", 4, 3, f32::INFINITY),
+        exr("neg.exr", 4, 3, -1.0),
+        exr("small.exr", 4, 2, 1.0),
+        exr("good.exr", 4, 3, 1.0),
+    );
+    let env = |params: &str| scene(&format!("<emitter type=\"envmap\">{params}</emitter>"));
+    let file = |f: &str| format!("<string name=\"filename\" value=\"§{f}\"/>");
+    let cases = [
+        (scene("§<emitter type=\"envmap\"><float name=\"scale\" value=\"2\"/></emitter>"), "an envmap needs <string name=\"filename\">".to_string()),
+        (env(&file(&text.display().to_string())), "is not an image of a known format".into()),
+        (env(&file(&dir.join("missing.exr").display().to_string())), "cannot read image".into()),
+        (env(&file(&nan)), "3 pixels that are NaN, infinite or negative, the first at (1, 0)".into()),
+        (env(&file(&inf)), "NaN, infinite or negative".into()),
+        (env(&file(&negative)), "NaN, infinite or negative".into()),
+        (env(&file(&small)), "has 4x2 pixels; it needs at least 2x3".into()),
+        (env(&format!("<string name=\"filename\" value=\"{good}\"/>§<transform name=\"to_world\"><scale x=\"2\"/></transform>")), "must be a rotation".into()),
+        (env(&format!("<string name=\"filename\" value=\"{good}\"/><boolean name=\"mis_compensation\" value=\"§true\"/>")), "`mis_compensation` is not supported".into()),
+        (env(&format!("<string name=\"filename\" value=\"{good}\"/><float name=\"scale\" value=\"§-1\"/>")), "`scale` must be".into()),
+        (scene(&format!("<emitter type=\"constant\"/>\n§<emitter type=\"envmap\"><string name=\"filename\" value=\"{good}\"/></emitter>")), "only one environment emitter".into()),
+    ];
+    for (marked, expected) in &cases {
+        check(marked, expected);
+    }
 }
 
 #[test]

@@ -6,11 +6,12 @@ mod common;
 use caustic::bsdf::{build_bsdf, Lobes, Transport};
 use caustic::film::Film;
 use caustic::geometry::{intersect, Geometry, Quad, Ray, Shape, Sphere, TriangleMesh};
+use caustic::light::PointLight;
 use caustic::pipeline::{RenderSettings, Rendered};
 use caustic::render::RenderStats;
 use caustic::scene::builtin::cornell_box;
 use caustic::scene::desc::{
-    AreaEmitterDesc, BsdfDesc, IntegratorDesc, PointLightDesc, Rgb, SceneDesc, ShapeDesc, SourceLoc,
+    AreaEmitterDesc, BsdfDesc, EmitterDesc, IntegratorDesc, Rgb, SceneDesc, ShapeDesc, SourceLoc,
 };
 use common::{backends, image_mean, render_with, z_test};
 use glam::{Vec2, Vec3};
@@ -216,12 +217,7 @@ fn lights_of_zero_area_or_zero_power_change_nothing() {
     let tri =
         TriangleMesh { positions: vec![Vec3::ZERO, Vec3::X, Vec3::X * 2.0], indices: vec![[0, 1, 2]], normals: None };
     add(&mut with, Shape::Mesh(tri), black, Some(Rgb::splat(10.0)));
-    with.point_lights.push(PointLightDesc {
-        position: Vec3::new(0.0, 0.5, 0.0),
-        intensity: Rgb::ZERO,
-        spot: None,
-        loc: SourceLoc::default(),
-    });
+    with.emitters.push(EmitterDesc::new(PointLight { position: Vec3::new(0.0, 0.5, 0.0), intensity: Rgb::ZERO }));
     for backend in backends() {
         for p in [false, true] {
             let (mut a, mut b) = (base.clone(), with.clone());
@@ -237,7 +233,7 @@ fn lights_of_zero_area_or_zero_power_change_nothing() {
     // Only lights of zero power: the image is exactly black.
     let mut dark = base.clone();
     dark.shapes.iter_mut().for_each(|s| s.emitter = s.emitter.take().map(|_| AreaEmitterDesc { radiance: Rgb::ZERO }));
-    dark.point_lights = with.point_lights.clone();
+    dark.emitters = with.emitters.clone();
     for backend in backends() {
         let (f, _) = render_checked(&dark, backend, 8, 1, true);
         assert!(f.beauty().iter().all(|p| *p == Rgb::ZERO), "{backend}: light from nowhere");

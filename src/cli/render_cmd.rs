@@ -4,7 +4,6 @@ use super::summary::{LightSummary, Summary};
 use super::CliError;
 use crate::accel::Backend;
 use crate::film::write_image;
-use crate::light::Light;
 use crate::pipeline::{self, RenderSettings};
 use crate::render::{PacketPolicy, RenderOptions, DEFAULT_BATCH};
 use crate::sampler::SamplerKind;
@@ -219,17 +218,7 @@ fn light_summary(scene: &RenderScene) -> Vec<LightSummary> {
         .iter()
         .map(|l| {
             let p = l.power();
-            LightSummary {
-                kind: match l {
-                    Light::Point { spot: None, .. } => "point",
-                    Light::Point { spot: Some(_), .. } => "spot",
-                    Light::Area { .. } => "area",
-                    Light::Directional(_) => "directional",
-                    Light::Environment(_) => "constant",
-                },
-                flux_rgb: p.to_array(),
-                flux: (p.x + p.y + p.z) / 3.0,
-            }
+            LightSummary { kind: l.plugin(), flux_rgb: p.to_array(), flux: (p.x + p.y + p.z) / 3.0 }
         })
         .collect()
 }

@@ -1,13 +1,11 @@
 //! Next-event estimation: shadow rays to points chosen on the lights.
 
 use crate::accel::RayQuery;
-use crate::light::Light;
+use crate::color::Rgb;
+use crate::light::ShadowTarget;
 use crate::sampler::SampleStream;
-use crate::sampling::square_to_uniform_sphere;
-use crate::scene::desc::Rgb;
 use crate::scene::render_scene::{Intersection, RenderScene};
 use glam::Vec3;
-use std::f32::consts::PI;
 
 /// Random-stream tag of the shadow rays forced at vertices without a diffuse lobe
 /// (`--no-skip specular-shadow`).
@@ -26,12 +24,12 @@ pub struct LightSample {
     pub delta: bool,
 }
 
-/// Picks a light in proportion to its power and a point uniformly on it. Unless `f(wi)` (the BSDF times
-/// the cosine, say) is zero for the light's direction and `force` is false, returns the sample, `f(wi)` and
-/// the shadow ray that must arrive for the sample to count.
+/// Picks a light in proportion to its power and a direction towards it ([`crate::light::Light::sample_li`]).
+/// Unless `f(wi)` (the BSDF times the cosine, say) is zero for the light's direction and `force` is false,
+/// returns the sample, `f(wi)` and the shadow ray that must arrive for the sample to count.
 ///
-/// The solid angle of the area element is `dA cos(alpha) / d^2` (the report's equation 14), so
-/// `weight = L / pdf = L A cos(alpha) / (d^2 p_light)` as in its equation 15.
+/// The weight is the incident radiance over the density of the direction, the choice of the light
+/// included: for an area light `L A cos(alpha) / (d^2 p_light)`, the report's equation 15.
 pub fn sample_light(
     scene: &RenderScene,
     its: &Intersection,
@@ -40,53 +38,28 @@ pub fn sample_light(
     force: bool,
 ) -> Option<(LightSample, Rgb, RayQuery)> {
     let (index, pmf, u_pick) = scene.lights.pick(rng.next_1d())?;
-    let light = &scene.lights.lights[index];
-    let u = rng.next_2d();
-    // Lights at infinity: a direction, and a shadow ray that runs to infinity.
-    let at_infinity = match light {
-        // Irradiance E from -d: a Dirac delta in direction.
-        Light::Directional(d) => Some((-d.direction, d.irradiance / pmf, pmf, true)),
-        Light::Environment(e) => {
-            let pdf = pmf / (4.0 * PI);
-            Some((square_to_uniform_sphere(u), e.radiance / pdf, pdf, false))
-        }
-        _ => None,
-    };
-    if let Some((wi, weight, pdf, delta)) = at_infinity {
-        let value = f(wi);
-        if (value == Rgb::ZERO && !force) || weight == Rgb::ZERO {
-            return None;
-        }
-        return Some((LightSample { wi, weight, pdf, delta }, value, RayQuery::new(its.sp.spawn(wi), f32::INFINITY)));
-    }
-    let lp = light.sample_point(&scene.geometry, u_pick, u);
-    let d = lp.p - its.sp.p;
-    let dist2 = d.length_squared();
-    if !(dist2 > 0.0) || !dist2.is_finite() {
+    let light = scene.lights.get(index);
+    let ls = light.sample_li(&scene.geometry, its.sp.p, u_pick, rng.next_2d())?;
+    let pdf = pmf * ls.pdf;
+    if !(pdf > 0.0) || !pdf.is_finite() {
         return None;
     }
-    let wi = d / dist2.sqrt();
-    let (weight, pdf, delta) = match light {
-        Light::Area { .. } => {
-            let cos_l = -wi.dot(lp.n);
-            if !(cos_l > 0.0) {
-                return None;
-            }
-            let pdf = pmf * lp.pdf_area * dist2 / cos_l;
-            (lp.emission / pdf, pdf, false)
-        }
-        Light::Point { .. } => (light.emitted_toward(&lp, -wi) / (dist2 * pmf), pmf, true),
-        Light::Directional(_) | Light::Environment(_) => unreachable!("lights at infinity return above"),
-    };
-    if !(pdf > 0.0) || !pdf.is_finite() || weight == Rgb::ZERO {
+    let weight = ls.li / pdf;
+    if weight == Rgb::ZERO {
         return None;
     }
-    let value = f(wi);
+    let value = f(ls.wi);
     if value == Rgb::ZERO && !force {
         return None;
     }
-    let (ray, t_max) = its.sp.spawn_to(lp.p, lp.p_err, lp.n);
-    Some((LightSample { wi, weight, pdf, delta }, value, RayQuery::new(ray, t_max)))
+    let query = match ls.target {
+        ShadowTarget::Infinity => RayQuery::new(its.sp.spawn(ls.wi), f32::INFINITY),
+        ShadowTarget::Point { p, p_err, n } => {
+            let (ray, t_max) = its.sp.spawn_to(p, p_err, n);
+            RayQuery::new(ray, t_max)
+        }
+    };
+    Some((LightSample { wi: ls.wi, weight, pdf, delta: ls.delta }, value, query))
 }
 
 /// The emission a ray along `d` finds: on the emitter it hit, or the environment's when it left the scene
@@ -102,8 +75,15 @@ pub fn found_emission(scene: &RenderScene, its: Option<&Intersection>, d: Vec3, 
             };
             (le, pdf)
         }
-        None => match scene.environment() {
-            Some((i, e)) => (e.radiance, if mis_from.is_some() { scene.lights.pmf(i) / (4.0 * PI) } else { 0.0 }),
+        None => match scene.lights.environment() {
+            Some((i, env)) => {
+                let le = env.radiance_at_infinity(d);
+                let pdf = match mis_from {
+                    Some(from) if le != Rgb::ZERO => scene.lights.pmf(i) * env.pdf_li(from, None, d),
+                    _ => 0.0,
+                };
+                (le, pdf)
+            }
             None => (Rgb::ZERO, 0.0),
         },
     }
@@ -113,12 +93,6 @@ pub fn found_emission(scene: &RenderScene, its: Option<&Intersection>, d: Vec3, 
 /// `from` (for multiple importance sampling).
 pub fn light_pdf(scene: &RenderScene, its: &Intersection, from: Vec3) -> f32 {
     let Some(li) = its.info.light else { return 0.0 };
-    let Light::Area { sampler, .. } = &scene.lights.lights[li as usize] else { return 0.0 };
-    let d = its.sp.p - from;
-    let dist2 = d.length_squared();
-    let cos_l = (d.normalize_or_zero().dot(its.sp.ng)).abs();
-    if !(cos_l > 0.0) {
-        return 0.0;
-    }
-    scene.lights.pmf(li as usize) / sampler.area() * dist2 / cos_l
+    let d = (its.sp.p - from).normalize_or_zero();
+    scene.lights.pmf(li as usize) * scene.lights.get(li as usize).pdf_li(from, Some(&its.sp), d)
 }

@@ -1,89 +1,144 @@
-//! Uniform sampling of points on shapes by area.
+//! `area`: Mitsuba 3's area light, a one-sided Lambertian emitter of radiance `radiance` covering its
+//! shape, emitting on the side its normal points to (the other side with `flip_normals`).
 
-use crate::geometry::aabb::gamma;
-use crate::geometry::Shape;
-use crate::sampling::{square_to_triangle, square_to_uniform_sphere};
+use super::{Aim, AreaSampler, EmissionSample, LiSample, Light, LightPoint, SceneSphere, ShadowTarget};
+use crate::color::Rgb;
+use crate::geometry::{Frame, Geometry, SurfacePoint};
+use crate::sampling::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
+use crate::scene::desc::AreaEmitterDesc;
+use crate::scene::props::Props;
+use crate::scene::Result;
 use glam::{Vec2, Vec3};
+use std::f32::consts::PI;
+use std::sync::Arc;
 
-/// A sampled surface point.
-#[derive(Clone, Copy, Debug)]
-pub struct AreaSample {
-    /// Position.
-    pub p: Vec3,
-    /// Rounding-error bound of `p`.
-    pub p_err: Vec3,
-    /// Unit normal (winding for meshes and quads, outwards for spheres).
-    pub n: Vec3,
-}
-
-/// Precomputed area distribution of one shape.
+/// An area light on shape `shape` of the scene's geometry.
 #[derive(Clone, Debug)]
-pub struct AreaSampler {
-    area: f32,
-    /// Cumulative triangle areas, normalised, for meshes.
-    tri_cdf: Vec<f32>,
-    /// Per primitive, the offset Embree's own tests need (see `geometry::foreign_test_error`).
-    test_errors: Vec<f32>,
+pub struct AreaLight {
+    /// The shape it covers.
+    pub shape: u32,
+    /// Emitted radiance.
+    pub radiance: Rgb,
+    /// Uniform area sampling of the shape.
+    pub sampler: AreaSampler,
+    /// True when the shape's normals are flipped (emission on the other side).
+    pub flip: bool,
 }
 
-impl AreaSampler {
-    /// The area distribution of `shape`.
-    pub fn new(shape: &Shape) -> Self {
-        match shape {
-            Shape::Mesh(m) => {
-                let mut acc = 0.0f64;
-                let mut cdf: Vec<f32> = Vec::with_capacity(m.indices.len());
-                for i in 0..m.indices.len() as u32 {
-                    let [a, b, c] = m.triangle(i);
-                    let area = 0.5 * (b - a).cross(c - a).length() as f64;
-                    acc += if area.is_finite() { area } else { 0.0 };
-                    cdf.push(acc as f32);
-                }
-                if acc > 0.0 {
-                    cdf.iter_mut().for_each(|c| *c = (*c as f64 / acc) as f32);
-                }
-                Self { area: acc as f32, tri_cdf: cdf, test_errors: shape.foreign_test_errors() }
-            }
-            Shape::Sphere(s) => Self {
-                area: 4.0 * std::f32::consts::PI * s.radius * s.radius,
-                tri_cdf: Vec::new(),
-                test_errors: Vec::new(),
-            },
-            Shape::Quad(q) => {
-                Self { area: q.normal().length(), tri_cdf: Vec::new(), test_errors: shape.foreign_test_errors() }
-            }
+impl AreaLight {
+    /// A point uniform in area.
+    fn sample_point(&self, geometry: &Geometry, u_pick: f32, u: Vec2) -> LightPoint {
+        let s = self.sampler.sample(&geometry.shapes[self.shape as usize], u_pick, u);
+        let n = if self.flip { -s.n } else { s.n };
+        LightPoint {
+            p: s.p,
+            p_err: s.p_err,
+            n,
+            on_surface: true,
+            emission: self.radiance,
+            pdf_area: 1.0 / self.sampler.area(),
+        }
+    }
+}
+
+impl Light for AreaLight {
+    fn plugin(&self) -> &'static str {
+        "area"
+    }
+
+    /// `pi L A`: the report's equation 13 integrated over the hemisphere and the area.
+    fn power(&self) -> Rgb {
+        PI * self.sampler.area() * self.radiance
+    }
+
+    fn is_delta(&self) -> bool {
+        false
+    }
+
+    fn placed(&self, _: SceneSphere) -> Arc<dyn Light> {
+        Arc::new(self.clone())
+    }
+
+    fn scaled(&self, _: f32) -> Arc<dyn Light> {
+        Arc::new(self.clone())
+    }
+
+    /// The solid angle of the area element is `dA cos(alpha) / d^2` (the report's equation 14), so the
+    /// density of a uniform area sample is `d^2 / (A cos(alpha))` (its equation 15).
+    fn sample_li(&self, geometry: &Geometry, p: Vec3, u_pick: f32, u: Vec2) -> Option<LiSample> {
+        let lp = self.sample_point(geometry, u_pick, u);
+        let d = lp.p - p;
+        let dist2 = d.length_squared();
+        if !(dist2 > 0.0) || !dist2.is_finite() {
+            return None;
+        }
+        let wi = d / dist2.sqrt();
+        let cos_l = -wi.dot(lp.n);
+        if !(cos_l > 0.0) {
+            return None;
+        }
+        let target = ShadowTarget::Point { p: lp.p, p_err: lp.p_err, n: lp.n };
+        Some(LiSample { wi, li: self.radiance, pdf: lp.pdf_area * dist2 / cos_l, delta: false, target })
+    }
+
+    fn pdf_li(&self, from: Vec3, hit: Option<&SurfacePoint>, _: Vec3) -> f32 {
+        let Some(sp) = hit else { return 0.0 };
+        let d = sp.p - from;
+        let cos_l = d.normalize_or_zero().dot(sp.ng).abs();
+        if !(cos_l > 0.0) {
+            return 0.0;
+        }
+        d.length_squared() / (self.sampler.area() * cos_l)
+    }
+
+    fn emitted(&self, ng: Vec3, w: Vec3) -> Rgb {
+        if ng.dot(w) > 0.0 {
+            self.radiance
+        } else {
+            Rgb::ZERO
         }
     }
 
-    /// Total area.
-    pub fn area(&self) -> f32 {
-        self.area
+    /// A uniform point, then a direction cosine-distributed about the emitting normal.
+    fn sample_emission(&self, geometry: &Geometry, u_pick: f32, u_pos: Vec2, u_dir: Vec2) -> EmissionSample {
+        let point = self.sample_point(geometry, u_pick, u_pos);
+        let local = square_to_cosine_hemisphere(u_dir);
+        let d = Frame::from_normal(point.n).to_world(local);
+        EmissionSample { point, d, pdf_dir: cosine_hemisphere_pdf(local.z), emitted: self.emitted_toward(&point, d) }
     }
 
-    /// A point uniform in area; `u_pick` chooses the triangle of a mesh.
-    pub fn sample(&self, shape: &Shape, u_pick: f32, u: Vec2) -> AreaSample {
-        match shape {
-            Shape::Mesh(m) => {
-                let i = self.tri_cdf.partition_point(|&c| c <= u_pick).min(self.tri_cdf.len().saturating_sub(1));
-                let [a, b, c] = m.triangle(i as u32);
-                let bc = square_to_triangle(u);
-                let b0 = 1.0 - bc.x - bc.y;
-                let p = b0 * a + bc.x * b + bc.y * c;
-                let p_err = gamma(7) * ((b0 * a).abs() + (bc.x * b).abs() + (bc.y * c).abs())
-                    + Vec3::splat(self.test_errors.get(i).copied().unwrap_or(0.0));
-                AreaSample { p, p_err, n: (b - a).cross(c - a).normalize_or_zero() }
-            }
-            Shape::Sphere(s) => {
-                let n = square_to_uniform_sphere(u);
-                let p = s.center + s.radius * n;
-                AreaSample { p, p_err: gamma(5) * (s.radius * n).abs() + gamma(1) * p.abs(), n }
-            }
-            Shape::Quad(q) => {
-                let p = q.origin + u.x * q.edge_u + u.y * q.edge_v;
-                let p_err = gamma(4) * (q.origin.abs() + (u.x * q.edge_u).abs() + (u.y * q.edge_v).abs())
-                    + Vec3::splat(self.test_errors.first().copied().unwrap_or(0.0));
-                AreaSample { p, p_err, n: q.normal().normalize_or_zero() }
-            }
-        }
+    fn aim(&self, geometry: &Geometry, u_pick: f32, u: Vec2) -> Aim {
+        let point = self.sample_point(geometry, u_pick, u);
+        Aim::FromPoint { point, horizon: Some(point.n) }
     }
+
+    fn emitted_toward(&self, point: &LightPoint, d: Vec3) -> Rgb {
+        point.emission * point.n.dot(d).max(0.0)
+    }
+
+    fn radiance_scale(&self, _: f32) -> f32 {
+        self.radiance.max_element()
+    }
+}
+
+/// Reads an `<emitter type="area">` nested in `shape`. Besides Mitsuba's `radiance` (default 1), caustic
+/// accepts `flux`, the total emitted power in watts (the report works in flux), turned into the radiance
+/// `flux / (pi A)` of a one-sided Lambertian emitter of area `A`; Mitsuba 3 does not know this parameter.
+pub(crate) fn build(p: &Props, shape: &crate::geometry::Shape) -> Result<AreaEmitterDesc> {
+    let radiance = match p.child("flux") {
+        Some(node) => {
+            if p.child("radiance").is_some() {
+                return Err(p.ctx.err(node, "give the area emitter either `radiance` or `flux`, not both"));
+            }
+            let flux = p.color("flux", Vec3::ZERO, |c| c >= 0.0, "at least 0")?;
+            let area = AreaSampler::new(shape).area();
+            if !(area > 0.0 && area.is_finite()) {
+                return Err(p.ctx.err(node, "`flux` needs a shape of non-zero, finite area"));
+            }
+            flux / (PI * area)
+        }
+        None => p.color("radiance", Vec3::ONE, |c| c >= 0.0, "at least 0")?,
+    };
+    p.finish(&["radiance", "flux"])?;
+    Ok(AreaEmitterDesc { radiance })
 }

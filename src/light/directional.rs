@@ -3,12 +3,14 @@
 //! samples return it, rays never hit it. Its photons leave a disk facing the light that covers the scene's
 //! bounding sphere, so its power is the irradiance times the disk's area.
 
-use crate::geometry::Frame;
+use super::{Aim, EmissionSample, LiSample, Light, LightPoint, SceneSphere, ShadowTarget};
+use crate::color::Rgb;
+use crate::geometry::{Frame, Geometry, SurfacePoint};
 use crate::sampling::square_to_disk;
-use crate::scene::desc::Rgb;
 use crate::scene::props::Props;
 use crate::scene::Result;
 use glam::{DMat4, DVec3, Vec2, Vec3};
+use std::sync::Arc;
 
 /// A distant light, with the disk its photons leave.
 #[derive(Clone, Copy, Debug)]
@@ -25,8 +27,8 @@ pub struct Directional {
 
 impl Directional {
     /// The light for a scene within the sphere of `centre` and `radius`.
-    pub fn new(direction: Vec3, irradiance: Rgb, centre: Vec3, radius: f32) -> Self {
-        Self { direction, irradiance, centre, radius: radius.max(f32::MIN_POSITIVE) }
+    pub fn new(direction: Vec3, irradiance: Rgb, sphere: SceneSphere) -> Self {
+        Self { direction, irradiance, centre: sphere.centre, radius: sphere.radius.max(f32::MIN_POSITIVE) }
     }
 
     /// Area of the emitting disk.
@@ -51,10 +53,78 @@ impl Directional {
     pub fn sample_disk(&self, u: Vec2) -> Vec3 {
         self.plane_point(self.radius * square_to_disk(u))
     }
+
+    /// The point `p` of the emitting disk, with the disk's area density.
+    pub(super) fn disk_point(&self, p: Vec3) -> LightPoint {
+        LightPoint {
+            p,
+            p_err: Vec3::ZERO,
+            n: self.direction,
+            on_surface: false,
+            emission: self.irradiance,
+            pdf_area: 1.0 / self.disk_area(),
+        }
+    }
+}
+
+impl Light for Directional {
+    fn plugin(&self) -> &'static str {
+        "directional"
+    }
+
+    /// The irradiance over the disk covering the scene.
+    fn power(&self) -> Rgb {
+        self.disk_area() * self.irradiance
+    }
+
+    fn is_delta(&self) -> bool {
+        true
+    }
+
+    fn placed(&self, sphere: SceneSphere) -> Arc<dyn Light> {
+        Arc::new(Self::new(self.direction, self.irradiance, sphere))
+    }
+
+    fn scaled(&self, _: f32) -> Arc<dyn Light> {
+        Arc::new(*self)
+    }
+
+    /// Irradiance `E` from `-direction`: a Dirac delta in direction.
+    fn sample_li(&self, _: &Geometry, _: Vec3, _: f32, _: Vec2) -> Option<LiSample> {
+        Some(LiSample {
+            wi: -self.direction,
+            li: self.irradiance,
+            pdf: 1.0,
+            delta: true,
+            target: ShadowTarget::Infinity,
+        })
+    }
+
+    fn pdf_li(&self, _: Vec3, _: Option<&SurfacePoint>, _: Vec3) -> f32 {
+        0.0
+    }
+
+    /// A uniform point of the disk, travelling along the light (a Dirac delta taken with density 1).
+    fn sample_emission(&self, _: &Geometry, _: f32, u_pos: Vec2, _: Vec2) -> EmissionSample {
+        let point = self.disk_point(self.sample_disk(u_pos));
+        EmissionSample { point, d: self.direction, pdf_dir: 1.0, emitted: self.irradiance }
+    }
+
+    fn aim(&self, _: &Geometry, _: f32, _: Vec2) -> Aim {
+        Aim::Parallel { beam: *self, pdf_dir: 1.0 }
+    }
+
+    fn emitted_toward(&self, point: &LightPoint, _: Vec3) -> Rgb {
+        point.emission
+    }
+
+    fn radiance_scale(&self, _: f32) -> f32 {
+        self.irradiance.max_element()
+    }
 }
 
 /// Reads a top-level `<emitter type="directional">`: its travel direction and irradiance.
-pub(crate) fn build(p: &Props) -> Result<(Vec3, Rgb)> {
+pub(crate) fn build(p: &Props) -> Result<Arc<dyn Light>> {
     let irradiance = p.color("irradiance", Vec3::ONE, |c| c >= 0.0, "at least 0")?;
     let direction = match (p.point("direction")?, p.transform("to_world")?) {
         (Some(_), Some((_, n))) => return Err(p.ctx.err(n, "give either `direction` or `to_world`, not both")),
@@ -67,5 +137,5 @@ pub(crate) fn build(p: &Props) -> Result<(Vec3, Rgb)> {
         return Err(p.ctx.err(node, "the directional light's direction is zero"));
     }
     p.finish(&["irradiance", "direction", "to_world"])?;
-    Ok((d.normalize().as_vec3(), irradiance))
+    Ok(Arc::new(Directional::new(d.normalize().as_vec3(), irradiance, SceneSphere::default())))
 }

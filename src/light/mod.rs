@@ -1,50 +1,86 @@
-//! Light sources: Lambertian area lights on shapes, point lights (isotropic or spot) and distant lights,
-//! chosen in proportion to their power.
+//! Light sources behind one trait, one file per Mitsuba emitter plugin, chosen in proportion to their
+//! power.
+//!
+//! A light answers the four questions the integrators ask (pbrt-v4's `Light` interface, Mitsuba 3's
+//! `Emitter`): light arriving at a point from a sampled direction ([`Light::sample_li`]) and the density of
+//! that choice ([`Light::pdf_li`]); the radiance a ray finds on it ([`Light::emitted`] on a surface,
+//! [`Light::radiance_at_infinity`] when it leaves the scene); where its photons start
+//! ([`Light::sample_emission`], [`Light::aim`]); and its power. Adding an emitter is its own file plus one
+//! line in [`PLUGINS`].
 
-mod area;
-pub(crate) mod directional;
+pub(crate) mod area;
+mod area_sampler;
+mod constant;
+mod directional;
 mod emit;
-pub(crate) mod environment;
-pub(crate) mod spot;
+mod envmap;
+mod point;
+mod set;
+mod spot;
 
-pub use area::AreaSampler;
+pub use area::AreaLight;
+pub use area_sampler::{AreaSample, AreaSampler};
+pub use constant::Constant;
 pub use directional::Directional;
-pub use emit::EmissionSample;
-pub use environment::Environment;
-pub use spot::Spot;
+pub use emit::{Aim, EmissionSample};
+pub use envmap::{EnvMap, EnvTable};
+pub use point::PointLight;
+pub use set::LightSet;
+pub use spot::{Spot, SpotLight};
 
-use crate::geometry::{Geometry, Shape};
-use crate::scene::desc::Rgb;
+use crate::color::Rgb;
+use crate::geometry::{Geometry, Shape, SurfacePoint};
+use crate::scene::props::Props;
+use crate::scene::Result;
 use glam::{Vec2, Vec3};
-use std::f32::consts::PI;
+use std::fmt::Debug;
+use std::sync::Arc;
 
-/// A light.
-#[derive(Clone, Debug)]
-pub enum Light {
-    /// A one-sided Lambertian emitter covering a shape; emits on the side its normal points to.
-    Area {
-        /// The shape it covers.
-        shape: u32,
-        /// Emitted radiance.
-        radiance: Rgb,
-        /// Uniform area sampling of the shape.
-        sampler: AreaSampler,
-        /// True when the shape's normals are flipped (emission on the other side).
-        flip: bool,
-    },
-    /// A point light: isotropic, or a spot light with an angular falloff.
+/// The bounding sphere of a scene, which lights at infinity need to place their photons
+/// (Mitsuba 3's `Emitter::set_scene`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SceneSphere {
+    /// Centre.
+    pub centre: Vec3,
+    /// Radius, positive.
+    pub radius: f32,
+}
+
+impl Default for SceneSphere {
+    fn default() -> Self {
+        Self { centre: Vec3::ZERO, radius: 1.0 }
+    }
+}
+
+/// Where a sampled light path must arrive for a light sample to count.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ShadowTarget {
+    /// A point: on a surface (with its rounding-error bound and normal), or exact (`n` zero).
     Point {
         /// Position.
-        position: Vec3,
-        /// Radiant intensity, W/sr (on the axis of a spot light).
-        intensity: Rgb,
-        /// The spot light's profile.
-        spot: Option<Spot>,
+        p: Vec3,
+        /// Rounding-error bound of `p`.
+        p_err: Vec3,
+        /// Unit normal at `p`; zero for points not on a surface.
+        n: Vec3,
     },
-    /// A distant light from one direction.
-    Directional(Directional),
-    /// A constant environment.
-    Environment(Environment),
+    /// Infinitely far away along the sampled direction.
+    Infinity,
+}
+
+/// Light arriving at a point from one sampled direction.
+#[derive(Clone, Copy, Debug)]
+pub struct LiSample {
+    /// Unit direction towards the light, world space.
+    pub wi: Vec3,
+    /// Incident radiance; for delta lights the irradiance on a surface facing them (`I / d^2`, `E`).
+    pub li: Rgb,
+    /// Solid-angle density of `wi`, the choice of the light excluded (1 for delta lights).
+    pub pdf: f32,
+    /// True for lights that no ray can hit (point, spot, directional).
+    pub delta: bool,
+    /// Where the shadow ray ends.
+    pub target: ShadowTarget,
 }
 
 /// A point chosen on a light.
@@ -56,6 +92,8 @@ pub struct LightPoint {
     pub p_err: Vec3,
     /// Unit normal of the emitting side (the travel direction of a distant light); zero for point lights.
     pub n: Vec3,
+    /// True on a surface, so that rays leaving it are offset past its rounding error.
+    pub on_surface: bool,
     /// Radiance leaving an area light on its front side, the (on-axis) intensity of a point light, or the
     /// irradiance of a distant light.
     pub emission: Rgb,
@@ -63,141 +101,75 @@ pub struct LightPoint {
     pub pdf_area: f32,
 }
 
-impl Light {
-    /// Emitted flux in watts: `pi L A` for a one-sided Lambertian emitter (the report's equation 13
-    /// integrated over the hemisphere), `4 pi I` for a point light.
-    pub fn power(&self) -> Rgb {
-        match self {
-            Light::Area { radiance, sampler, .. } => PI * sampler.area() * *radiance,
-            Light::Point { intensity, spot: None, .. } => 4.0 * PI * *intensity,
-            Light::Point { intensity, spot: Some(s), .. } => s.weighted_solid_angle() * *intensity,
-            Light::Directional(d) => d.disk_area() * d.irradiance,
-            Light::Environment(e) => e.power(),
-        }
+/// A light source.
+pub trait Light: Send + Sync + Debug {
+    /// The Mitsuba plugin it reads as (`area`, `point`, `spot`, `directional`, `constant`, `envmap`).
+    fn plugin(&self) -> &'static str;
+
+    /// Emitted flux in watts (for lights at infinity: what crosses the disk covering the scene).
+    fn power(&self) -> Rgb;
+
+    /// True for lights that no ray can hit.
+    fn is_delta(&self) -> bool;
+
+    /// True for a light surrounding the scene that rays leaving it see (`constant`, `envmap`).
+    fn is_environment(&self) -> bool {
+        false
     }
 
-    /// True for lights that cannot be hit by a ray.
-    pub fn is_delta(&self) -> bool {
-        matches!(self, Light::Point { .. } | Light::Directional(_))
+    /// The light as placed in a scene bounded by `sphere` (Mitsuba's `set_scene`): lights at infinity
+    /// size the disk their photons leave from it.
+    fn placed(&self, sphere: SceneSphere) -> Arc<dyn Light>;
+
+    /// The light of the scene scaled by `k` about the origin, giving the same irradiance where the scaled
+    /// scene puts its points (stress tests of scale invariance).
+    fn scaled(&self, k: f32) -> Arc<dyn Light>;
+
+    /// Light arriving at `p` from a direction chosen with `u_pick` and `u`; `None` when none can.
+    fn sample_li(&self, geometry: &Geometry, p: Vec3, u_pick: f32, u: Vec2) -> Option<LiSample>;
+
+    /// Solid-angle density with which [`Light::sample_li`] at `from` chooses the unit direction `wi`, which
+    /// meets the light at `hit` (a point on an area light) or at infinity (`None`); 0 for delta lights.
+    fn pdf_li(&self, from: Vec3, hit: Option<&SurfacePoint>, wi: Vec3) -> f32;
+
+    /// Radiance leaving a point of an area light with geometric normal `ng` towards the unit direction `w`.
+    fn emitted(&self, ng: Vec3, w: Vec3) -> Rgb {
+        let _ = (ng, w);
+        Rgb::ZERO
     }
 
-    /// A point on the light, uniform in area.
-    pub fn sample_point(&self, geometry: &Geometry, u_pick: f32, u: Vec2) -> LightPoint {
-        match self {
-            Light::Area { shape, radiance, sampler, flip } => {
-                let s = sampler.sample(&geometry.shapes[*shape as usize], u_pick, u);
-                let n = if *flip { -s.n } else { s.n };
-                LightPoint { p: s.p, p_err: s.p_err, n, emission: *radiance, pdf_area: 1.0 / sampler.area() }
-            }
-            Light::Point { position, intensity, .. } => {
-                LightPoint { p: *position, p_err: Vec3::ZERO, n: Vec3::ZERO, emission: *intensity, pdf_area: 1.0 }
-            }
-            // The centre of the disk facing a uniform direction, which is the point's normal.
-            Light::Environment(e) => {
-                let d = crate::sampling::square_to_uniform_sphere(u);
-                let disk = e.towards(d);
-                LightPoint {
-                    p: disk.plane_point(Vec2::ZERO),
-                    p_err: Vec3::ZERO,
-                    n: d,
-                    emission: e.radiance,
-                    pdf_area: 1.0 / disk.disk_area(),
-                }
-            }
-            Light::Directional(d) => LightPoint {
-                p: d.sample_disk(u),
-                p_err: Vec3::ZERO,
-                n: d.direction,
-                emission: d.irradiance,
-                pdf_area: 1.0 / d.disk_area(),
-            },
-        }
+    /// Radiance that a ray travelling along the unit direction `d` finds when it leaves the scene.
+    fn radiance_at_infinity(&self, d: Vec3) -> Rgb {
+        let _ = d;
+        Rgb::ZERO
     }
+
+    /// An emitted photon: a point and a direction leaving it, from three uniform numbers.
+    fn sample_emission(&self, geometry: &Geometry, u_pick: f32, u_pos: Vec2, u_dir: Vec2) -> EmissionSample;
+
+    /// Where photons aimed at the caustic casters start (see `photon::emit`).
+    fn aim(&self, geometry: &Geometry, u_pick: f32, u: Vec2) -> Aim;
+
+    /// Radiance times the cosine at the emitter (area lights) or intensity (point lights) leaving `point`,
+    /// from [`Light::aim`], along the unit direction `d`.
+    fn emitted_toward(&self, point: &LightPoint, d: Vec3) -> Rgb;
+
+    /// The brightest radiance this light puts on the film, with `diagonal` the scene's size (the film's
+    /// fixed-point reference).
+    fn radiance_scale(&self, diagonal: f32) -> f32;
 }
 
-/// All lights of a scene with the power-proportional selection distribution.
-#[derive(Clone, Debug, Default)]
-pub struct LightSet {
-    /// The lights.
-    pub lights: Vec<Light>,
-    cdf: Vec<f32>,
-    pmf: Vec<f32>,
-    /// The only light with power, which [`LightSet::pick`] returns without searching the CDF.
-    single: Option<usize>,
-}
+/// Reads one `<emitter>` of a plugin: the light, not yet placed in its scene.
+pub(crate) type BuildFn = fn(&Props) -> Result<Arc<dyn Light>>;
 
-/// Scalar power used for light selection: the mean over the RGB channels.
-fn scalar(c: Rgb) -> f32 {
-    (c.x + c.y + c.z) / 3.0
-}
-
-impl LightSet {
-    /// Builds the selection distribution; lights of zero power are never chosen.
-    pub fn new(lights: Vec<Light>) -> Self {
-        let powers: Vec<f32> = lights.iter().map(|l| scalar(l.power()).max(0.0)).collect();
-        let total: f32 = powers.iter().sum();
-        let pmf: Vec<f32> = if total > 0.0 && total.is_finite() {
-            powers.iter().map(|p| p / total).collect()
-        } else {
-            vec![0.0; lights.len()]
-        };
-        let mut acc = 0.0;
-        let cdf = pmf
-            .iter()
-            .map(|p| {
-                acc += p;
-                acc
-            })
-            .collect();
-        let mut with_power = (0..pmf.len()).filter(|&i| pmf[i] > 0.0);
-        let single = with_power.next().filter(|_| with_power.next().is_none());
-        Self { lights, cdf, pmf, single }
-    }
-
-    /// The same set, always picking by the CDF (`--no-skip light-pick`).
-    pub fn without_shortcut(self) -> Self {
-        Self { single: None, ..self }
-    }
-
-    /// The light [`LightSet::pick`] returns without a search, when only one light has power.
-    pub fn single(&self) -> Option<usize> {
-        self.single
-    }
-
-    /// True when no light can contribute.
-    pub fn is_empty(&self) -> bool {
-        self.pmf.iter().all(|&p| p == 0.0)
-    }
-
-    /// Picks a light with probability proportional to its power; returns its index, probability and the
-    /// remapped uniform number.
-    ///
-    /// With one light of positive power the search is skipped: its pmf is `p / p = 1` and the lights
-    /// before it have CDF 0, so the CDF would return it with `u` itself, clamped as here.
-    pub fn pick(&self, u: f32) -> Option<(usize, f32, f32)> {
-        if let Some(i) = self.single {
-            return Some((i, self.pmf[i], u.clamp(0.0, 1.0 - f32::EPSILON)));
-        }
-        if self.is_empty() {
-            return None;
-        }
-        let i = self.cdf.partition_point(|&c| c <= u).min(self.cdf.len() - 1);
-        let i = (i..self.pmf.len()).chain((0..i).rev()).find(|&j| self.pmf[j] > 0.0)?;
-        let lo = if i == 0 { 0.0 } else { self.cdf[i - 1] };
-        let remapped = ((u - lo) / self.pmf[i]).clamp(0.0, 1.0 - f32::EPSILON);
-        Some((i, self.pmf[i], remapped))
-    }
-
-    /// Probability that [`LightSet::pick`] chooses light `i`.
-    pub fn pmf(&self, i: usize) -> f32 {
-        self.pmf.get(i).copied().unwrap_or(0.0)
-    }
-
-    /// Total emitted flux.
-    pub fn total_power(&self) -> Rgb {
-        self.lights.iter().map(Light::power).sum()
-    }
-}
+/// The emitter plugins, by Mitsuba name (`area` is read inside shapes, by [`AreaLight`]).
+pub(crate) const PLUGINS: &[(&str, BuildFn)] = &[
+    ("point", point::build),
+    ("spot", spot::build),
+    ("directional", directional::build),
+    ("constant", constant::build),
+    ("envmap", envmap::build),
+];
 
 /// True when `shape` can carry an area light.
 pub fn can_emit(shape: &Shape) -> bool {

@@ -3,10 +3,16 @@
 //! `falloff_curve`), none beyond. Defaults: `intensity` 1, `cutoff_angle` 20 degrees, `beam_width` three
 //! quarters of it; `to_world` places it at its origin looking along its +z axis.
 
+use super::point::{light_point, point_li};
+use super::{Aim, EmissionSample, LiSample, Light, LightPoint, SceneSphere};
+use crate::color::Rgb;
+use crate::geometry::{Geometry, SurfacePoint};
+use crate::sampling::square_to_uniform_cone;
 use crate::scene::props::Props;
 use crate::scene::Result;
-use glam::{DMat4, DVec3, Mat3, Vec3};
+use glam::{DMat4, DVec3, Mat3, Vec2, Vec3};
 use std::f32::consts::PI;
+use std::sync::Arc;
 
 /// The angular profile of a spot light.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -47,8 +53,76 @@ impl Spot {
     }
 }
 
+/// A spot light: a point light with the angular profile [`Spot`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpotLight {
+    /// Position.
+    pub position: Vec3,
+    /// Radiant intensity on the axis, W/sr.
+    pub intensity: Rgb,
+    /// The angular profile.
+    pub spot: Spot,
+}
+
+impl SpotLight {
+    fn point(&self) -> LightPoint {
+        light_point(self.position, self.intensity)
+    }
+}
+
+impl Light for SpotLight {
+    fn plugin(&self) -> &'static str {
+        "spot"
+    }
+
+    fn power(&self) -> Rgb {
+        self.spot.weighted_solid_angle() * self.intensity
+    }
+
+    fn is_delta(&self) -> bool {
+        true
+    }
+
+    fn placed(&self, _: SceneSphere) -> Arc<dyn Light> {
+        Arc::new(*self)
+    }
+
+    fn scaled(&self, k: f32) -> Arc<dyn Light> {
+        Arc::new(Self { position: self.position * k, intensity: self.intensity * k * k, ..*self })
+    }
+
+    fn sample_li(&self, _: &Geometry, p: Vec3, _: f32, _: Vec2) -> Option<LiSample> {
+        point_li(self.position, |d| self.intensity * self.spot.falloff(d), p)
+    }
+
+    fn pdf_li(&self, _: Vec3, _: Option<&SurfacePoint>, _: Vec3) -> f32 {
+        0.0
+    }
+
+    /// Mitsuba's spot: directions uniform in the cutoff cone.
+    fn sample_emission(&self, _: &Geometry, _: f32, _: Vec2, u_dir: Vec2) -> EmissionSample {
+        let point = self.point();
+        let cos_max = self.spot.cutoff.cos();
+        let d = self.spot.frame.mul_vec3(square_to_uniform_cone(u_dir, cos_max));
+        let pdf_dir = 1.0 / (2.0 * PI * (1.0 - cos_max));
+        EmissionSample { point, d, pdf_dir, emitted: self.emitted_toward(&point, d) }
+    }
+
+    fn aim(&self, _: &Geometry, _: f32, _: Vec2) -> Aim {
+        Aim::FromPoint { point: self.point(), horizon: None }
+    }
+
+    fn emitted_toward(&self, point: &LightPoint, d: Vec3) -> Rgb {
+        point.emission * self.spot.falloff(d)
+    }
+
+    fn radiance_scale(&self, diagonal: f32) -> f32 {
+        self.intensity.max_element() / (0.01 * diagonal).powi(2)
+    }
+}
+
 /// Reads a `<emitter type="spot">`: its position, intensity and profile.
-pub(crate) fn build(p: &Props) -> Result<(Vec3, Vec3, Spot)> {
+pub(crate) fn build(p: &Props) -> Result<Arc<dyn Light>> {
     let intensity = p.color("intensity", Vec3::ONE, |c| c >= 0.0, "at least 0")?;
     let cutoff = p.float_in("cutoff_angle", 20.0, |a| a > 0.0 && a <= 180.0, "in (0, 180] degrees")?;
     let beam = p.float_in("beam_width", cutoff * 0.75, |b| b >= 0.0 && b <= cutoff, "in [0, cutoff_angle] degrees")?;
@@ -65,7 +139,8 @@ pub(crate) fn build(p: &Props) -> Result<(Vec3, Vec3, Spot)> {
     }
     let frame = Mat3::from_cols(x.as_vec3(), z.cross(x).as_vec3(), z.as_vec3());
     p.finish(&["intensity", "cutoff_angle", "beam_width", "to_world"])?;
-    Ok((position, intensity, Spot { frame, cutoff: cutoff.to_radians(), beam: beam.to_radians() }))
+    let spot = Spot { frame, cutoff: cutoff.to_radians(), beam: beam.to_radians() };
+    Ok(Arc::new(SpotLight { position, intensity, spot }))
 }
 
 #[cfg(test)]

@@ -9,7 +9,7 @@
 
 use crate::bsdf::Lobes;
 use crate::geometry::{offset_origin, Frame, Ray, Shape};
-use crate::light::{AreaSampler, Directional, EmissionSample, Light, LightPoint};
+use crate::light::{Aim, AreaSampler, Directional, EmissionSample, Light, LightPoint};
 use crate::sampler::SampleStream;
 use crate::scene::render_scene::RenderScene;
 use glam::{Vec2, Vec3};
@@ -117,16 +117,17 @@ impl Casters {
                 }
                 let mut rng = SampleStream::for_domain(seed, DOMAIN_REACH, c as u64, t as u64);
                 let Some((li, _, u_pick)) = scene.lights.pick(rng.next_1d()) else { return Self::default() };
-                let light = &scene.lights.lights[li];
-                let lp = light.sample_point(&scene.geometry, u_pick, rng.next_2d());
-                let q = sampler.sample(shape, rng.next_1d(), rng.next_2d()).p;
-                let d = q - lp.p;
-                let (o, d) = match light {
-                    Light::Area { .. } if lp.n.dot(d) <= 0.0 => continue,
-                    Light::Area { .. } => (offset_origin(lp.p, lp.p_err, lp.n, d), d),
-                    Light::Point { .. } => (lp.p, d),
-                    Light::Directional(l) => (l.upstream(q), l.direction),
-                    Light::Environment(e) => (e.towards(lp.n).upstream(q), lp.n),
+                let q = |rng: &mut SampleStream| sampler.sample(shape, rng.next_1d(), rng.next_2d()).p;
+                let (o, d) = match scene.lights.get(li).aim(&scene.geometry, u_pick, rng.next_2d()) {
+                    Aim::FromPoint { point, horizon } => {
+                        let d = q(&mut rng) - point.p;
+                        match horizon {
+                            Some(n) if n.dot(d) <= 0.0 => continue,
+                            Some(n) => (offset_origin(point.p, point.p_err, n, d), d),
+                            None => (point.p, d),
+                        }
+                    }
+                    Aim::Parallel { beam, .. } => (beam.upstream(q(&mut rng)), beam.direction),
                 };
                 if let Some(its) = scene.intersect(&Ray::new(o, d), f32::INFINITY) {
                     reached[its.hit.shape as usize] = true;
@@ -166,24 +167,20 @@ impl Casters {
     pub fn sample_emission(
         &self,
         scene: &RenderScene,
-        light: &Light,
+        light: &dyn Light,
         u_pick: f32,
         rng: &mut SampleStream,
         scratch: &mut ConeScratch,
     ) -> Option<EmissionSample> {
         let scratch = &mut scratch.0;
         let (u_pos, u_cone, u_dir) = (rng.next_2d(), rng.next_1d(), rng.next_2d());
-        if let Light::Directional(l) = light {
-            return self.sample_distant(l, u_cone, u_dir);
-        }
-        if let Light::Environment(e) = light {
-            // A uniform direction, then the distant light along it.
-            let d = crate::sampling::square_to_uniform_sphere(u_pos);
-            let es = self.sample_distant(&e.towards(d), u_cone, u_dir)?;
-            return Some(EmissionSample { pdf_dir: 1.0 / (4.0 * std::f32::consts::PI), ..es });
-        }
-        let point = light.sample_point(&scene.geometry, u_pick, u_pos);
-        let n = matches!(light, Light::Area { .. }).then_some(point.n);
+        let (point, n) = match light.aim(&scene.geometry, u_pick, u_pos) {
+            Aim::FromPoint { point, horizon } => (point, horizon),
+            Aim::Parallel { beam, pdf_dir } => {
+                let es = self.sample_distant(&beam, u_cone, u_dir)?;
+                return Some(EmissionSample { pdf_dir: es.pdf_dir * pdf_dir, ..es });
+            }
+        };
         self.cones(point.p, n, scratch);
         let total: f32 = scratch.iter().map(Cone::solid_angle).sum();
         if total.is_nan() || total <= 0.0 {
@@ -238,6 +235,7 @@ impl Casters {
             p: l.plane_point(offset),
             p_err: Vec3::ZERO,
             n: l.direction,
+            on_surface: false,
             emission: l.irradiance,
             pdf_area: holding as f32 / total,
         };

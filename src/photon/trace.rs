@@ -11,8 +11,7 @@
 use super::emit::{Casters, ConeScratch};
 use super::{Photon, PhotonMap};
 use crate::bsdf::{Lobes, Transport};
-use crate::geometry::{offset_origin, Ray};
-use crate::light::Light;
+use crate::geometry::Ray;
 use crate::sampler::SampleStream;
 use crate::scene::desc::{FiveTermDesc, Rgb};
 use crate::scene::render_scene::RenderScene;
@@ -199,7 +198,7 @@ fn trace_one(
     out: &mut Vec<Photon>,
 ) -> Rgb {
     let Some((li, pmf, u_pick)) = scene.lights.pick(rng.next_1d()) else { return Rgb::ZERO };
-    let light = &scene.lights.lights[li];
+    let light = scene.lights.get(li);
     let emission = if opts.aim {
         casters.sample_emission(scene, light, u_pick, rng, scratch)
     } else {
@@ -211,11 +210,7 @@ fn trace_one(
     if !flux0.is_finite() || flux0.max_element() <= 0.0 {
         return Rgb::ZERO;
     }
-    let o = match light {
-        Light::Area { .. } => offset_origin(es.point.p, es.point.p_err, es.point.n, es.d),
-        Light::Point { .. } | Light::Directional(_) | Light::Environment(_) => es.point.p,
-    };
-    let mut ray = Ray::new(o, es.d);
+    let mut ray = Ray::new(es.ray_origin(), es.d);
     let mut beta = Rgb::ONE;
     let mut bounces = 0u32;
     while let Some(its) = scene.intersect(&ray, f32::INFINITY) {

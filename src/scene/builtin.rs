@@ -4,6 +4,7 @@ use super::desc::*;
 use crate::camera::Perspective;
 use crate::filter::BoxFilter;
 use crate::geometry::{Quad, Shape, Sphere};
+use crate::light::PointLight;
 use glam::{Affine3A, Vec3};
 
 fn quad(origin: Vec3, eu: Vec3, ev: Vec3) -> Shape {
@@ -69,9 +70,7 @@ pub fn cornell_box(width: u32, height: u32, spp: u32) -> SceneDesc {
     SceneDesc {
         shapes,
         bsdfs,
-        point_lights: Vec::new(),
-        directional_lights: Vec::new(),
-        environment: None,
+        emitters: Vec::new(),
         camera: camera(Vec3::new(0.0, 0.0, 3.9), Vec3::ZERO, 39.3, width, height, spp),
         integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
     }
@@ -85,9 +84,7 @@ pub fn furnace(albedo: f32, emission: f32, width: u32, height: u32) -> SceneDesc
     SceneDesc {
         shapes: vec![s],
         bsdfs: vec![BsdfDesc::Diffuse { reflectance: Rgb::splat(albedo) }],
-        point_lights: Vec::new(),
-        directional_lights: Vec::new(),
-        environment: None,
+        emitters: Vec::new(),
         camera: camera(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0), 90.0, width, height, 16),
         integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
     }
@@ -119,9 +116,7 @@ pub fn glass_sphere_caustic(width: u32, height: u32, spp: u32) -> SceneDesc {
     SceneDesc {
         shapes,
         bsdfs,
-        point_lights: Vec::new(),
-        directional_lights: Vec::new(),
-        environment: None,
+        emitters: Vec::new(),
         camera: camera(Vec3::new(0.4, 2.6, 2.4), Vec3::new(0.4, 0.0, 0.0), 32.0, width, height, spp),
         integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
     }
@@ -138,14 +133,7 @@ pub fn point_over_plane(h: f32, intensity: Rgb, size: f32) -> SceneDesc {
             None,
         )],
         bsdfs: vec![BsdfDesc::Diffuse { reflectance: Rgb::splat(0.5) }],
-        point_lights: vec![PointLightDesc {
-            position: Vec3::new(0.0, 0.0, h),
-            intensity,
-            spot: None,
-            loc: SourceLoc::default(),
-        }],
-        directional_lights: Vec::new(),
-        environment: None,
+        emitters: vec![EmitterDesc::new(PointLight { position: Vec3::new(0.0, 0.0, h), intensity })],
         camera: camera(Vec3::new(0.0, -2.0, 2.0), Vec3::ZERO, 60.0, 8, 8, 1),
         integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
     }

@@ -6,7 +6,7 @@
 use crate::camera::Projection;
 use crate::filter::Kernel;
 use crate::geometry::Shape;
-use glam::{Affine3A, Vec3};
+use glam::Affine3A;
 use std::fmt;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -95,37 +95,21 @@ pub struct ShapeDesc {
     pub loc: SourceLoc,
 }
 
-/// A point light, isotropic (`point`) or a `spot`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PointLightDesc {
-    /// Position.
-    pub position: Vec3,
-    /// Radiant intensity, W/sr (on the axis of a spot light).
-    pub intensity: Rgb,
-    /// For a `spot` light: its angular profile.
-    pub spot: Option<crate::light::Spot>,
+/// A light that is not on a shape (`point`, `spot`, `directional`, `constant`, `envmap`), not yet placed
+/// in its scene.
+#[derive(Clone, Debug)]
+pub struct EmitterDesc {
+    /// The light.
+    pub light: std::sync::Arc<dyn crate::light::Light>,
     /// Where it was declared.
     pub loc: SourceLoc,
 }
 
-/// A distant light (`directional`).
-#[derive(Clone, Debug, PartialEq)]
-pub struct DirectionalLightDesc {
-    /// Unit direction the light travels in.
-    pub direction: Vec3,
-    /// Irradiance on a surface facing the light, W/m^2.
-    pub irradiance: Rgb,
-    /// Where it was declared.
-    pub loc: SourceLoc,
-}
-
-/// A constant environment (`constant`).
-#[derive(Clone, Debug, PartialEq)]
-pub struct EnvironmentDesc {
-    /// Radiance from every direction.
-    pub radiance: Rgb,
-    /// Where it was declared.
-    pub loc: SourceLoc,
+impl EmitterDesc {
+    /// A light declared nowhere (scenes built in code).
+    pub fn new(light: impl crate::light::Light + 'static) -> Self {
+        Self { light: std::sync::Arc::new(light), loc: SourceLoc::default() }
+    }
 }
 
 /// The window of the film that is rendered (Mitsuba's `crop_offset_x/y`, `crop_width/height`).
@@ -311,12 +295,8 @@ pub struct SceneDesc {
     pub shapes: Vec<ShapeDesc>,
     /// BSDFs referenced by the shapes.
     pub bsdfs: Vec<BsdfDesc>,
-    /// Point and spot lights.
-    pub point_lights: Vec<PointLightDesc>,
-    /// Distant lights.
-    pub directional_lights: Vec<DirectionalLightDesc>,
-    /// The environment, if any.
-    pub environment: Option<EnvironmentDesc>,
+    /// The lights that are not on shapes.
+    pub emitters: Vec<EmitterDesc>,
     /// The sensor.
     pub camera: CameraDesc,
     /// The integrator.

@@ -1,14 +1,14 @@
 //! Reading a whole Mitsuba 3 scene file: parameters, ids, top-level objects and the integrator default.
 
 use super::bsdf::build_bsdf;
-use super::desc::{BsdfDesc, DirectionalLightDesc, EnvironmentDesc, PointLightDesc, SceneDesc, SourceLoc};
+use super::desc::{BsdfDesc, EmitterDesc, SceneDesc, SourceLoc};
 use super::error::{Result, SceneError};
 use super::integrator::build_integrator;
 use super::props::{Obj, Props};
 use super::sensor::build_camera;
 use super::shapes::build_shape;
 use super::xml::{key, Arenas, Ctx, Key};
-use glam::{DVec3, Vec3};
+use glam::Vec3;
 use roxmltree::Node;
 use std::collections::HashMap;
 use std::path::Path;
@@ -70,8 +70,7 @@ fn load(text: String, path: &Path, defines: &[(String, String)]) -> Result<Scene
 
 fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
     let mut b = Builder { ctx, bsdfs: Vec::new(), by_node: HashMap::new(), default: None };
-    let (mut shapes, mut point_lights, mut directional_lights) = (Vec::new(), Vec::new(), Vec::new());
-    let mut environment: Option<EnvironmentDesc> = None;
+    let (mut shapes, mut emitters) = (Vec::new(), Vec::<EmitterDesc>::new());
     let (mut camera, mut integrator) = (None, None);
     for c in ctx.children(root) {
         if c.is_text() && c.text().is_some_and(|t| !t.trim().is_empty()) {
@@ -87,14 +86,13 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
             "bsdf" => {
                 b.bsdf_index(obj)?;
             }
-            "emitter" => match emitter(ctx, obj)? {
-                Emitter::Point(p) => point_lights.push(p),
-                Emitter::Directional(d) => directional_lights.push(d),
-                Emitter::Environment(_) if environment.is_some() => {
-                    return Err(ctx.err(c, "a scene can have only one environment emitter (as in Mitsuba 3)"))
+            "emitter" => {
+                let e = emitter(ctx, obj)?;
+                if e.light.is_environment() && emitters.iter().any(|o| o.light.is_environment()) {
+                    return Err(ctx.err(c, "a scene can have only one environment emitter (as in Mitsuba 3)"));
                 }
-                Emitter::Environment(e) => environment = Some(e),
-            },
+                emitters.push(e);
+            }
             "sensor" if camera.is_some() => return Err(ctx.err(c, "only one <sensor> is supported")),
             "sensor" => camera = Some(build_camera(ctx, obj)?),
             "integrator" if integrator.is_some() => return Err(ctx.err(c, "only one <integrator> is allowed")),
@@ -112,53 +110,20 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
     };
     // Mitsuba 3 scene.cpp: a scene without an integrator uses "path" with its defaults.
     let integrator = integrator.unwrap_or_default();
-    Ok(SceneDesc { shapes, bsdfs: b.bsdfs, point_lights, directional_lights, environment, camera, integrator })
+    Ok(SceneDesc { shapes, bsdfs: b.bsdfs, emitters, camera, integrator })
 }
 
-/// A top-level emitter.
-enum Emitter {
-    Point(PointLightDesc),
-    Directional(DirectionalLightDesc),
-    Environment(EnvironmentDesc),
-}
-
-/// A top-level `<emitter type="point">`, `"spot"`, `"directional"` or `"constant"`.
-fn emitter<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<Emitter> {
+/// A top-level `<emitter>`, read by its plugin in `light::PLUGINS`.
+fn emitter<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<EmitterDesc> {
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
-    match p.ty.as_str() {
-        "point" => {}
-        "spot" => {
-            let (position, intensity, spot) = crate::light::spot::build(&p)?;
-            return Ok(Emitter::Point(PointLightDesc { position, intensity, spot: Some(spot), loc: ctx.loc(obj.at) }));
-        }
-        "constant" => {
-            let radiance = crate::light::environment::build(&p)?;
-            return Ok(Emitter::Environment(EnvironmentDesc { radiance, loc: ctx.loc(obj.at) }));
-        }
-        "directional" => {
-            let (direction, irradiance) = crate::light::directional::build(&p)?;
-            return Ok(Emitter::Directional(DirectionalLightDesc { direction, irradiance, loc: ctx.loc(obj.at) }));
-        }
-        "area" => return Err(ctx.err(obj.node, "an area emitter must be nested inside a <shape>")),
-        other => {
-            return Err(ctx.attr_err(
-                obj.node,
-                "type",
-                format!(
-                "unsupported emitter type \"{other}\"; expected point, spot, directional or constant (or area inside a shape)"
-            ),
-            ))
-        }
+    if let Some((_, build)) = crate::light::PLUGINS.iter().find(|(name, _)| *name == p.ty) {
+        return Ok(EmitterDesc { light: build(&p)?, loc: ctx.loc(obj.at) });
     }
-    // Mitsuba 3 point.cpp: intensity 1; `position` and `to_world` are mutually exclusive.
-    let intensity = p.color("intensity", Vec3::ONE, |c| c >= 0.0, "at least 0")?;
-    let position = match (p.point("position")?, p.transform("to_world")?) {
-        (Some(_), Some((_, n))) => return Err(ctx.err(n, "give either `position` or `to_world`, not both")),
-        (Some((pos, _)), None) => pos,
-        (None, Some((m, _))) => m.transform_point3(DVec3::ZERO).as_vec3(),
-        (None, None) => Vec3::ZERO,
-    };
-    p.finish(&["intensity", "position", "to_world"])?;
-    Ok(Emitter::Point(PointLightDesc { position, intensity, spot: None, loc: ctx.loc(obj.at) }))
+    if p.ty == "area" {
+        return Err(ctx.err(obj.node, "an area emitter must be nested inside a <shape>"));
+    }
+    let names: Vec<&str> = crate::light::PLUGINS.iter().map(|(n, _)| *n).collect();
+    let msg = format!("unsupported emitter type \"{}\"; expected {} (or area inside a shape)", p.ty, names.join(", "));
+    Err(ctx.attr_err(obj.node, "type", msg))
 }

@@ -5,8 +5,9 @@ use crate::accel::{self, Accel, AccelError, Backend, BuildHints, BuildQuality};
 use crate::bsdf::{build_bsdf, Bsdf, Lobes};
 use crate::camera::Camera;
 use crate::geometry::{Aabb, Geometry, Hit, Ray, Shape, SurfacePoint};
-use crate::light::{Directional, Environment, Light, LightSet};
+use crate::light::{AreaLight, AreaSampler, Light, LightSet, SceneSphere};
 use crate::skip::{SkipKind, SkipSet};
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 /// Per-shape render data.
@@ -77,39 +78,26 @@ impl RenderScene {
         let accel = accel::build_with(backend, &geometry, &hints)?;
         let accel_build_time = start.elapsed();
         let bsdfs = desc.bsdfs.iter().map(build_bsdf).collect();
-        let mut lights = Vec::new();
+        let mut lights: Vec<Arc<dyn Light>> = Vec::new();
         let mut shapes = Vec::with_capacity(desc.shapes.len());
         for (i, s) in desc.shapes.iter().enumerate() {
             let light = s.emitter.as_ref().map(|e| {
-                lights.push(Light::Area {
+                lights.push(Arc::new(AreaLight {
                     shape: i as u32,
                     radiance: e.radiance,
-                    sampler: crate::light::AreaSampler::new(&s.shape),
+                    sampler: AreaSampler::new(&s.shape),
                     flip: s.flip_normals,
-                });
+                }));
                 (lights.len() - 1) as u32
             });
             shapes.push(ShapeInfo { bsdf: s.bsdf as u32, light, flip: s.flip_normals });
         }
-        lights.extend(desc.point_lights.iter().map(|p| Light::Point {
-            position: p.position,
-            intensity: p.intensity,
-            spot: p.spot,
-        }));
         let scene_bounds = geometry.bounds();
-        let (centre, radius) = (scene_bounds.center(), 0.5 * scene_bounds.extent().length());
-        lights.extend(
-            desc.directional_lights
-                .iter()
-                .map(|d| Light::Directional(Directional::new(d.direction, d.irradiance, centre, radius))),
-        );
-        if let Some(e) = &desc.environment {
-            lights.push(Light::Environment(Environment {
-                radiance: e.radiance,
-                centre,
-                radius: radius.max(f32::MIN_POSITIVE),
-            }));
-        }
+        let sphere = SceneSphere {
+            centre: scene_bounds.center(),
+            radius: (0.5 * scene_bounds.extent().length()).max(f32::MIN_POSITIVE),
+        };
+        lights.extend(desc.emitters.iter().map(|e| e.light.placed(sphere)));
         let lights = LightSet::new(lights);
         let lights = if no_skip.contains(SkipKind::LightSelection) { lights.without_shortcut() } else { lights };
         let bounds = geometry.bounds();
@@ -144,9 +132,9 @@ impl RenderScene {
 
     /// Radiance emitted by the intersected surface towards `w` (a unit vector pointing away from it).
     pub fn emitted(&self, its: &Intersection, w: glam::Vec3) -> Rgb {
-        match its.info.light.map(|l| &self.lights.lights[l as usize]) {
-            Some(Light::Area { radiance, .. }) if its.sp.ng.dot(w) > 0.0 => *radiance,
-            _ => Rgb::ZERO,
+        match its.info.light {
+            Some(l) => self.lights.get(l as usize).emitted(its.sp.ng, w),
+            None => Rgb::ZERO,
         }
     }
 
@@ -166,26 +154,8 @@ impl RenderScene {
         self.radiance_scale_of_lights()
     }
 
-    /// The environment light and its index, if the scene has one.
-    pub fn environment(&self) -> Option<(usize, &Environment)> {
-        self.lights.lights.iter().enumerate().find_map(|(i, l)| match l {
-            Light::Environment(e) => Some((i, e)),
-            _ => None,
-        })
-    }
-
     fn radiance_scale_of_lights(&self) -> f32 {
         let diag = self.bounds.extent().length().max(f32::MIN_POSITIVE);
-        self.lights
-            .lights
-            .iter()
-            .map(|l| match l {
-                Light::Area { radiance, .. } => radiance.max_element(),
-                Light::Point { intensity, .. } => intensity.max_element() / (0.01 * diag).powi(2),
-                Light::Directional(d) => d.irradiance.max_element(),
-                Light::Environment(e) => e.radiance.max_element(),
-            })
-            .filter(|v| v.is_finite())
-            .fold(0.0f32, f32::max)
+        self.lights.lights.iter().map(|l| l.radiance_scale(diag)).filter(|v| v.is_finite()).fold(0.0f32, f32::max)
     }
 }

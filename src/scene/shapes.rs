@@ -166,9 +166,7 @@ fn mesh_file(p: &Props, m: &DMat4, flip_normals: bool) -> Result<crate::geometry
     Ok(mesh)
 }
 
-/// An `<emitter type="area">` nested in a shape. Besides Mitsuba's `radiance`, caustic accepts `flux`, the
-/// total emitted power in watts (the report works in flux), turned into the radiance `flux / (pi A)` of a
-/// one-sided Lambertian emitter of area `A`; Mitsuba 3 does not know this parameter.
+/// An `<emitter type="area">` nested in a shape (read by `light::area`).
 fn area_emitter<'a, 'i>(
     shape: &Props<'_, 'a, 'i>,
     e: Obj<'a, 'i>,
@@ -180,21 +178,5 @@ fn area_emitter<'a, 'i>(
     if p.ty != "area" {
         return Err(ctx.err(e.at, format!("a shape can only carry an \"area\" emitter, found \"{}\"", p.ty)));
     }
-    let radiance = match p.child("flux") {
-        Some(node) => {
-            if p.child("radiance").is_some() {
-                return Err(ctx.err(node, "give the area emitter either `radiance` or `flux`, not both"));
-            }
-            let flux = p.color("flux", Vec3::ZERO, |c| c >= 0.0, "at least 0")?;
-            let area = crate::light::AreaSampler::new(geometry).area();
-            if !(area > 0.0 && area.is_finite()) {
-                return Err(ctx.err(node, "`flux` needs a shape of non-zero, finite area"));
-            }
-            flux / (std::f32::consts::PI * area)
-        }
-        // Mitsuba 3 area.cpp: radiance defaults to 1.
-        None => p.color("radiance", Vec3::ONE, |c| c >= 0.0, "at least 0")?,
-    };
-    p.finish(&["radiance", "flux"])?;
-    Ok(AreaEmitterDesc { radiance })
+    crate::light::area::build(&p, geometry)
 }

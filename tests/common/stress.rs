@@ -50,10 +50,8 @@ pub fn scale(desc: &SceneDesc, k: f32) -> SceneDesc {
             }
         }
     }
-    for l in &mut d.point_lights {
-        // Intensity falls off as 1/d^2: scale it with the scene to keep the irradiance.
-        l.position *= k;
-        l.intensity *= k * k;
+    for e in &mut d.emitters {
+        e.light = e.light.scaled(k);
     }
     d.camera.to_world.translation *= k;
     d.camera.near_clip *= k;

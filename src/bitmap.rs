@@ -1,0 +1,108 @@
+//! Reading images as linear RGB: OpenEXR and Radiance HDR as stored, 8- and 16-bit formats (PNG, JPEG,
+//! BMP, TGA) decoded from sRGB, as Mitsuba 3's `Bitmap` converts them to linear floats.
+
+use crate::color::Rgb;
+use std::io::Read;
+use std::path::Path;
+
+/// Most pixels of an image that is read (a quarter of a gigapixel).
+pub const MAX_PIXELS: u64 = 1 << 28;
+
+/// A linear-RGB image, rows top to bottom.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bitmap {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// The pixels, `width * height`, row-major from the top-left corner.
+    pub pixels: Vec<Rgb>,
+}
+
+impl Bitmap {
+    /// Pixel `(x, y)`, `y` counted from the top.
+    pub fn at(&self, x: u32, y: u32) -> Rgb {
+        self.pixels[(y * self.width + x) as usize]
+    }
+}
+
+/// The sRGB transfer function inverted (IEC 61966-2-1).
+pub fn srgb_to_linear(c: f32) -> f32 {
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// Reads the image at `path`; the message says why it could not be read.
+pub fn read(path: &Path) -> Result<Bitmap, String> {
+    let shown = path.display();
+    let mut head = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(64).read_to_end(&mut head))
+        .map_err(|e| format!("cannot read image \"{shown}\": {e}"))?;
+    let bitmap = if head.starts_with(&[0x76, 0x2f, 0x31, 0x01]) {
+        read_exr(path)?
+    } else {
+        let format = image::guess_format(&head).map_err(|_| {
+            format!("\"{shown}\" is not an image of a known format (OpenEXR, HDR, PNG, JPEG, BMP, TGA)")
+        })?;
+        read_other(path, format)?
+    };
+    if bitmap.width == 0 || bitmap.height == 0 {
+        return Err(format!("image \"{shown}\" is empty"));
+    }
+    Ok(bitmap)
+}
+
+fn read_exr(path: &Path) -> Result<Bitmap, String> {
+    use exr::prelude::*;
+    let meta = MetaData::read_from_file(path, false)
+        .map_err(|e| format!("\"{}\" is not a readable OpenEXR image: {e}", path.display()))?;
+    let too_big =
+        meta.headers.iter().any(|h| (h.layer_size.width() as u64) * (h.layer_size.height() as u64) > MAX_PIXELS);
+    if too_big {
+        return Err(format!("OpenEXR image \"{}\" claims more than {MAX_PIXELS} pixels", path.display()));
+    }
+    let image = read_first_rgba_layer_from_file(
+        path,
+        |size, _| (size.width(), vec![Rgb::ZERO; size.width() * size.height()]),
+        |(w, px): &mut (usize, Vec<Rgb>), pos, (r, g, b, _a): (f32, f32, f32, f32)| {
+            px[pos.y() * *w + pos.x()] = Rgb::new(r, g, b);
+        },
+    )
+    .map_err(|e| format!("cannot read OpenEXR image \"{}\" as RGB: {e}", path.display()))?;
+    let layer = image.layer_data;
+    let (width, pixels) = layer.channel_data.pixels;
+    let height = pixels.len().checked_div(width).unwrap_or(0);
+    Ok(Bitmap { width: width as u32, height: height as u32, pixels })
+}
+
+fn read_other(path: &Path, format: image::ImageFormat) -> Result<Bitmap, String> {
+    let shown = path.display();
+    let open = || {
+        let mut r = image::ImageReader::open(path).map_err(|e| format!("cannot read image \"{shown}\": {e}"))?;
+        r.set_format(format);
+        Ok::<_, String>(r)
+    };
+    let (w, h) = open()?.into_dimensions().map_err(|e| format!("cannot read image \"{shown}\": {e}"))?;
+    if (w as u64) * (h as u64) > MAX_PIXELS {
+        return Err(format!("image \"{shown}\" claims {w}x{h} pixels, more than {MAX_PIXELS}"));
+    }
+    let decoded = open()?.decode().map_err(|e| format!("cannot decode image \"{shown}\": {e}"))?;
+    let linear = matches!(decoded, image::DynamicImage::ImageRgb32F(_) | image::DynamicImage::ImageRgba32F(_));
+    let rgb = decoded.to_rgb32f();
+    let pixels = rgb
+        .pixels()
+        .map(|p| {
+            let c = Rgb::new(p.0[0], p.0[1], p.0[2]);
+            if linear {
+                c
+            } else {
+                Rgb::new(srgb_to_linear(c.x), srgb_to_linear(c.y), srgb_to_linear(c.z))
+            }
+        })
+        .collect();
+    Ok(Bitmap { width: rgb.width(), height: rgb.height(), pixels })
+}
