@@ -5,6 +5,7 @@ mod common;
 use caustic::bsdf::{Blend, Bsdf, Dielectric, Lambertian, Lobes, Mirror, OrenNayar, Transport, TwoSided};
 use common::chi2::{self, chi2_sf, ln_gamma, run, sidak, Chi2Config};
 use glam::{Vec2, Vec3};
+use std::sync::Arc;
 
 /// Number of BSDF chi-square tests in this file, for the Sidak correction.
 const N_TESTS: usize = 34;
@@ -77,7 +78,7 @@ fn oren_nayar() {
 
 #[test]
 fn blend_diffuse_mirror_masked_to_diffuse() {
-    let b = Blend::new(0.4, Box::new(Lambertian::new(Vec3::splat(0.5))), Box::new(Mirror::new(Vec3::ONE)));
+    let b = Blend::new(0.4, Arc::new(Lambertian::new(Vec3::splat(0.5))), Arc::new(Mirror::new(Vec3::ONE)));
     for a in ANGLES {
         check("blend lambertian+mirror, DIFFUSE", &b, wo_at(a, false), Lobes::DIFFUSE, true);
     }
@@ -86,7 +87,7 @@ fn blend_diffuse_mirror_masked_to_diffuse() {
 #[test]
 fn blend_rough_glass_masked_to_diffuse() {
     let glass = Dielectric::new(1.5, 1.0, Vec3::ONE, Vec3::ONE);
-    let b = Blend::new(0.7, Box::new(OrenNayar::new(Vec3::splat(0.9), 0.5)), Box::new(glass));
+    let b = Blend::new(0.7, Arc::new(OrenNayar::new(Vec3::splat(0.9), 0.5)), Arc::new(glass));
     for a in ANGLES {
         check("blend oren-nayar+glass, DIFFUSE", &b, wo_at(a, false), Lobes::DIFFUSE, true);
     }
@@ -96,7 +97,7 @@ fn blend_rough_glass_masked_to_diffuse() {
 /// probability of picking the diffuse component.
 #[test]
 fn blend_all_lobes_continuous_part() {
-    let b = Blend::new(0.25, Box::new(Mirror::new(Vec3::ONE)), Box::new(Lambertian::new(Vec3::splat(0.6))));
+    let b = Blend::new(0.25, Arc::new(Mirror::new(Vec3::ONE)), Arc::new(Lambertian::new(Vec3::splat(0.6))));
     for a in ANGLES {
         check("blend mirror+lambertian, ALL (cont.)", &b, wo_at(a, false), Lobes::ALL, false);
     }
@@ -104,7 +105,7 @@ fn blend_all_lobes_continuous_part() {
 
 #[test]
 fn twosided_from_below() {
-    let b = TwoSided::new(Box::new(OrenNayar::new(Vec3::splat(0.5), 0.3)));
+    let b = TwoSided::new(Arc::new(OrenNayar::new(Vec3::splat(0.5), 0.3)));
     for a in [20.0, 70.0] {
         check("twosided oren-nayar, back face", &b, wo_at(a, true), Lobes::ALL, true);
     }

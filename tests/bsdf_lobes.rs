@@ -5,6 +5,7 @@ use glam::{Vec2, Vec3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 use std::f32::consts::PI;
+use std::sync::Arc;
 
 /// A smooth incident radiance field; under the cosine-weighted hemisphere its mean is 1.5.
 fn radiance(w: Vec3) -> f64 {
@@ -30,7 +31,7 @@ fn estimate(b: &dyn Bsdf, wo: Vec3, mask: Lobes, n: usize, seed: u64) -> (f64, f
 #[test]
 fn diffuse_plus_mirror_masks() {
     let (w, rho, tint) = (0.35f32, 0.6f32, 0.9f32);
-    let b = Blend::new(w, Box::new(Lambertian::new(Vec3::splat(rho))), Box::new(Mirror::new(Vec3::splat(tint))));
+    let b = Blend::new(w, Arc::new(Lambertian::new(Vec3::splat(rho))), Arc::new(Mirror::new(Vec3::splat(tint))));
     assert_eq!(b.lobes(), Lobes::DIFFUSE | Lobes::SPECULAR_REFLECTION);
     let n = 400_000;
     for (k, deg) in [0.0f32, 40.0, 80.0].into_iter().enumerate() {
@@ -65,7 +66,7 @@ fn diffuse_plus_mirror_masks() {
 #[test]
 fn three_lobes_of_diffuse_plus_glass_add_up() {
     let glass = Dielectric::new(1.5, 1.0, Vec3::ONE, Vec3::ONE);
-    let b = Blend::new(0.6, Box::new(Lambertian::new(Vec3::splat(0.8))), Box::new(glass));
+    let b = Blend::new(0.6, Arc::new(Lambertian::new(Vec3::splat(0.8))), Arc::new(glass));
     assert_eq!(b.lobes(), Lobes::ALL);
     let n = 400_000;
     for (k, wo) in [Vec3::Z, Vec3::new(0.6, 0.0, 0.8), Vec3::new(0.0, 0.99, 0.141).normalize()].into_iter().enumerate()
@@ -82,13 +83,13 @@ fn three_lobes_of_diffuse_plus_glass_add_up() {
 
 #[test]
 fn empty_and_foreign_masks_give_nothing() {
-    let b = Blend::new(0.5, Box::new(Lambertian::new(Vec3::ONE)), Box::new(Mirror::new(Vec3::ONE)));
+    let b = Blend::new(0.5, Arc::new(Lambertian::new(Vec3::ONE)), Arc::new(Mirror::new(Vec3::ONE)));
     let wo = Vec3::new(0.3, 0.0, 0.95).normalize();
     assert!(b.sample(wo, 0.5, Vec2::splat(0.5), Lobes::NONE, Transport::Radiance).is_none());
     assert!(b.sample(wo, 0.5, Vec2::splat(0.5), Lobes::SPECULAR_TRANSMISSION, Transport::Radiance).is_none());
     assert_eq!(b.eval(wo, Vec3::Z, Lobes::NONE), Vec3::ZERO);
     assert_eq!(b.pdf(wo, Vec3::Z, Lobes::SPECULAR), 0.0);
-    let only_first = Blend::new(0.0, Box::new(Lambertian::new(Vec3::ONE)), Box::new(Mirror::new(Vec3::ONE)));
+    let only_first = Blend::new(0.0, Arc::new(Lambertian::new(Vec3::ONE)), Arc::new(Mirror::new(Vec3::ONE)));
     assert_eq!(only_first.lobes(), Lobes::DIFFUSE);
 }
 
@@ -97,12 +98,12 @@ fn empty_and_foreign_masks_give_nothing() {
 #[test]
 fn diffuse_constants_equal_the_evaluated_bsdf() {
     use caustic::bsdf::{OrenNayar, TwoSided};
-    let lambert = || Box::new(Lambertian::new(Vec3::new(0.7, 0.4, 0.1))) as Box<dyn Bsdf>;
-    let bsdfs: Vec<(&str, Box<dyn Bsdf>)> = vec![
+    let lambert = || Arc::new(Lambertian::new(Vec3::new(0.7, 0.4, 0.1))) as Arc<dyn Bsdf>;
+    let bsdfs: Vec<(&str, Arc<dyn Bsdf>)> = vec![
         ("lambertian", lambert()),
-        ("twosided", Box::new(TwoSided::new(lambert()))),
-        ("blend with a mirror", Box::new(Blend::new(0.3, lambert(), Box::new(Mirror::new(Vec3::ONE))))),
-        ("blend of two", Box::new(Blend::new(0.6, lambert(), Box::new(TwoSided::new(lambert()))))),
+        ("twosided", Arc::new(TwoSided::new(lambert()))),
+        ("blend with a mirror", Arc::new(Blend::new(0.3, lambert(), Arc::new(Mirror::new(Vec3::ONE))))),
+        ("blend of two", Arc::new(Blend::new(0.6, lambert(), Arc::new(TwoSided::new(lambert()))))),
     ];
     let mut rng = Pcg64::seed_from_u64(11);
     let mut dir = || caustic::sampling::square_to_uniform_sphere(Vec2::new(rng.random(), rng.random()));

@@ -1,11 +1,11 @@
 //! Per-sample consistency (`weight == f |cos| / pdf`), white furnaces, and Oren-Nayar's limits.
 
-use caustic::bsdf::{build_bsdf, Blend, Bsdf, Dielectric, Lambertian, Lobes, Mirror, OrenNayar, Transport, TwoSided};
-use caustic::scene::desc::BsdfDesc;
+use caustic::bsdf::{Blend, Bsdf, Dielectric, Lambertian, Lobes, Mirror, OrenNayar, Transport, TwoSided};
 use glam::{Vec2, Vec3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 use std::f32::consts::PI;
+use std::sync::Arc;
 
 fn wo_at(deg: f32, phi: f32) -> Vec3 {
     let t = deg.to_radians();
@@ -27,8 +27,8 @@ fn white_bsdfs() -> Vec<(&'static str, Box<dyn Bsdf>, Transport)> {
         ("mirror", Box::new(Mirror::new(white)), r),
         // Flux is conserved across glass; radiance is not (it scales by eta^2), so glass runs on importance.
         ("glass", Box::new(Dielectric::new(1.5, 1.0, white, white)), Transport::Importance),
-        ("blend", Box::new(Blend::new(0.3, Box::new(Lambertian::new(white)), Box::new(Mirror::new(white)))), r),
-        ("twosided lambertian", Box::new(TwoSided::new(Box::new(Lambertian::new(white)))), r),
+        ("blend", Box::new(Blend::new(0.3, Arc::new(Lambertian::new(white)), Arc::new(Mirror::new(white)))), r),
+        ("twosided lambertian", Box::new(TwoSided::new(Arc::new(Lambertian::new(white)))), r),
     ]
 }
 
@@ -42,10 +42,10 @@ fn weight_is_f_cos_over_pdf() {
         Box::new(OrenNayar::new(grey, 0.3)),
         Box::new(OrenNayar::new(grey, 1.0)),
         Box::new(OrenNayar::new(grey, 1e4)),
-        Box::new(Blend::new(0.6, Box::new(Lambertian::new(grey)), Box::new(OrenNayar::new(Vec3::ONE, 0.8)))),
-        Box::new(Blend::new(0.5, Box::new(Mirror::new(grey)), Box::new(OrenNayar::new(grey, 0.8)))),
-        Box::new(Blend::new(0.3, Box::new(OrenNayar::new(grey, 0.2)), Box::new(Dielectric::new(1.5, 1.0, grey, grey)))),
-        Box::new(TwoSided::new(Box::new(OrenNayar::new(grey, 0.5)))),
+        Box::new(Blend::new(0.6, Arc::new(Lambertian::new(grey)), Arc::new(OrenNayar::new(Vec3::ONE, 0.8)))),
+        Box::new(Blend::new(0.5, Arc::new(Mirror::new(grey)), Arc::new(OrenNayar::new(grey, 0.8)))),
+        Box::new(Blend::new(0.3, Arc::new(OrenNayar::new(grey, 0.2)), Arc::new(Dielectric::new(1.5, 1.0, grey, grey)))),
+        Box::new(TwoSided::new(Arc::new(OrenNayar::new(grey, 0.5)))),
     ];
     let mut checked = 0;
     for b in &bsdfs {
@@ -231,33 +231,32 @@ fn one_sided_bsdfs_are_black_from_below() {
         }
         assert!(b.sample(below, 0.5, Vec2::splat(0.3), Lobes::ALL, Transport::Radiance).is_none());
     }
-    let two = TwoSided::new(Box::new(Lambertian::new(Vec3::ONE)));
+    let two = TwoSided::new(Arc::new(Lambertian::new(Vec3::ONE)));
     assert_eq!(two.eval(below, Vec3::new(0.0, 0.0, -1.0), Lobes::ALL), Vec3::splat(1.0 / PI));
     assert_eq!(two.eval(below, above, Lobes::ALL), Vec3::ZERO);
     let s = two.sample(below, 0.5, Vec2::splat(0.3), Lobes::ALL, Transport::Radiance).expect("back face sample");
     assert!(s.wi.z < 0.0);
 }
 
+/// The plugins build the BSDFs their parameters describe.
 #[test]
-fn build_follows_the_description() {
-    let diffuse = BsdfDesc::Diffuse { reflectance: Vec3::splat(0.5) };
-    let glass = BsdfDesc::Dielectric {
-        int_ior: 1.5,
-        ext_ior: 1.0,
-        specular_reflectance: Vec3::ONE,
-        specular_transmittance: Vec3::ONE,
-    };
-    let blend = BsdfDesc::Blend { weight: 0.2, bsdfs: Box::new([diffuse.clone(), glass]) };
-    let b = build_bsdf(&blend);
-    assert_eq!(b.lobes(), Lobes::ALL);
+fn plugins_build_what_their_parameters_describe() {
+    let xml = r#"<scene version="3.0.0"><sensor type="perspective"/>
+        <shape type="sphere"><bsdf type="blendbsdf"><float name="weight" value="0.2"/>
+            <bsdf type="diffuse"/><bsdf type="dielectric"><float name="int_ior" value="1.5"/></bsdf></bsdf></shape>
+        <shape type="sphere"><bsdf type="roughdiffuse"><float name="alpha" value="0"/></bsdf></shape>
+        <shape type="sphere"><bsdf type="twosided"><bsdf type="diffuse"/></bsdf></shape>
+        <shape type="sphere"><bsdf type="conductor"/></shape>
+        <shape type="sphere"><bsdf type="diffuse"/></shape>
+    </scene>"#;
+    let desc = caustic::scene::load_scene_str(xml, std::path::Path::new("plugins.xml"), &[]).expect("scene loads");
+    let b = |i: usize| desc.bsdfs[desc.shapes[i].bsdf].clone();
     let (wo, wi) = (Vec3::Z, Vec3::new(0.0, 0.6, 0.8));
-    assert!((b.eval(wo, wi, Lobes::ALL) - Vec3::splat(0.8 * 0.5 / PI)).abs().max_element() < 1e-7);
-    let rough = build_bsdf(&BsdfDesc::RoughDiffuse { reflectance: Vec3::splat(0.5), alpha: 0.0 });
-    assert_eq!(rough.eval(wo, wi, Lobes::ALL), build_bsdf(&diffuse).eval(wo, wi, Lobes::ALL));
-    let two = build_bsdf(&BsdfDesc::TwoSided(Box::new(diffuse)));
-    assert!(two.eval(-wo, -wi, Lobes::ALL).x > 0.0);
-    let mirror = build_bsdf(&BsdfDesc::Mirror { specular_reflectance: Vec3::ONE });
-    assert_eq!(mirror.lobes(), Lobes::SPECULAR_REFLECTION);
+    assert_eq!(b(0).lobes(), Lobes::ALL);
+    assert!((b(0).eval(wo, wi, Lobes::ALL) - Vec3::splat(0.8 * 0.5 / PI)).abs().max_element() < 1e-7);
+    assert_eq!(b(1).eval(wo, wi, Lobes::ALL), b(4).eval(wo, wi, Lobes::ALL));
+    assert!(b(2).eval(-wo, -wi, Lobes::ALL).x > 0.0 && b(4).eval(-wo, -wi, Lobes::ALL) == Vec3::ZERO);
+    assert_eq!(b(3).lobes(), Lobes::SPECULAR_REFLECTION);
 }
 
 /// At normal view every term with `theta_o` vanishes and Oren and Nayar's equations 27-30 leave

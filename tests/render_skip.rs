@@ -4,12 +4,13 @@
 
 mod common;
 use caustic::accel::Backend;
+use caustic::bsdf::{Dielectric, Mirror};
 use caustic::film::Film;
 use caustic::light::{AreaLight, AreaSampler, Light, LightSet, PointLight};
 use caustic::pipeline::RenderSettings;
 use caustic::render::RenderStats;
 use caustic::scene::builtin::cornell_box;
-use caustic::scene::desc::{BsdfDesc, FiveTermDesc, IntegratorDesc, Rgb, SceneDesc};
+use caustic::scene::desc::{FiveTermDesc, IntegratorDesc, Rgb, SceneDesc};
 use caustic::scene::render_scene::RenderScene;
 use caustic::skip::{record, SkipKind, SkipSet};
 use glam::Vec3;
@@ -20,13 +21,8 @@ const SIZE: u32 = 16;
 /// The Cornell box with its first sphere a mirror and its second glass: two surfaces without a diffuse lobe.
 fn specular_box() -> SceneDesc {
     let mut desc = cornell_box(SIZE, SIZE, 0);
-    desc.bsdfs.push(BsdfDesc::Mirror { specular_reflectance: Rgb::splat(0.9) });
-    desc.bsdfs.push(BsdfDesc::Dielectric {
-        int_ior: 1.5,
-        ext_ior: 1.0,
-        specular_reflectance: Rgb::ONE,
-        specular_transmittance: Rgb::ONE,
-    });
+    desc.bsdfs.push(Arc::new(Mirror::new(Rgb::splat(0.9))));
+    desc.bsdfs.push(Arc::new(Dielectric::new(1.5, 1.0, Rgb::ONE, Rgb::ONE)));
     desc.shapes[6].bsdf = 4;
     desc.shapes[7].bsdf = 5;
     desc

@@ -1,7 +1,8 @@
 //! Scenes split over files: `<include>`, `<path>`, `<alias>`, `<default>`s of included files, and files
 //! written for Mitsuba before 2.0 (camelCase names, upgraded as Mitsuba 3 does).
 
-use caustic::scene::desc::{BsdfDesc, IntegratorDesc, SceneDesc};
+use caustic::bsdf::{Bsdf, Dielectric, Lambertian};
+use caustic::scene::desc::{IntegratorDesc, SceneDesc};
 use caustic::scene::load_scene_str;
 use glam::Vec3;
 use std::path::{Path, PathBuf};
@@ -16,6 +17,11 @@ fn load(body: &str) -> Result<SceneDesc, caustic::scene::SceneError> {
     load_scene_str(&format!("<scene version=\"3.0.0\">{SENSOR}{body}</scene>"), &data("main.xml"), &[])
 }
 
+/// The albedo of a Lambertian BSDF.
+fn albedo(b: &dyn Bsdf) -> Option<Vec3> {
+    (b as &dyn std::any::Any).downcast_ref::<Lambertian>().map(|l| l.reflectance)
+}
+
 #[test]
 fn included_objects_defaults_and_nested_includes_are_spliced_in() {
     let s = load(
@@ -26,19 +32,19 @@ fn included_objects_defaults_and_nested_includes_are_spliced_in() {
     // The rectangle light of the nested include, then the sphere with the included BSDF.
     assert_eq!(s.shapes.len(), 2);
     assert_eq!(s.shapes[0].emitter.as_ref().unwrap().radiance, Vec3::splat(4.0));
-    assert_eq!(s.bsdfs[s.shapes[1].bsdf], BsdfDesc::Diffuse { reflectance: Vec3::splat(0.25) });
+    assert_eq!(albedo(s.bsdfs[s.shapes[1].bsdf].as_ref()), Some(Vec3::splat(0.25)));
     // A -D value (or the including file's own <default>) wins over the included file's default.
     let xml = format!(
         "<scene version=\"3.0.0\">{SENSOR}<include filename=\"include/materials.xml\"/><shape type=\"sphere\"><ref id=\"grey\"/></shape></scene>"
     );
     let s = load_scene_str(&xml, &data("main.xml"), &[("albedo".into(), "0.5".into())]).unwrap();
-    assert_eq!(s.bsdfs[s.shapes[1].bsdf], BsdfDesc::Diffuse { reflectance: Vec3::splat(0.5) });
+    assert_eq!(albedo(s.bsdfs[s.shapes[1].bsdf].as_ref()), Some(Vec3::splat(0.5)));
 }
 
 #[test]
 fn an_included_object_takes_the_place_of_the_include() {
     let s = load(r#"<shape type="sphere"><include filename="include/bsdf_only.xml"/></shape>"#).unwrap();
-    assert_eq!(s.bsdfs[s.shapes[0].bsdf], BsdfDesc::Diffuse { reflectance: Vec3::new(0.5, 0.25, 0.125) });
+    assert_eq!(albedo(s.bsdfs[s.shapes[0].bsdf].as_ref()), Some(Vec3::new(0.5, 0.25, 0.125)));
 }
 
 #[test]
@@ -99,9 +105,10 @@ fn files_older_than_mitsuba_2_are_upgraded() {
     let s = load_scene_str(xml, &data("old.xml"), &[]).unwrap();
     assert_eq!((s.camera.spp, s.camera.near_clip), (9, 0.5));
     assert!(Vec3::from(s.camera.to_world.translation).abs_diff_eq(Vec3::new(0.0, 0.0, 5.0), 1e-6));
-    assert_eq!(s.bsdfs[s.shapes[0].bsdf], BsdfDesc::Diffuse { reflectance: Vec3::splat(0.3) });
-    let BsdfDesc::Dielectric { int_ior, .. } = s.bsdfs[s.shapes[1].bsdf] else { panic!() };
-    assert_eq!(int_ior, 1.33);
+    assert_eq!(albedo(s.bsdfs[s.shapes[0].bsdf].as_ref()), Some(Vec3::splat(0.3)));
+    let glass = (s.bsdfs[s.shapes[1].bsdf].as_ref() as &dyn std::any::Any).downcast_ref::<Dielectric>();
+    // Mitsuba's default exterior is air, 1.000277.
+    assert!(glass.is_some_and(|g| (g.eta - 1.33 / 1.000_277).abs() < 1e-6), "{glass:?}");
     // A current file is not upgraded: camelCase names stay unknown parameters.
     let err = load(r#"<shape type="sphere"><float name="radiusScale" value="1"/></shape>"#).unwrap_err();
     assert!(err.to_string().contains("`radiusScale` is not a parameter"), "{err}");

@@ -3,18 +3,17 @@
 
 mod common;
 
-use caustic::bsdf::{build_bsdf, Lobes, Transport};
+use caustic::bsdf::{Bsdf, Dielectric, Lobes, Transport};
 use caustic::film::Film;
 use caustic::geometry::{intersect, Geometry, Quad, Ray, Shape, Sphere, TriangleMesh};
 use caustic::light::PointLight;
 use caustic::pipeline::{RenderSettings, Rendered};
 use caustic::render::RenderStats;
-use caustic::scene::builtin::cornell_box;
-use caustic::scene::desc::{
-    AreaEmitterDesc, BsdfDesc, EmitterDesc, IntegratorDesc, Rgb, SceneDesc, ShapeDesc, SourceLoc,
-};
+use caustic::scene::builtin::{cornell_box, diffuse};
+use caustic::scene::desc::{AreaEmitterDesc, EmitterDesc, IntegratorDesc, Rgb, SceneDesc, ShapeDesc, SourceLoc};
 use common::{backends, image_mean, render_with, z_test};
 use glam::{Vec2, Vec3};
+use std::sync::Arc;
 
 const RES: u32 = 16;
 
@@ -22,11 +21,11 @@ fn path(desc: &mut SceneDesc) {
     desc.integrator = IntegratorDesc::path(-1, 5);
 }
 
-fn glass(int_ior: f32, ext_ior: f32) -> BsdfDesc {
-    BsdfDesc::Dielectric { int_ior, ext_ior, specular_reflectance: Rgb::ONE, specular_transmittance: Rgb::ONE }
+fn glass(int_ior: f32, ext_ior: f32) -> Arc<dyn Bsdf> {
+    Arc::new(Dielectric::new(int_ior, ext_ior, Rgb::ONE, Rgb::ONE))
 }
 
-fn add(desc: &mut SceneDesc, shape: Shape, bsdf: BsdfDesc, emitter: Option<Rgb>) {
+fn add(desc: &mut SceneDesc, shape: Shape, bsdf: Arc<dyn Bsdf>, emitter: Option<Rgb>) {
     desc.bsdfs.push(bsdf);
     desc.shapes.push(ShapeDesc {
         shape,
@@ -79,7 +78,7 @@ fn render_all(desc: &SceneDesc, spp: u32) {
 #[test]
 fn total_internal_reflection_at_and_past_the_critical_angle() {
     let eta = 1.5f32;
-    let bsdf = build_bsdf(&glass(eta, 1.0));
+    let bsdf = glass(eta, 1.0);
     // From inside (wo.z < 0) the critical cosine is sqrt(1 - 1/eta^2).
     let cos_c = (1.0 - 1.0 / (eta * eta)).sqrt();
     for cos in [cos_c, cos_c * 0.9999, 0.5 * cos_c, 1e-3, 1e-30] {
@@ -105,7 +104,7 @@ fn total_internal_reflection_at_and_past_the_critical_angle() {
 
 #[test]
 fn grazing_incidence_reflects_everything() {
-    let bsdf = build_bsdf(&glass(1.5, 1.0));
+    let bsdf = glass(1.5, 1.0);
     for z in [1e-7f32, f32::MIN_POSITIVE, 1e-45, -1e-45, -1e-7] {
         let wo = Vec3::new((1.0 - z * z).sqrt(), 0.0, z);
         let f = caustic::bsdf::fresnel::schlick(z, 1.5);
@@ -210,7 +209,7 @@ fn rays_through_the_poles_and_centre_of_spheres() {
 fn lights_of_zero_area_or_zero_power_change_nothing() {
     let base = cornell_box(RES, RES, 0);
     let mut with = base.clone();
-    let black = BsdfDesc::Diffuse { reflectance: Rgb::ZERO };
+    let black = diffuse(Rgb::ZERO);
     let q = Quad { origin: Vec3::new(0.3, 0.5, -0.5), edge_u: Vec3::X * 0.2, edge_v: Vec3::ZERO };
     add(&mut with, Shape::Quad(q), black.clone(), Some(Rgb::splat(10.0)));
     add(&mut with, sphere(Vec3::new(-0.5, 0.5, 0.0), 0.0), black.clone(), Some(Rgb::splat(10.0)));
@@ -251,12 +250,7 @@ fn a_tiny_extremely_bright_light() {
             e.radiance = Rgb::ZERO;
         }
     }
-    add(
-        &mut desc,
-        sphere(Vec3::new(0.0, 0.9, 0.0), r),
-        BsdfDesc::Diffuse { reflectance: Rgb::ZERO },
-        Some(Rgb::new(17.0, 12.0, 4.0) * k),
-    );
+    add(&mut desc, sphere(Vec3::new(0.0, 0.9, 0.0), r), diffuse(Rgb::ZERO), Some(Rgb::new(17.0, 12.0, 4.0) * k));
     for backend in backends() {
         for p in [false, true] {
             let mut d = desc.clone();
@@ -290,18 +284,18 @@ fn degenerate_and_sliver_triangles() {
     let normals = Some(vec![Vec3::Z, Vec3::Z, Vec3::Z, Vec3::X, Vec3::Z, Vec3::Y]);
     let mesh = TriangleMesh { positions: p, indices, normals };
     let mut desc = cornell_box(RES, RES, 0);
-    add(&mut desc, Shape::Mesh(mesh.clone()), BsdfDesc::Diffuse { reflectance: Rgb::splat(0.5) }, None);
+    add(&mut desc, Shape::Mesh(mesh.clone()), diffuse(Rgb::splat(0.5)), None);
     add(&mut desc, Shape::Mesh(TriangleMesh { normals: None, ..mesh.clone() }), glass(1.5, 1.0), None);
     let mut lit = mesh;
     lit.positions.iter_mut().for_each(|v| *v = *v * 0.3 + Vec3::new(0.0, 0.6, -0.5));
-    add(&mut desc, Shape::Mesh(lit), BsdfDesc::Diffuse { reflectance: Rgb::ZERO }, Some(Rgb::splat(5.0)));
+    add(&mut desc, Shape::Mesh(lit), diffuse(Rgb::ZERO), Some(Rgb::splat(5.0)));
     render_all(&desc, 16);
 }
 
 #[test]
 fn a_camera_inside_an_opaque_object_sees_black() {
     let mut desc = cornell_box(RES, RES, 0);
-    add(&mut desc, sphere(Vec3::new(0.0, 0.0, 3.9), 0.5), BsdfDesc::Diffuse { reflectance: Rgb::splat(0.8) }, None);
+    add(&mut desc, sphere(Vec3::new(0.0, 0.0, 3.9), 0.5), diffuse(Rgb::splat(0.8)), None);
     for backend in backends() {
         for p in [false, true] {
             let mut d = desc.clone();

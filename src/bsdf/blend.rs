@@ -1,8 +1,11 @@
-//! Weighted mixture of two BSDFs, as Mitsuba's `blendbsdf`.
+//! `blendbsdf`: Mitsuba 3's weighted mixture of two nested BSDFs (a float `weight`, no default).
 
 use super::{Bsdf, BsdfSample, Lobes, Transport};
 use crate::scene::desc::Rgb;
+use crate::scene::props::Props;
+use crate::scene::Result;
 use glam::{Vec2, Vec3};
+use std::sync::Arc;
 
 /// `f = (1 - w) f0 + w f1`.
 ///
@@ -16,12 +19,12 @@ pub struct Blend {
     /// Weight of the second BSDF, in `[0, 1]`.
     pub weight: f32,
     /// The two components.
-    pub bsdfs: [Box<dyn Bsdf>; 2],
+    pub bsdfs: [Arc<dyn Bsdf>; 2],
 }
 
 impl Blend {
     /// `(1 - weight) first + weight second`.
-    pub fn new(weight: f32, first: Box<dyn Bsdf>, second: Box<dyn Bsdf>) -> Self {
+    pub fn new(weight: f32, first: Arc<dyn Bsdf>, second: Arc<dyn Bsdf>) -> Self {
         debug_assert!((0.0..=1.0).contains(&weight), "blend weight {weight} outside [0, 1]");
         Self { weight, bsdfs: [first, second] }
     }
@@ -95,4 +98,21 @@ impl Bsdf for Blend {
         }
         Some(sum)
     }
+}
+
+/// Reads a `<bsdf type="blendbsdf">` and its two nested BSDFs.
+pub(crate) fn build<'a, 'i>(p: &Props<'_, 'a, 'i>, nested: &mut super::Nested<'_, 'a, 'i>) -> Result<Arc<dyn Bsdf>> {
+    let Some((weight, wn)) = p.float("weight")? else {
+        return Err(p.ctx.err(p.node, "blendbsdf needs <float name=\"weight\"> in [0, 1]"));
+    };
+    if !(0.0..=1.0).contains(&weight) {
+        return Err(p.ctx.attr_err(wn, "value", format!("`weight` must be in [0, 1], found {weight}")));
+    }
+    let inner = p.objects("bsdf");
+    let [a, b] = inner.as_slice() else {
+        return Err(p.ctx.err(p.node, format!("blendbsdf needs exactly two nested BSDFs, found {}", inner.len())));
+    };
+    let (a, b) = (nested(*a)?, nested(*b)?);
+    p.finish(&["weight"])?;
+    Ok(Arc::new(Blend::new(weight, a, b)))
 }

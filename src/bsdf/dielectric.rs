@@ -1,10 +1,14 @@
-//! Smooth glass: Dirac reflection and refraction weighted by Schlick's Fresnel term.
+//! `dielectric`: smooth glass, Dirac reflection and refraction weighted by Schlick's Fresnel term
+//! (Mitsuba 3's defaults: `int_ior` "bk7", `ext_ior` "air", both tints 1).
 
 use super::fresnel::schlick;
 use super::mirror::reflect;
 use super::{Bsdf, BsdfSample, Lobes, Transport};
 use crate::scene::desc::Rgb;
+use crate::scene::props::Props;
+use crate::scene::Result;
 use glam::{Vec2, Vec3};
+use std::sync::Arc;
 
 /// Refracts `wo` through the interface with normal +z by Snell's law; `eta` is the interior index over the
 /// exterior one and `wo.z < 0` means `wo` lies inside. Returns `wi` and the index of `wi`'s side over `wo`'s,
@@ -23,7 +27,7 @@ pub fn refract(wo: Vec3, eta: f32) -> Option<(Vec3, f32)> {
 }
 
 /// A smooth dielectric interface, two-sided by nature (`wo.z < 0` is the interior side).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Dielectric {
     /// Interior index over exterior index.
     pub eta: f32,
@@ -90,4 +94,14 @@ impl Bsdf for Dielectric {
         };
         (sample.pdf > 0.0 && sample.weight.max_element() > 0.0).then_some(sample)
     }
+}
+
+/// Reads a `<bsdf type="dielectric">`.
+pub(crate) fn build(p: &Props, _: &mut super::Nested) -> Result<Arc<dyn Bsdf>> {
+    let int_ior = p.ior("int_ior", "bk7")?;
+    let ext_ior = p.ior("ext_ior", "air")?;
+    let specular_reflectance = p.color("specular_reflectance", Vec3::ONE, super::unit, "in [0, 1]")?;
+    let specular_transmittance = p.color("specular_transmittance", Vec3::ONE, super::unit, "in [0, 1]")?;
+    p.finish(&["int_ior", "ext_ior", "specular_reflectance", "specular_transmittance"])?;
+    Ok(Arc::new(Dielectric::new(int_ior, ext_ior, specular_reflectance, specular_transmittance)))
 }

@@ -1,13 +1,16 @@
-//! The Lambertian BRDF.
+//! `diffuse`: Mitsuba 3's ideal diffuse reflection, the Lambertian BRDF (`reflectance`, default 0.5).
 
 use super::{Bsdf, BsdfSample, Lobes, Transport};
 use crate::sampling::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
 use crate::scene::desc::Rgb;
+use crate::scene::props::Props;
+use crate::scene::Result;
 use glam::{Vec2, Vec3};
 use std::f32::consts::FRAC_1_PI;
+use std::sync::Arc;
 
 /// Ideal diffuse reflection, one-sided like Mitsuba's `diffuse`: `f = reflectance / pi`.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Lambertian {
     /// Albedo.
     pub reflectance: Rgb,
@@ -62,4 +65,11 @@ impl Bsdf for Lambertian {
     fn diffuse_constant(&self, wo: Vec3) -> Option<Rgb> {
         Some(if wo.z > 0.0 { self.reflectance * FRAC_1_PI } else { Rgb::ZERO })
     }
+}
+
+/// Reads a `<bsdf type="diffuse">`.
+pub(crate) fn build(p: &Props, _: &mut super::Nested) -> Result<Arc<dyn Bsdf>> {
+    let reflectance = p.color("reflectance", Vec3::splat(0.5), super::unit, "in [0, 1]")?;
+    p.finish(&["reflectance"])?;
+    Ok(Arc::new(Lambertian::new(reflectance)))
 }

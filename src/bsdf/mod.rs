@@ -11,11 +11,13 @@
 //! [`Bsdf::pdf`] and [`BsdfSample::pdf`] include the probability of selecting the lobe or component.
 
 use crate::scene::desc::Rgb;
+use crate::scene::props::{Obj, Props};
+use crate::scene::Result;
 use glam::{Vec2, Vec3};
 use std::ops::BitOr;
+use std::sync::Arc;
 
 mod blend;
-mod build;
 mod dielectric;
 pub mod fresnel;
 mod lambertian;
@@ -24,7 +26,6 @@ mod oren_nayar;
 mod twosided;
 
 pub use blend::Blend;
-pub use build::build_bsdf;
 pub use dielectric::{refract, Dielectric};
 pub use lambertian::Lambertian;
 pub use mirror::{reflect, Mirror};
@@ -102,7 +103,7 @@ pub struct BsdfSample {
 }
 
 /// A BSDF: immutable, shared by all threads.
-pub trait Bsdf: Send + Sync + std::fmt::Debug {
+pub trait Bsdf: std::any::Any + Send + Sync + std::fmt::Debug {
     /// The lobes this BSDF has.
     fn lobes(&self) -> Lobes;
     /// `f(wo, wi)` of the non-delta lobes in `mask`, without the cosine.
@@ -117,4 +118,26 @@ pub trait Bsdf: Send + Sync + std::fmt::Debug {
     fn diffuse_constant(&self, _wo: Vec3) -> Option<Rgb> {
         None
     }
+}
+
+/// Builds a BSDF nested in the one being read (`blendbsdf`, `twosided`).
+pub(crate) type Nested<'n, 'a, 'i> = dyn FnMut(Obj<'a, 'i>) -> Result<Arc<dyn Bsdf>> + 'n;
+
+/// Reads one `<bsdf>` of a plugin, its nested BSDFs through the loader.
+pub(crate) type BuildFn =
+    for<'p, 'c, 'a, 'i, 'n> fn(&'p Props<'c, 'a, 'i>, &mut Nested<'n, 'a, 'i>) -> Result<Arc<dyn Bsdf>>;
+
+/// The BSDF plugins, by Mitsuba name.
+pub(crate) const PLUGINS: &[(&str, BuildFn)] = &[
+    ("diffuse", lambertian::build),
+    ("roughdiffuse", oren_nayar::build),
+    ("conductor", mirror::build),
+    ("dielectric", dielectric::build),
+    ("blendbsdf", blend::build),
+    ("twosided", twosided::build),
+];
+
+/// Reflectances and tints lie in `[0, 1]`.
+pub(crate) fn unit(c: f32) -> bool {
+    (0.0..=1.0).contains(&c)
 }

@@ -1,10 +1,13 @@
-//! The Oren-Nayar rough diffuse BRDF, as Mitsuba 0.6's `roughdiffuse`.
+//! `roughdiffuse`: the Oren-Nayar rough diffuse BRDF, as Mitsuba 0.6's (`reflectance` 0.5, `alpha` 0.2).
 
 use super::lambertian::{diffuse_lobe_pdf, sample_diffuse_lobe};
 use super::{Bsdf, BsdfSample, Lobes, Transport};
 use crate::scene::desc::Rgb;
+use crate::scene::props::Props;
+use crate::scene::Result;
 use glam::{Vec2, Vec3};
 use std::f32::consts::{FRAC_1_PI, FRAC_2_PI};
+use std::sync::Arc;
 
 /// Below this `sin theta` the azimuth of a direction is undefined (Mitsuba's `Epsilon`).
 const SIN_EPS: f32 = 1e-4;
@@ -19,7 +22,7 @@ const COS_EPS: f32 = 1e-7;
 /// very rough surfaces in forward scattering; `f` is clamped to zero there. Like Mitsuba's, the model is not
 /// energy-conserving at grazing view: with white albedo its directional albedo reaches about 1.05
 /// (alpha 0.5, `theta_o` near 90 degrees), from the interreflection term.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct OrenNayar {
     /// Albedo.
     pub reflectance: Rgb,
@@ -93,4 +96,12 @@ impl Bsdf for OrenNayar {
         let weight = self.f(wo, wi) * wi.z / pdf;
         weight.is_finite().then_some(BsdfSample { wi, weight, pdf, lobe: Lobes::DIFFUSE })
     }
+}
+
+/// Reads a `<bsdf type="roughdiffuse">`.
+pub(crate) fn build(p: &Props, _: &mut super::Nested) -> Result<Arc<dyn Bsdf>> {
+    let reflectance = p.color("reflectance", Vec3::splat(0.5), super::unit, "in [0, 1]")?;
+    let alpha = p.float_in("alpha", 0.2, |a| a >= 0.0, "at least 0")?;
+    p.finish(&["reflectance", "alpha"])?;
+    Ok(Arc::new(OrenNayar::new(reflectance, alpha)))
 }

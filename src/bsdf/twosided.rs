@@ -1,19 +1,23 @@
-//! Two-sided wrapper of a one-sided reflective BSDF, as Mitsuba's `twosided`.
+//! `twosided`: Mitsuba 3's two-sided wrapper of one nested one-sided reflective BSDF (a different BSDF
+//! per side is refused).
 
 use super::{Bsdf, BsdfSample, Lobes, Transport};
 use crate::scene::desc::Rgb;
+use crate::scene::props::Props;
+use crate::scene::Result;
 use glam::{Vec2, Vec3};
+use std::sync::Arc;
 
 /// Mirrors `wo` and `wi` to the front face when `wo` is below the surface, so both faces show the same BSDF.
 #[derive(Debug)]
 pub struct TwoSided {
     /// The wrapped BSDF.
-    pub inner: Box<dyn Bsdf>,
+    pub inner: Arc<dyn Bsdf>,
 }
 
 impl TwoSided {
     /// Wraps `inner`.
-    pub fn new(inner: Box<dyn Bsdf>) -> Self {
+    pub fn new(inner: Arc<dyn Bsdf>) -> Self {
         Self { inner }
     }
 }
@@ -55,4 +59,19 @@ impl Bsdf for TwoSided {
     fn diffuse_constant(&self, wo: Vec3) -> Option<Rgb> {
         self.inner.diffuse_constant(if wo.z < 0.0 { flip(wo) } else { wo })
     }
+}
+
+/// Reads a `<bsdf type="twosided">` and its nested BSDF.
+pub(crate) fn build<'a, 'i>(p: &Props<'_, 'a, 'i>, nested: &mut super::Nested<'_, 'a, 'i>) -> Result<Arc<dyn Bsdf>> {
+    let inner = p.objects("bsdf");
+    let inner = match inner.as_slice() {
+        [one] => *one,
+        [_, second] => {
+            return Err(p.ctx.err(second.at, "twosided with a different BSDF per side is not supported; give one BSDF"))
+        }
+        _ => return Err(p.ctx.err(p.node, format!("twosided needs exactly one nested BSDF, found {}", inner.len()))),
+    };
+    let b = nested(inner)?;
+    p.finish(&[])?;
+    Ok(Arc::new(TwoSided::new(b)))
 }

@@ -1,11 +1,13 @@
 //! Small scenes built in code, for tests that need a scene without a file.
 
 use super::desc::*;
+use crate::bsdf::{Bsdf, Dielectric, Lambertian};
 use crate::camera::Perspective;
 use crate::filter::BoxFilter;
 use crate::geometry::{Quad, Shape, Sphere};
 use crate::light::PointLight;
 use glam::{Affine3A, Vec3};
+use std::sync::Arc;
 
 fn quad(origin: Vec3, eu: Vec3, ev: Vec3) -> Shape {
     Shape::Quad(Quad { origin, edge_u: eu, edge_v: ev })
@@ -19,6 +21,11 @@ fn shape(shape: Shape, bsdf: usize, emitter: Option<Rgb>) -> ShapeDesc {
         flip_normals: false,
         loc: SourceLoc::default(),
     }
+}
+
+/// A Lambertian BSDF of albedo `reflectance`.
+pub fn diffuse(reflectance: Rgb) -> Arc<dyn Bsdf> {
+    Arc::new(Lambertian::new(reflectance))
 }
 
 /// A camera at `origin` looking at `target` (Mitsuba's `lookat` with up +y), `fov` degrees wide, with a
@@ -47,10 +54,10 @@ pub fn cornell_box(width: u32, height: u32, spp: u32) -> SceneDesc {
     let green = 2;
     let light = 3;
     let bsdfs = vec![
-        BsdfDesc::Diffuse { reflectance: Rgb::new(0.73, 0.73, 0.73) },
-        BsdfDesc::Diffuse { reflectance: Rgb::new(0.63, 0.065, 0.05) },
-        BsdfDesc::Diffuse { reflectance: Rgb::new(0.14, 0.45, 0.091) },
-        BsdfDesc::Diffuse { reflectance: Rgb::ZERO },
+        diffuse(Rgb::new(0.73, 0.73, 0.73)),
+        diffuse(Rgb::new(0.63, 0.065, 0.05)),
+        diffuse(Rgb::new(0.14, 0.45, 0.091)),
+        diffuse(Rgb::ZERO),
     ];
     let shapes = vec![
         // Floor, ceiling, back wall (normals pointing into the box).
@@ -83,7 +90,7 @@ pub fn furnace(albedo: f32, emission: f32, width: u32, height: u32) -> SceneDesc
     s.flip_normals = true;
     SceneDesc {
         shapes: vec![s],
-        bsdfs: vec![BsdfDesc::Diffuse { reflectance: Rgb::splat(albedo) }],
+        bsdfs: vec![diffuse(Rgb::splat(albedo))],
         emitters: Vec::new(),
         camera: camera(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0), 90.0, width, height, 16),
         integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
@@ -94,16 +101,8 @@ pub fn furnace(albedo: f32, emission: f32, width: u32, height: u32) -> SceneDesc
 /// by a square area light facing it, so the caustic falls beside the sphere where the camera sees it.
 /// Shape 0 is the floor, 1 the sphere, 2 the light.
 pub fn glass_sphere_caustic(width: u32, height: u32, spp: u32) -> SceneDesc {
-    let bsdfs = vec![
-        BsdfDesc::Diffuse { reflectance: Rgb::splat(0.8) },
-        BsdfDesc::Dielectric {
-            int_ior: 1.5,
-            ext_ior: 1.0,
-            specular_reflectance: Rgb::ONE,
-            specular_transmittance: Rgb::ONE,
-        },
-        BsdfDesc::Diffuse { reflectance: Rgb::ZERO },
-    ];
+    let bsdfs =
+        vec![diffuse(Rgb::splat(0.8)), Arc::new(Dielectric::new(1.5, 1.0, Rgb::ONE, Rgb::ONE)), diffuse(Rgb::ZERO)];
     // The light faces the sphere's centre along (0.8, -0.6, 0).
     let (centre, axis) = (Vec3::new(-1.6, 1.7, 0.0), Vec3::new(0.8, -0.6, 0.0));
     let (eu, ev) = (Vec3::new(0.6, 0.8, 0.0) * 0.6, Vec3::new(0.0, 0.0, 0.6));
@@ -132,7 +131,7 @@ pub fn point_over_plane(h: f32, intensity: Rgb, size: f32) -> SceneDesc {
             0,
             None,
         )],
-        bsdfs: vec![BsdfDesc::Diffuse { reflectance: Rgb::splat(0.5) }],
+        bsdfs: vec![diffuse(Rgb::splat(0.5))],
         emitters: vec![EmitterDesc::new(PointLight { position: Vec3::new(0.0, 0.0, h), intensity })],
         camera: camera(Vec3::new(0.0, -2.0, 2.0), Vec3::ZERO, 60.0, 8, 8, 1),
         integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),

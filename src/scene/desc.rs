@@ -30,48 +30,6 @@ impl fmt::Display for SourceLoc {
     }
 }
 
-/// A BSDF as the scene file states it (Mitsuba 3 plugin semantics).
-#[derive(Clone, Debug, PartialEq)]
-pub enum BsdfDesc {
-    /// `diffuse`: Lambertian.
-    Diffuse {
-        /// Albedo.
-        reflectance: Rgb,
-    },
-    /// `roughdiffuse`: Oren-Nayar, parameterised as Mitsuba 0.6 (`alpha`; 0 is Lambertian).
-    RoughDiffuse {
-        /// Albedo.
-        reflectance: Rgb,
-        /// Roughness.
-        alpha: f32,
-    },
-    /// `conductor` with `material="none"`: a perfect mirror.
-    Mirror {
-        /// Reflectance tint.
-        specular_reflectance: Rgb,
-    },
-    /// `dielectric`: smooth glass with Schlick's Fresnel.
-    Dielectric {
-        /// Interior index of refraction.
-        int_ior: f32,
-        /// Exterior index of refraction.
-        ext_ior: f32,
-        /// Tint of reflection.
-        specular_reflectance: Rgb,
-        /// Tint of transmission.
-        specular_transmittance: Rgb,
-    },
-    /// `blendbsdf`: `(1 - weight) first + weight second`.
-    Blend {
-        /// Weight of the second BSDF, in `[0, 1]`.
-        weight: f32,
-        /// The two BSDFs.
-        bsdfs: Box<[BsdfDesc; 2]>,
-    },
-    /// `twosided`: the same BSDF on both faces.
-    TwoSided(Box<BsdfDesc>),
-}
-
 /// What a shape emits.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AreaEmitterDesc {
@@ -294,7 +252,7 @@ pub struct SceneDesc {
     /// Shapes with their materials.
     pub shapes: Vec<ShapeDesc>,
     /// BSDFs referenced by the shapes.
-    pub bsdfs: Vec<BsdfDesc>,
+    pub bsdfs: Vec<std::sync::Arc<dyn crate::bsdf::Bsdf>>,
     /// The lights that are not on shapes.
     pub emitters: Vec<EmitterDesc>,
     /// The sensor.

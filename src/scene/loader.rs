@@ -1,13 +1,14 @@
 //! Reading a whole Mitsuba 3 scene file: parameters, ids, top-level objects and the integrator default.
 
 use super::bsdf::build_bsdf;
-use super::desc::{BsdfDesc, EmitterDesc, SceneDesc, SourceLoc};
+use super::desc::{EmitterDesc, SceneDesc, SourceLoc};
 use super::error::{Result, SceneError};
 use super::integrator::build_integrator;
 use super::props::{Obj, Props};
 use super::sensor::build_camera;
 use super::shapes::build_shape;
 use super::xml::{key, Arenas, Ctx, Key};
+use crate::bsdf::{Bsdf, Lambertian};
 use glam::Vec3;
 use roxmltree::Node;
 use std::collections::HashMap;
@@ -18,7 +19,7 @@ use std::sync::Arc;
 pub(crate) struct Builder<'c, 'a, 'i> {
     /// The document.
     pub ctx: &'c Ctx<'a, 'i>,
-    bsdfs: Vec<BsdfDesc>,
+    bsdfs: Vec<Arc<dyn Bsdf>>,
     by_node: HashMap<Key, usize>,
     default: Option<usize>,
 }
@@ -39,7 +40,7 @@ impl<'a, 'i> Builder<'_, 'a, 'i> {
     /// Mitsuba's BSDF for a shape without one: `diffuse` with reflectance 0.5.
     pub fn default_bsdf(&mut self) -> usize {
         *self.default.get_or_insert_with(|| {
-            self.bsdfs.push(BsdfDesc::Diffuse { reflectance: Vec3::splat(0.5) });
+            self.bsdfs.push(Arc::new(Lambertian::new(Vec3::splat(0.5))));
             self.bsdfs.len() - 1
         })
     }

@@ -125,6 +125,22 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
     }
 
     /// A `<float>` with a default, checked by `ok` (which describes the accepted range).
+    /// An index of refraction given as a `<float>` or a material name in a `<string>` (Mitsuba's
+    /// `lookup_ior`), `default` naming the material when absent.
+    pub fn ior(&self, name: &str, default: &str) -> Result<f32> {
+        let is_string = self.child(name).is_some_and(|n| n.tag_name().name() == "string");
+        if is_string {
+            if let Some((s, n)) = self.string(name)? {
+                return super::values::named_ior(&s).map_err(|m| self.ctx.attr_err(n, "value", m));
+            }
+        }
+        match self.float(name)? {
+            Some((v, _)) if v > 0.0 => Ok(v),
+            Some((v, n)) => Err(self.ctx.attr_err(n, "value", format!("`{name}` must be positive, found {v}"))),
+            None => super::values::named_ior(default).map_err(|m| self.ctx.err(self.node, m)),
+        }
+    }
+
     pub fn float_in(&self, name: &str, default: f32, ok: impl Fn(f32) -> bool, range: &str) -> Result<f32> {
         match self.float(name)? {
             None => Ok(default),

@@ -2,7 +2,7 @@
 
 use super::desc::{Rgb, SceneDesc};
 use crate::accel::{self, Accel, AccelError, Backend, BuildHints, BuildQuality};
-use crate::bsdf::{build_bsdf, Bsdf, Lobes};
+use crate::bsdf::{Bsdf, Lobes};
 use crate::camera::Camera;
 use crate::geometry::{Aabb, Geometry, Hit, Ray, Shape, SurfacePoint};
 use crate::light::{AreaLight, AreaSampler, Light, LightSet, SceneSphere};
@@ -28,7 +28,7 @@ pub struct RenderScene {
     /// The intersection backend.
     pub accel: Box<dyn Accel>,
     /// All BSDFs.
-    pub bsdfs: Vec<Box<dyn Bsdf>>,
+    pub bsdfs: Vec<Arc<dyn Bsdf>>,
     /// Per-shape data, indexed like `geometry.shapes`.
     pub shapes: Vec<ShapeInfo>,
     /// The lights.
@@ -77,7 +77,7 @@ impl RenderScene {
         let start = Instant::now();
         let accel = accel::build_with(backend, &geometry, &hints)?;
         let accel_build_time = start.elapsed();
-        let bsdfs = desc.bsdfs.iter().map(build_bsdf).collect();
+        let bsdfs = desc.bsdfs.clone();
         let mut lights: Vec<Arc<dyn Light>> = Vec::new();
         let mut shapes = Vec::with_capacity(desc.shapes.len());
         for (i, s) in desc.shapes.iter().enumerate() {
