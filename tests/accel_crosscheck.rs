@@ -151,3 +151,19 @@ fn spheres_and_quads() {
 fn dragon() {
     run("dragon", &common::mesh_geometry("dragon.obj"), DRAGON_BRUTE, DRAGON_EMBREE, 3000);
 }
+
+/// Mitsuba `cylinder`s as the loader tessellates them (open tubes, tilted, thin and wide) beside a sphere;
+/// brute force is O(n) per ray on their 300k triangles, so it sees a subset.
+#[test]
+fn cylinders() {
+    let xml = r#"<scene version="3.0.0"><sensor type="perspective"/>
+        <shape type="cylinder"/>
+        <shape type="cylinder"><point name="p0" value="-1, -1, 0.5"/><point name="p1" value="1, 2, -0.5"/><float name="radius" value="0.3"/></shape>
+        <shape type="cylinder"><point name="p0" value="0.5, 0, 2"/><point name="p1" value="0.5, 0.05, -2"/><float name="radius" value="0.02"/></shape>
+        <shape type="cylinder"><transform name="to_world"><scale x="2" y="0.5"/><rotate x="1" angle="40"/></transform></shape>
+        <shape type="sphere"><point name="center" value="0, 0, 0.5"/><float name="radius" value="0.4"/></shape>
+    </scene>"#;
+    let desc = caustic::scene::load_scene_str(xml, std::path::Path::new("cylinders.xml"), &[]).expect("scene loads");
+    let g = Geometry { shapes: desc.shapes.into_iter().map(|s| s.shape).collect() };
+    run("cylinders", &g, 1_000, 60_000, 4000);
+}

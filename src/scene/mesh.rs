@@ -46,27 +46,60 @@ pub(crate) fn disk() -> TriangleMesh {
     TriangleMesh { positions, indices, normals: None }
 }
 
-/// Segments around a tessellated `cylinder`: the polygon lies within `1 - cos(pi / 512)`, 1.9e-5 of the
-/// radius, of the circle, and the radial vertex normals are exact.
+/// Most segments around a tessellated `cylinder`: the polygon then lies within `1 - cos(pi / 512)`, 1.9e-5
+/// of the radius, of the circle; the radial vertex normals are exact.
 const CYLINDER_SEGMENTS: u32 = 512;
 
-/// Mitsuba's `cylinder` in its local frame: the open tube of radius 1 from z = 0 to z = 1, wound and with
-/// vertex normals facing outwards.
-pub(crate) fn cylinder() -> TriangleMesh {
-    let n = CYLINDER_SEGMENTS;
-    let mut positions = Vec::with_capacity(2 * n as usize);
-    let mut normals = Vec::with_capacity(2 * n as usize);
+/// Fewest segments, for cylinders so thin and long that 512 would need too many rings (the polygon within
+/// 1.2e-3 of the radius).
+const CYLINDER_MIN_SEGMENTS: u32 = 64;
+
+/// Longest over shortest side of the tessellation's quads. Slivers make every f32 ray-triangle test
+/// inaccurate: the cross product of two nearly parallel edges loses about `aspect` ulps of the normal's
+/// direction, which at grazing incidence moves the hit by `aspect eps / |cos|`. Measured on the backend
+/// cross-check (`tests/accel_crosscheck.rs`, `cylinders`): tubes of 1000:1 quads had Embree and the octree
+/// disagree on 1 ray in 3000 (1 in 80 for rays leaving their surface), 16:1 on 1 in 30000, 8:1 on none of
+/// 360000, as on the real meshes.
+const CYLINDER_ASPECT: f64 = 8.0;
+
+/// Most triangles of one tessellated cylinder.
+const CYLINDER_MAX_TRIANGLES: u64 = 1 << 18;
+
+/// Segments and rings for a cylinder of world-space `length` and `radius`: 512 segments, fewer for thin
+/// long tubes, and rings along the axis so that no quad is longer than [`CYLINDER_ASPECT`] times its width.
+pub(crate) fn cylinder_tessellation(length: f64, radius: f64) -> (u32, u32) {
+    let rings = |n: u32| {
+        let width = std::f64::consts::TAU * radius / n as f64;
+        (length / (CYLINDER_ASPECT * width)).ceil().clamp(1.0, 1e9) as u64
+    };
+    let mut n = CYLINDER_SEGMENTS;
+    while n > CYLINDER_MIN_SEGMENTS && 2 * n as u64 * rings(n) > CYLINDER_MAX_TRIANGLES {
+        n /= 2;
+    }
+    (n, rings(n).min(CYLINDER_MAX_TRIANGLES / (2 * n as u64)) as u32)
+}
+
+/// Mitsuba's `cylinder` in its local frame: the open tube of radius 1 from z = 0 to z = 1 in `segments`
+/// around and `rings` along, wound and with vertex normals facing outwards.
+pub(crate) fn cylinder(segments: u32, rings: u32) -> TriangleMesh {
+    let (n, rows) = (segments, rings + 1);
+    let mut positions = Vec::with_capacity((n * rows) as usize);
+    let mut normals = Vec::with_capacity((n * rows) as usize);
     for i in 0..n {
         let phi = std::f64::consts::TAU * i as f64 / n as f64;
         let (s, c) = (phi.sin() as f32, phi.cos() as f32);
-        positions.extend([Vec3::new(c, s, 0.0), Vec3::new(c, s, 1.0)]);
-        normals.extend([Vec3::new(c, s, 0.0); 2]);
+        for k in 0..rows {
+            positions.push(Vec3::new(c, s, (k as f64 / rings as f64) as f32));
+            normals.push(Vec3::new(c, s, 0.0));
+        }
     }
+    let at = |i: u32, k: u32| (i % n) * rows + k;
     let indices = (0..n)
         .flat_map(|i| {
-            let j = (i + 1) % n;
-            let (b0, t0, b1, t1) = (2 * i, 2 * i + 1, 2 * j, 2 * j + 1);
-            [[b0, b1, t1], [b0, t1, t0]]
+            (0..rings).flat_map(move |k| {
+                let (b0, t0, b1, t1) = (at(i, k), at(i, k + 1), at(i + 1, k), at(i + 1, k + 1));
+                [[b0, b1, t1], [b0, t1, t0]]
+            })
         })
         .collect();
     TriangleMesh { positions, indices, normals: Some(normals) }

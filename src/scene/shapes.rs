@@ -4,7 +4,7 @@
 use super::desc::{AreaEmitterDesc, ShapeDesc};
 use super::error::Result;
 use super::loader::Builder;
-use super::mesh::{cube, cylinder, disk, flip, transform_mesh, vertex_normals};
+use super::mesh::{cube, cylinder, cylinder_tessellation, disk, flip, transform_mesh, vertex_normals};
 use super::obj::read_obj;
 use super::ply::read_ply;
 use super::props::{Obj, Props};
@@ -67,8 +67,13 @@ pub(crate) fn build_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>)
                 axis.extend(0.0),
                 p0.extend(1.0),
             );
-            let mut mesh = cylinder();
-            transform_mesh(&mut mesh, &(m * frame));
+            let world = m * frame;
+            let length = world.transform_vector3(glam::DVec3::Z).length();
+            let radius =
+                world.transform_vector3(glam::DVec3::X).length().min(world.transform_vector3(glam::DVec3::Y).length());
+            let (segments, rings) = cylinder_tessellation(length, radius);
+            let mut mesh = cylinder(segments, rings);
+            transform_mesh(&mut mesh, &world);
             if det < 0.0 {
                 // A mirror reverses the winding; the tube stays facing outwards, as its normals do.
                 mesh.indices.iter_mut().for_each(|t| t.swap(1, 2));
