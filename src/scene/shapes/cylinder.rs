@@ -1,0 +1,42 @@
+//! `cylinder`: Mitsuba 3's open tube from `p0` (default the origin) to `p1` (default +z) of `radius`
+//! (default 1), placed by `to_world`; tessellated here (see `mesh::cylinder_tessellation`).
+
+use super::{Placed, Placement};
+use crate::geometry::Shape;
+use crate::scene::mesh::{cylinder, cylinder_tessellation, flip, transform_mesh};
+use crate::scene::props::Props;
+use crate::scene::Result;
+use glam::{DMat4, DVec3, Vec3};
+
+/// Reads a `<shape type="cylinder">`.
+pub(crate) fn build(p: &Props, pl: &Placement) -> Result<Placed> {
+    let p0 = p.point("p0")?.map_or(Vec3::ZERO, |(v, _)| v).as_dvec3();
+    let p1 = p.point("p1")?.map_or(Vec3::Z, |(v, _)| v).as_dvec3();
+    let radius = p.float_in("radius", 1.0, |r| r > 0.0, "positive")? as f64;
+    let axis = p1 - p0;
+    if !(axis.length() > 0.0) {
+        return Err(p.ctx.err(p.node, "the cylinder's `p0` and `p1` coincide"));
+    }
+    let z = axis.normalize();
+    let x = z.any_orthonormal_vector();
+    let frame =
+        DMat4::from_cols((x * radius).extend(0.0), (z.cross(x) * radius).extend(0.0), axis.extend(0.0), p0.extend(1.0));
+    let world = pl.m * frame;
+    let length = world.transform_vector3(DVec3::Z).length();
+    let radius = world.transform_vector3(DVec3::X).length().min(world.transform_vector3(DVec3::Y).length());
+    let (segments, rings) = cylinder_tessellation(length, radius);
+    let mut mesh = cylinder(segments, rings);
+    transform_mesh(&mut mesh, &world);
+    if pl.det < 0.0 {
+        // A mirror reverses the winding; the tube stays facing outwards, as its normals do.
+        mesh.indices.iter_mut().for_each(|t| t.swap(1, 2));
+    }
+    if pl.flip_normals {
+        flip(&mut mesh);
+    }
+    Ok(Placed {
+        shape: Shape::Mesh(mesh),
+        inside_out: false,
+        params: &["p0", "p1", "radius", "to_world", "flip_normals"],
+    })
+}

@@ -1,0 +1,17 @@
+//! `disk`: Mitsuba 3's unit disk in the `z = 0` plane, facing +z, placed by `to_world` (a fan of triangles).
+
+use super::{Placed, Placement};
+use crate::geometry::Shape;
+use crate::scene::mesh::{disk, flip, transform_mesh};
+use crate::scene::props::Props;
+use crate::scene::Result;
+
+/// Reads a `<shape type="disk">`.
+pub(crate) fn build(_: &Props, pl: &Placement) -> Result<Placed> {
+    let mut mesh = disk();
+    transform_mesh(&mut mesh, &pl.m);
+    if (pl.det < 0.0) != pl.flip_normals {
+        flip(&mut mesh);
+    }
+    Ok(Placed { shape: Shape::Mesh(mesh), inside_out: false, params: &["to_world", "flip_normals"] })
+}
