@@ -1,13 +1,15 @@
 //! Cross-check of the accelerators on seeded random rays: the octree against brute force (and against
-//! Embree when it is built and works) on the real meshes and on a sphere-and-quad scene.
+//! Embree when it is built and works) on the real meshes, on a sphere-and-quad scene and on an instanced
+//! scene; and every backend on the instanced scene against the same backend on its flattened twin.
 //!
 //! Run with `cargo test --test accel_crosscheck -- --nocapture` to see the disagreement rates.
 
 mod common;
 
 use caustic::accel::{build, Accel, Backend};
-use caustic::geometry::{Geometry, Ray};
-use common::{compare_closest, compare_occluded, Verdict};
+use caustic::geometry::{Geometry, Hit, Ray, NO_INSTANCE};
+use common::instancing::{flattened, instanced};
+use common::{compare_closest, compare_occluded, near_edge, Verdict, T_TOL};
 use rand::Rng;
 use rayon::prelude::*;
 
@@ -21,6 +23,12 @@ const SPHERES: usize = 150_000;
 const DRAGON_BRUTE: usize = 4_000;
 /// Rays per kind on the dragon against Embree.
 const DRAGON_EMBREE: usize = 100_000;
+/// Rays per kind on the instanced scene against brute force (which tests about 3,900 primitives per ray),
+/// and against Embree.
+const INSTANCES: usize = 40_000;
+const INSTANCES_EMBREE: usize = 120_000;
+/// Rays of the instanced scene against its flattened twin, per backend.
+const TWIN: usize = 60_000;
 const _: () = assert!(3 * (SUZANNE + BUNNY + SPHERES + DRAGON_BRUTE) >= 1_000_000);
 
 /// Embree over `g` when this build has it and it initialises.
@@ -150,4 +158,81 @@ fn spheres_and_quads() {
 #[test]
 fn dragon() {
     run("dragon", &common::mesh_geometry("dragon.obj"), DRAGON_BRUTE, DRAGON_EMBREE, 3000);
+}
+
+#[test]
+fn instances() {
+    let g = instanced(4000, false);
+    assert_eq!((g.groups.len(), g.instances.len()), (2, 8));
+    run("instances", &g, INSTANCES, INSTANCES_EMBREE, 4000);
+}
+
+/// The hit `h` of the instanced `g` as a hit of `flattened(g)`: its placed shape's index there.
+fn as_flat(placed: &[caustic::geometry::PlacedShape], h: Hit) -> Hit {
+    let p = caustic::geometry::PlacedShape { shape: h.shape, instance: h.instance };
+    let k = placed.iter().position(|&q| q == p).expect("a placed shape");
+    Hit { shape: k as u32, instance: NO_INSTANCE, ..h }
+}
+
+/// On every backend, the instanced scene and its flattened twin (the same shapes mapped into world space
+/// one by one) give the same closest hits (t, primitive, surface coordinates), occlusion and surface points
+/// (position, and normals parallel; for a mirroring instance the instanced normal is the inverse
+/// transpose's, which keeps outward normals outward, where the flattened mesh's winding turns them in).
+#[test]
+fn instances_match_their_flattened_twin() {
+    let g = instanced(4100, true);
+    let flat = flattened(&g);
+    let placed = g.placed();
+    let mut r = common::rng(4101);
+    let rays = common::random_rays(&flat, &mut r, TWIN);
+    for backend in common::backends() {
+        let (Some(a), Some(b)) = (build(backend, &g).ok(), build(backend, &flat).ok()) else { continue };
+        let (mut bad, mut hits, mut instanced_hits, mut mirrored) = (0, 0, 0, 0);
+        for (ray, t_max) in &rays {
+            let (ha, hb) = (a.intersect(ray, *t_max), b.intersect(ray, *t_max));
+            let fa = ha.map(|h| as_flat(&placed, h));
+            let closest = compare_closest(&flat, ray, *t_max, fa, hb);
+            if closest == Verdict::Disagree {
+                bad += 1;
+                println!("{backend} closest {ray:?} t_max {t_max}: {ha:?} ({fa:?}) vs {hb:?}");
+            }
+            if let (Some(x), Some(y), Some(fx)) = (ha, hb, fa) {
+                hits += 1;
+                if fx.shape == y.shape && fx.prim == y.prim && closest == Verdict::Agree {
+                    let (sa, sb) = (g.surface_point(ray, &x), flat.surface_point(ray, &y));
+                    let scale = 1.0 + sa.p.abs().max_element();
+                    let ok_p = (sa.p - sb.p).abs().max_element() <= 1e-4 * scale;
+                    let ok_n = sa.ng.dot(sb.ng).abs() > 1.0 - 1e-4 && sa.ns.dot(sb.ns).abs() > 1.0 - 1e-3;
+                    // Shading normals follow the geometric ones on both sides.
+                    let ok_side = sa.ns.dot(sa.ng) >= 0.0 && sb.ns.dot(sb.ng) >= 0.0;
+                    let inst = g.instances.get(x.instance as usize);
+                    let mirror = inst.is_some_and(|i| i.to_world.matrix3.determinant() < 0.0);
+                    let is_sphere = matches!(g.shapes[x.shape as usize], caustic::geometry::Shape::Sphere(_));
+                    // Winding normals flip under a mirror; the instance's inverse transpose does not.
+                    let ok_orient = is_sphere || (sa.ng.dot(sb.ng) < 0.0) == mirror;
+                    if !(ok_p && ok_n && ok_side && ok_orient) {
+                        bad += 1;
+                        println!("{backend} surface {ray:?}: {sa:?} vs {sb:?}");
+                    }
+                    instanced_hits += inst.is_some() as usize;
+                    mirrored += mirror as usize;
+                }
+            }
+            let (oa, ob) = (a.occluded(ray, *t_max), b.occluded(ray, *t_max));
+            if oa != ob {
+                let near = [a.intersect(ray, *t_max).map(|h| as_flat(&placed, h)), b.intersect(ray, *t_max)];
+                let excused = near.iter().flatten().any(|h| near_edge(&flat, ray, h) || h.t > *t_max * (1.0 - T_TOL));
+                if !excused {
+                    bad += 1;
+                    println!("{backend} occluded {ray:?} t_max {t_max}: {oa} vs {ob}");
+                }
+            }
+        }
+        println!(
+            "{backend}: {} rays, {hits} hits, {instanced_hits} in instances ({mirrored} mirrored), {bad} bad",
+            rays.len()
+        );
+        assert!(instanced_hits > rays.len() / 10 && mirrored > 100, "{instanced_hits} instanced, {mirrored} mirrored");
+        assert_eq!(bad, 0, "{backend}: instanced and flattened scenes disagree");
+    }
 }

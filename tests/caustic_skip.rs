@@ -62,7 +62,8 @@ fn a_forced_photon_pass_is_traced_where_it_can_be() {
     let glass = glass_sphere_caustic(8, 8, 1);
     let plan_of = |desc: &SceneDesc, p: &FiveTermDesc| {
         let scene = RenderScene::build(desc, Backend::Brute).expect("scene");
-        plan_with(&scene, p, 1, true).map(|(casters, aim)| (casters.shapes, aim))
+        plan_with(&scene, p, 1, true)
+            .map(|(casters, aim)| (casters.shapes.iter().map(|c| c.shape).collect::<Vec<_>>(), aim))
     };
     assert_eq!(plan_of(&cornell_box(8, 8, 1), &params), Ok((vec![], false)), "no caster: the whole lobe");
     assert_eq!(plan_of(&walled(&glass), &params), Ok((vec![1], true)), "unreachable casters are aimed at");

@@ -83,7 +83,7 @@ fn sphere_less_scenes_have_no_user_geometry_unless_forced() {
     let mixed = mixed_scene(&mut rng);
     let spheres = mixed.shapes.iter().filter(|s| matches!(s, Shape::Sphere(_))).count();
     assert_eq!(EmbreeAccel::new(&mixed).expect("embree").user_geometries(), spheres);
-    let g = Geometry { shapes: mixed.shapes.into_iter().filter(|s| !matches!(s, Shape::Sphere(_))).collect() };
+    let g = Geometry::new(mixed.shapes.into_iter().filter(|s| !matches!(s, Shape::Sphere(_))).collect());
     let plain = EmbreeAccel::new(&g).expect("embree");
     assert_eq!(plain.user_geometries(), 0);
     let forced =

@@ -25,7 +25,7 @@ fn many_scenes_created_and_dropped() {
                 edge_v: random_dir(&mut rng),
             }));
         }
-        let g = Geometry { shapes };
+        let g = Geometry::new(shapes);
         let e = EmbreeAccel::new(&g).expect("embree builds");
         let b = BruteForce::new(&g);
         for _ in 0..50 {

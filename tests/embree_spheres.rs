@@ -11,7 +11,7 @@ use glam::Vec3;
 use rand::Rng;
 
 fn single(sphere: Sphere) -> (Geometry, EmbreeAccel, BruteForce) {
-    let g = Geometry { shapes: vec![Shape::Sphere(sphere)] };
+    let g = Geometry::new(vec![Shape::Sphere(sphere)]);
     let e = EmbreeAccel::new(&g).expect("embree builds");
     let b = BruteForce::new(&g);
     (g, e, b)
@@ -143,7 +143,7 @@ fn invalid_rays_never_hit() {
 fn quad_uv_are_the_parallelogram_coordinates() {
     let q =
         Quad { origin: Vec3::new(-1.0, 0.5, 2.0), edge_u: Vec3::new(2.0, 0.3, 0.0), edge_v: Vec3::new(0.4, 1.5, 0.7) };
-    let g = Geometry { shapes: vec![Shape::Quad(q)] };
+    let g = Geometry::new(vec![Shape::Quad(q)]);
     let e = EmbreeAccel::new(&g).expect("embree builds");
     let b = BruteForce::new(&g);
     let mut rng = rng(14);

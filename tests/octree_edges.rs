@@ -59,7 +59,7 @@ fn empty_and_single_primitive_scenes() {
     let o = Octree::new(&Geometry::default());
     assert_eq!(o.intersect(&Ray::new(Vec3::ZERO, Vec3::X), f32::INFINITY), None);
     assert_eq!(o.node_count(), 0);
-    let g = Geometry { shapes: vec![Shape::Sphere(Sphere { center: Vec3::new(1e4, 0.0, 0.0), radius: 1e-3 })] };
+    let g = Geometry::new(vec![Shape::Sphere(Sphere { center: Vec3::new(1e4, 0.0, 0.0), radius: 1e-3 })]);
     let h = Octree::new(&g).intersect(&Ray::new(Vec3::ZERO, Vec3::X), f32::INFINITY);
     assert!(h.is_some_and(|h| (h.t - (1e4 - 1e-3)).abs() < 1e-2), "{h:?}");
 }
@@ -73,7 +73,7 @@ fn flat_scene_of_quads() {
             Shape::Quad(Quad { origin, edge_u: Vec3::X * 0.9, edge_v: Vec3::Y * 0.9 })
         })
         .collect();
-    agrees_with_brute(&Geometry { shapes }, 20_000, 10);
+    agrees_with_brute(&Geometry::new(shapes), 20_000, 10);
 }
 
 #[test]
@@ -82,7 +82,7 @@ fn degenerate_and_duplicate_triangles() {
     let mut tris = vec![[a, a, a], [a, b, b], [a, b, 2.0 * b], [b, c, a]];
     tris.extend((0..20).map(|i| [a, b, c].map(|p| p + Vec3::Z * (i as f32 * 0.05))));
     tris.extend((0..20).map(|_| [a, b, c]));
-    let g = Geometry { shapes: vec![mesh(&tris)] };
+    let g = Geometry::new(vec![mesh(&tris)]);
     agrees_with_brute(&g, 20_000, 20);
     let o = Octree::new(&g);
     for r in common::incoherent_rays(&g.bounds(), 20_000, 21) {
@@ -101,7 +101,7 @@ fn fan_around_one_vertex_terminates() {
             [Vec3::ZERO, Vec3::new(a0.cos(), a0.sin(), 0.1), Vec3::new(a1.cos(), a1.sin(), -0.1)]
         })
         .collect();
-    let g = Geometry { shapes: vec![mesh(&tris)] };
+    let g = Geometry::new(vec![mesh(&tris)]);
     let o = Octree::new(&g);
     assert!(o.depth() <= 16 && o.ref_count() < 200 * 200, "depth {} refs {}", o.depth(), o.ref_count());
     agrees_with_brute(&g, 20_000, 30);
@@ -121,7 +121,7 @@ fn hits_beyond_the_current_cell_do_not_end_traversal() {
         let p = common::random_dir(&mut r) * 2.0;
         tris.push([p, p + common::random_dir(&mut r) * 0.2, p + common::random_dir(&mut r) * 0.2]);
     }
-    let g = Geometry { shapes: vec![mesh(&tris)] };
+    let g = Geometry::new(vec![mesh(&tris)]);
     assert!(Octree::new(&g).depth() >= 2);
     agrees_with_brute(&g, 50_000, 61);
 }

@@ -189,3 +189,62 @@ fn a_define_without_value_is_an_error_and_defines_win_over_defaults() {
     let s = load_scene_str(&xml, Path::new("d.xml"), &[("r".into(), "2".into())]).unwrap();
     assert_eq!(s.shapes.len(), 1);
 }
+
+/// Shape groups and instances (Mitsuba 3's `shapegroup` and `instance`): what Mitsuba refuses is refused
+/// here too, each at its place, and nothing panics.
+#[test]
+fn instancing_errors_are_located() {
+    let group = "<shape type=\"shapegroup\" id=\"g\"><shape type=\"sphere\"/></shape>\n";
+    let cases: Vec<(String, &str)> = vec![
+        (scene("<shape type=\"instance\"><ref id=\"§nope\"/></shape>"), "reference to unknown id \"nope\""),
+        (scene("<bsdf type=\"diffuse\" id=\"b\"/>\n<shape type=\"instance\">§<ref id=\"b\"/></shape>"), "an instance can only hold a <shape type=\"shapegroup\">; found a <bsdf type=\"diffuse\">"),
+        (scene("<shape type=\"sphere\" id=\"s\"/>\n<shape type=\"instance\">§<ref id=\"s\"/></shape>"), "found a <shape type=\"sphere\">"),
+        (scene("§<shape type=\"instance\"/>"), "an instance needs the shape group it places"),
+        (scene(&format!("{group}§<shape type=\"instance\">\n<transform name=\"to_world\"><translate x=\"1\"/></transform>\n</shape>")), "an instance needs the shape group"),
+        (scene(&format!("{group}<shape type=\"instance\"><ref id=\"g\"/>§<ref id=\"g\"/></shape>")), "exactly one shape group"),
+        (scene(&format!("{group}<shape type=\"instance\"><ref id=\"g\"/>§<bsdf type=\"diffuse\"/></shape>")), "found a <bsdf type=\"diffuse\">"),
+        (scene(&format!("{group}<shape type=\"instance\"><ref id=\"g\"/><float name=\"§radius\" value=\"1\"/></shape>")), "`radius` is not a parameter of <shape type=\"instance\">; expected one of: to_world"),
+        (scene(&format!("{group}<shape type=\"instance\"><ref id=\"g\"/>§<transform name=\"to_world\"><scale y=\"0\"/></transform></shape>")), "`to_world` is singular"),
+        (scene("<shape type=\"shapegroup\" id=\"g\"><shape type=\"sphere\">§<emitter type=\"area\"/></shape></shape>"), "cannot carry an emitter (instancing of emitters is not supported"),
+        (scene("<shape type=\"disk\"><emitter type=\"area\" id=\"e\"/></shape>\n<shape type=\"shapegroup\"><shape type=\"cube\">§<ref id=\"e\"/></shape></shape>"), "cannot carry an emitter"),
+        (scene("<shape type=\"shapegroup\" id=\"g\">§<shape type=\"shapegroup\"/></shape>"), "cannot hold another shape group"),
+        (scene("<shape type=\"shapegroup\" id=\"g\">§<ref id=\"g\"/></shape>"), "cannot hold another shape group"),
+        (scene(&format!("{group}<shape type=\"shapegroup\">§<shape type=\"instance\"><ref id=\"g\"/></shape></shape>")), "cannot hold an instance (nested instancing"),
+        (scene("<shape type=\"shapegroup\"><float name=\"§scale\" value=\"1\"/></shape>"), "`scale` is not a parameter of <shape type=\"shapegroup\">"),
+        (scene("<shape type=\"shapegroup\">§<bsdf type=\"diffuse\"/></shape>"), "a <bsdf> is not allowed inside <shape type=\"shapegroup\">"),
+        (scene("<shape type=\"shapegroup\"><shape type=\"sphere\"><float name=\"radius\" value=\"§-1\"/></shape></shape>"), "`radius` must be positive"),
+        (scene("<shape type=\"shapegroup\" id=\"g\"><shape type=\"§torus\"/></shape>"), "unsupported shape type \"torus\""),
+        (scene("<shape type=\"instance\">§<shape type=\"shapegroup\"><shape type=\"sphere\"/></shape></shape>"), "a shape group cannot be written inside an instance"),
+    ];
+    let failures: Vec<String> = cases
+        .iter()
+        .filter_map(|(m, e)| std::panic::catch_unwind(|| check(m, e)).err())
+        .map(|p| p.downcast_ref::<String>().cloned().unwrap_or_default())
+        .collect();
+    assert!(failures.is_empty(), "{} of {} cases failed:\n{}", failures.len(), cases.len(), failures.join("\n---\n"));
+}
+
+/// A group declared after the instances that use it is built once; a group that no instance places
+/// renders nothing.
+#[test]
+fn shape_groups_are_built_once_and_seen_only_through_instances() {
+    let xml = scene(concat!(
+        "<shape type=\"instance\"><ref id=\"g\"/></shape>\n",
+        "<shape type=\"shapegroup\" id=\"g\"><shape type=\"sphere\"/><shape type=\"cube\"/></shape>\n",
+        "<shape type=\"instance\"><ref id=\"g\"/><transform name=\"to_world\"><translate x=\"3\"/></transform></shape>\n",
+        "<shape type=\"shapegroup\" id=\"h\"><shape type=\"rectangle\"/></shape>\n",
+        "<shape type=\"instance\"><ref id=\"h\"/></shape>\n",
+        "<shape type=\"shapegroup\" id=\"unused\"><shape type=\"sphere\"/></shape>\n",
+        "<shape type=\"disk\"/>",
+    ));
+    let s = load_scene_str(&xml, Path::new("g.xml"), &[]).unwrap();
+    assert_eq!((s.shapes.len(), s.groups.len(), s.instances.len()), (5, 3, 3));
+    assert_eq!(s.instances.iter().map(|i| i.instance.group).collect::<Vec<_>>(), [0, 0, 1]);
+    assert_eq!(s.groups[0].shapes, [0, 1]);
+    assert_eq!(s.groups[1].shapes, [2]);
+    assert_eq!(s.groups[2].shapes, [3]);
+    assert_eq!(s.instances[1].instance.to_world.translation.x, 3.0);
+    let scene = caustic::scene::render_scene::RenderScene::build(&s, caustic::accel::Backend::Octree).unwrap();
+    // The disk, and the three instances: the unused group's sphere is nowhere.
+    assert_eq!(scene.geometry.placed().len(), 1 + 2 * 2 + 1);
+}

@@ -103,3 +103,17 @@ fn mitsuba_comparison_scenes_load_and_render() {
     }
     assert!(n >= 14, "only {n} scene files");
 }
+
+/// The instancing scene compared with Mitsuba: two shape groups, five instances, and the groups' shapes
+/// stored once, in their groups' space.
+#[test]
+fn instancing_scene_has_its_groups_and_instances() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes/shape_instance.xml");
+    let s = load_scene(&path, &[]).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!((s.groups.len(), s.instances.len()), (2, 5));
+    assert_eq!((s.groups[0].shapes.len(), s.groups[1].shapes.len()), (3, 1));
+    assert_eq!(s.instances.iter().filter(|i| i.instance.group == 0).count(), 4);
+    assert!(s.instances.iter().any(|i| i.instance.to_world.matrix3.determinant() < 0.0), "a mirroring instance");
+    // The room's 10 shapes and the 4 shapes of the groups.
+    assert_eq!(s.shapes.len(), 10 + 4);
+}

@@ -146,7 +146,7 @@ fn huge_spp_on_the_command_line_is_bounded_by_time() {
 
 #[test]
 fn rays_with_nan_or_infinite_components_never_crash_a_backend() {
-    let g = Geometry { shapes: cornell_box(4, 4, 1).shapes.into_iter().map(|s| s.shape).collect() };
+    let g = Geometry::new(cornell_box(4, 4, 1).shapes.into_iter().map(|s| s.shape).collect());
     let bad = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, f32::MAX, f32::MIN_POSITIVE, 1e-45, 0.0];
     for backend in backends() {
         let a = accel::build(backend, &g).expect("backend");

@@ -56,7 +56,7 @@ fn bunny() -> Geometry {
 <shape type="obj"><string name="filename" value="meshes/bunny.obj"/></shape></scene>"#;
     let scenes = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/leak.xml");
     let desc = load_scene_str(xml, &scenes, &[]).expect("bunny loads");
-    Geometry { shapes: desc.shapes.into_iter().map(|s| s.shape).collect() }
+    Geometry::new(desc.shapes.into_iter().map(|s| s.shape).collect())
 }
 
 /// Counts rays that escape the closed mesh `g`: half start on a random surface point going inwards, half
@@ -70,8 +70,10 @@ fn escapes(g: &Geometry, backend: Backend, rays: usize, seed: u64) -> (usize, us
         let prim = r.random_range(0..m.indices.len() as u32);
         let (u, v) = (r.random::<f32>(), r.random::<f32>());
         let (u, v) = if u + v > 1.0 { (1.0 - u, 1.0 - v) } else { (u, v) };
-        let sp: SurfacePoint =
-            g.surface_point(&caustic::geometry::Ray::new(Vec3::ZERO, Vec3::Z), &Hit { t: 1.0, shape: 0, prim, u, v });
+        let sp: SurfacePoint = g.surface_point(
+            &caustic::geometry::Ray::new(Vec3::ZERO, Vec3::Z),
+            &Hit { t: 1.0, shape: 0, prim, u, v, instance: caustic::geometry::NO_INSTANCE },
+        );
         let d = random_dir(&mut r);
         let d = if d.dot(sp.ng) > 0.0 { -d } else { d };
         let ray = sp.spawn(d);

@@ -179,14 +179,21 @@ fn glass_surfaces_closer_than_any_epsilon() {
 #[test]
 fn rays_through_the_poles_and_centre_of_spheres() {
     for (c, r) in [(Vec3::ZERO, 1.0f32), (Vec3::new(1e4, -3.0, 7.0), 0.25), (Vec3::splat(-1e-3), 1e-5)] {
-        let g = Geometry { shapes: vec![sphere(c, r)] };
+        let g = Geometry::new(vec![sphere(c, r)]);
         for axis in [Vec3::X, Vec3::Y, Vec3::Z, -Vec3::X, -Vec3::Y, -Vec3::Z] {
             let s = Sphere { center: c, radius: r };
             // From outside through the centre: the near pole, then from there the far pole.
             let ray = Ray::new(c - 4.0 * r * axis, axis);
             let h = intersect::ray_sphere(&ray, &s, f32::INFINITY).expect("hits the near pole");
             assert!((h.t - 3.0 * r).abs() <= 1e-5 * (c.abs().max_element() + r), "t {} for r {r}", h.t);
-            let hit = caustic::geometry::Hit { t: h.t, shape: 0, prim: 0, u: 0.0, v: 0.0 };
+            let hit = caustic::geometry::Hit {
+                t: h.t,
+                shape: 0,
+                prim: 0,
+                u: 0.0,
+                v: 0.0,
+                instance: caustic::geometry::NO_INSTANCE,
+            };
             let sp = g.surface_point(&ray, &hit);
             assert!(sp.ng.is_finite() && sp.ng.dot(-axis) > 0.9999, "normal {:?} at pole {axis}", sp.ng);
             let inward = sp.spawn(axis);

@@ -117,7 +117,7 @@ fn triangles(backend: Backend, b: &Builder, seed: u64, spread: f32) -> Count {
         if (p1 - p0).cross(p2 - p0).length() < 1e-30 || !size.is_finite() {
             continue;
         }
-        let g = Geometry { shapes: vec![Shape::Mesh(mesh)] };
+        let g = Geometry::new(vec![Shape::Mesh(mesh)]);
         let accel = b.build(backend, &g);
         let (b1, b2) = (r.random::<f32>(), r.random::<f32>());
         let (b1, b2) = if b1 + b2 > 1.0 { (1.0 - b1, 1.0 - b2) } else { (b1, b2) };
@@ -156,7 +156,7 @@ fn spheres(backend: Backend, b: &Builder, seed: u64) -> Count {
     let mut c = Count::default();
     while c.prims < PRIMS {
         let s = random_sphere(&mut r);
-        let g = Geometry { shapes: vec![Shape::Sphere(s)] };
+        let g = Geometry::new(vec![Shape::Sphere(s)]);
         let accel = b.build(backend, &g);
         let target = s.center + s.radius * random_dir(&mut r);
         let Some(sp) = aim(accel.as_ref(), &g, &mut r, target, s.radius) else { continue };
@@ -256,11 +256,11 @@ fn facing_quads(r: &mut Pcg64, size: f32, gap: f32) -> Geometry {
     let o = m.transform_point3(Vec3::ZERO);
     let a = Quad { origin: o, edge_u: eu, edge_v: ev };
     let b = Quad { origin: o + gap * n, edge_u: ev, edge_v: eu };
-    Geometry { shapes: vec![Shape::Quad(a), Shape::Quad(b)] }
+    Geometry::new(vec![Shape::Quad(a), Shape::Quad(b)])
 }
 
 fn point_on(g: &Geometry, shape: u32, u: f32, v: f32) -> SurfacePoint {
-    let hit = Hit { t: 1.0, shape, prim: 0, u, v };
+    let hit = Hit { t: 1.0, shape, prim: 0, u, v, instance: caustic::geometry::NO_INSTANCE };
     g.surface_point(&Ray::new(Vec3::ZERO, Vec3::Z), &hit)
 }
 

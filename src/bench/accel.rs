@@ -158,7 +158,7 @@ pub fn accel_bench(opts: &AccelBenchOptions) -> Result<Vec<AccelBenchRow>, Bench
     for path in &opts.meshes {
         let mesh = load_mesh(path)?;
         let triangles = mesh.indices.len();
-        let g = Geometry { shapes: vec![Shape::Mesh(mesh)] };
+        let g = Geometry::new(vec![Shape::Mesh(mesh)]);
         let b = g.bounds();
         let coherent = coherent_rays(&b, opts.rays);
         let incoherent = incoherent_rays(&b, opts.rays, opts.seed);

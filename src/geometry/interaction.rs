@@ -24,6 +24,8 @@ pub struct SurfacePoint {
     pub shape: u32,
     /// Primitive index.
     pub prim: u32,
+    /// Instance index, or [`super::NO_INSTANCE`].
+    pub instance: u32,
 }
 
 impl SurfacePoint {
@@ -114,9 +116,30 @@ impl Geometry {
     }
 
     /// [`Geometry::surface_point`] with the primitive's [`foreign_test_error`] given (precomputed, as in
-    /// `RenderScene`).
+    /// `RenderScene`). An instanced hit is rebuilt in its group's space from the ray carried there, then
+    /// mapped to world space: the point with its error bound (see [`super::Instance::point_to_world`]),
+    /// the normals by the inverse transpose (as Mitsuba's `instance` does, so a mirroring instance keeps
+    /// outward normals outward).
     pub fn surface_point_with(&self, ray: &Ray, hit: &Hit, test_err: f32) -> SurfacePoint {
-        let (p, p_err, ng, ns) = match &self.shapes[hit.shape as usize] {
+        let (p, p_err, ng, ns) = match self.instances.get(hit.instance as usize) {
+            None => self.local_surface(ray, hit, test_err),
+            Some(inst) => {
+                let (p, p_err, ng, ns) = self.local_surface(&inst.ray_to_local(ray), hit, test_err);
+                let (p, p_err) = inst.point_to_world(p, p_err);
+                let ng = inst.normal_to_world(ng).normalize_or_zero();
+                (p, p_err, ng, inst.normal_to_world(ns).normalize_or_zero())
+            }
+        };
+        let ng = if ng == Vec3::ZERO { -ray.d.normalize_or_zero() } else { ng };
+        let ns = if ns == Vec3::ZERO { ng } else { ns };
+        let ns = if ns.dot(ng) < 0.0 { -ns } else { ns };
+        SurfacePoint { p, p_err, ng, ns, shape: hit.shape, prim: hit.prim, instance: hit.instance }
+    }
+
+    /// Position, error bound, geometric and shading normals of `hit` in its shape's own space (`ray` is
+    /// in that space too).
+    fn local_surface(&self, ray: &Ray, hit: &Hit, test_err: f32) -> (Vec3, Vec3, Vec3, Vec3) {
+        match &self.shapes[hit.shape as usize] {
             Shape::Mesh(m) => {
                 let [a, b, c] = m.triangle(hit.prim);
                 let (b1, b2) = (hit.u, hit.v);
@@ -154,10 +177,7 @@ impl Geometry {
                 let ng = q.normal().normalize_or_zero();
                 (p, p_err, ng, ng)
             }
-        };
-        let ng = if ng == Vec3::ZERO { -ray.d.normalize_or_zero() } else { ng };
-        let ns = if ns.dot(ng) < 0.0 { -ns } else { ns };
-        SurfacePoint { p, p_err, ng, ns, shape: hit.shape, prim: hit.prim }
+        }
     }
 }
 

@@ -5,12 +5,14 @@
 
 pub(crate) mod aabb;
 mod frame;
+mod instance;
 pub(crate) mod interaction;
 pub mod intersect;
 mod shape;
 
 pub use aabb::Aabb;
 pub use frame::Frame;
+pub use instance::{Group, Instance, PlacedShape, NO_INSTANCE};
 pub use interaction::{
     foreign_test_error, offset_origin, triangle_condition, SurfacePoint, CONDITION_LIMIT, SHADOW_EPSILON,
 };
@@ -44,7 +46,7 @@ impl Ray {
     }
 }
 
-/// The closest intersection an accelerator found, identified by shape and primitive.
+/// The closest intersection an accelerator found, identified by shape, primitive and instance.
 ///
 /// `u`, `v` are the barycentrics of vertices 1 and 2 for triangles (Embree's convention), the parallelogram
 /// coordinates along the two edges for quads, and zero for spheres.
@@ -60,4 +62,8 @@ pub struct Hit {
     pub u: f32,
     /// Second surface coordinate.
     pub v: f32,
+    /// Index in [`Geometry::instances`] of the instance hit, or [`NO_INSTANCE`] for a shape outside every
+    /// group. `t` is the same for the world ray and for the ray carried into the group's space (see
+    /// [`Instance`]); `u` and `v` are the coordinates on the group's shape.
+    pub instance: u32,
 }

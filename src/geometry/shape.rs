@@ -1,5 +1,6 @@
 //! The backend-neutral shape description that every accelerator is built from.
 
+use super::instance::{Group, Instance, PlacedShape, NO_INSTANCE};
 use super::Aabb;
 use glam::Vec3;
 
@@ -147,19 +148,81 @@ impl Shape {
 }
 
 /// Every shape of a scene; the index of a shape is its id in every backend's [`super::Hit`].
+///
+/// A shape listed in one of the `groups` is in that group's space and is seen only through the
+/// `instances` of the group (two-level instancing: groups hold no instances); every other shape is in world
+/// space. Per-shape data (materials, precomputed errors) is indexed by shape either way.
 #[derive(Clone, Debug, Default)]
 pub struct Geometry {
     /// The shapes.
     pub shapes: Vec<Shape>,
+    /// Shape groups (Mitsuba's `shapegroup`).
+    pub groups: Vec<Group>,
+    /// Placements of the groups (Mitsuba's `instance`).
+    pub instances: Vec<Instance>,
 }
 
 impl Geometry {
-    /// Bounds of all shapes.
-    pub fn bounds(&self) -> Aabb {
-        self.shapes.iter().fold(Aabb::EMPTY, |b, s| b.union(s.bounds()))
+    /// World-space shapes without groups or instances.
+    pub fn new(shapes: Vec<Shape>) -> Self {
+        Self { shapes, groups: Vec::new(), instances: Vec::new() }
     }
 
-    /// Total number of primitives.
+    /// Indices of the shapes outside every group, in order.
+    pub fn top_level(&self) -> Vec<u32> {
+        let mut grouped = vec![false; self.shapes.len()];
+        for &s in self.groups.iter().flat_map(|g| &g.shapes) {
+            if let Some(g) = grouped.get_mut(s as usize) {
+                *g = true;
+            }
+        }
+        (0..self.shapes.len() as u32).filter(|&i| !grouped[i as usize]).collect()
+    }
+
+    /// Bounds of group `group` in its own space (empty for an unknown group).
+    pub fn group_bounds(&self, group: u32) -> Aabb {
+        let Some(g) = self.groups.get(group as usize) else { return Aabb::EMPTY };
+        g.shapes.iter().filter_map(|&s| self.shapes.get(s as usize)).fold(Aabb::EMPTY, |b, s| b.union(s.bounds()))
+    }
+
+    /// World bounds of instance `instance`.
+    pub fn instance_bounds(&self, instance: u32) -> Aabb {
+        match self.instances.get(instance as usize) {
+            Some(i) => i.bounds_to_world(&self.group_bounds(i.group)),
+            None => Aabb::EMPTY,
+        }
+    }
+
+    /// Every shape as it appears in the world: the shapes outside groups, then each instance's shapes.
+    pub fn placed(&self) -> Vec<PlacedShape> {
+        let mut out: Vec<PlacedShape> =
+            self.top_level().into_iter().map(|shape| PlacedShape { shape, instance: NO_INSTANCE }).collect();
+        for (i, inst) in self.instances.iter().enumerate() {
+            let shapes = self.groups.get(inst.group as usize).map_or(&[][..], |g| &g.shapes[..]);
+            out.extend(shapes.iter().map(|&shape| PlacedShape { shape, instance: i as u32 }));
+        }
+        out
+    }
+
+    /// World bounds of a placed shape: those of its mapped vertices (corners for a quad; an ellipsoid's for
+    /// a sphere), so a placed shape has the bounds of the same shape written in world space.
+    pub fn placed_bounds(&self, p: PlacedShape) -> Aabb {
+        let Some(shape) = self.shapes.get(p.shape as usize) else { return Aabb::EMPTY };
+        let Some(i) = self.instances.get(p.instance as usize) else { return shape.bounds() };
+        match shape {
+            Shape::Mesh(m) => i.points_to_world_bounds(m.positions.iter().copied()),
+            Shape::Quad(q) => i.points_to_world_bounds(q.corners()),
+            Shape::Sphere(s) => i.ellipsoid_bounds(s.center, s.radius),
+        }
+    }
+
+    /// World bounds of all shapes: those outside groups and every instance.
+    pub fn bounds(&self) -> Aabb {
+        let top = self.top_level().into_iter().fold(Aabb::EMPTY, |b, s| b.union(self.shapes[s as usize].bounds()));
+        (0..self.instances.len() as u32).fold(top, |b, i| b.union(self.instance_bounds(i)))
+    }
+
+    /// Total number of primitives stored (a group's primitives count once, however often it is instanced).
     pub fn prim_count(&self) -> usize {
         self.shapes.iter().map(|s| s.prim_count() as usize).sum()
     }

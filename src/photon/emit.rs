@@ -8,7 +8,7 @@
 //! Omega`, which divides the photon's flux.
 
 use crate::bsdf::Lobes;
-use crate::geometry::{offset_origin, Frame, Ray, Shape};
+use crate::geometry::{offset_origin, Frame, Geometry, PlacedShape, Ray, Shape};
 use crate::light::{AreaSampler, Directional, EmissionSample, Light, LightPoint};
 use crate::sampler::SampleStream;
 use crate::scene::render_scene::RenderScene;
@@ -27,8 +27,8 @@ const DOMAIN_REACH: u64 = 0x7eac_4ab1e;
 /// The bounding spheres photons are aimed at.
 #[derive(Clone, Debug, Default)]
 pub struct Casters {
-    /// Indices of the caster shapes.
-    pub shapes: Vec<u32>,
+    /// The caster shapes (a group's shape once per instance).
+    pub shapes: Vec<PlacedShape>,
     spheres: Vec<(Vec3, f32)>,
 }
 
@@ -60,34 +60,33 @@ impl Cone {
     }
 }
 
-/// Centre and radius of a sphere holding `shape`.
-fn bounding_sphere(shape: &Shape) -> (Vec3, f32) {
-    match shape {
+/// Centre and radius of a sphere holding the placed shape `p`, in world space.
+fn bounding_sphere(geometry: &Geometry, p: PlacedShape) -> (Vec3, f32) {
+    let shape = &geometry.shapes[p.shape as usize];
+    let (c, r) = match shape {
         Shape::Sphere(s) => (s.center, s.radius),
         _ => {
             let b = shape.bounds();
             (b.center(), 0.5 * b.extent().length())
         }
-    }
+    };
+    geometry.instances.get(p.instance as usize).map_or((c, r), |i| i.sphere_to_world(c, r))
 }
 
 impl Casters {
-    /// Every shape with a specular lobe.
+    /// Every placed shape with a specular lobe.
     pub fn all(scene: &RenderScene) -> Self {
-        let shapes = (0..scene.shapes.len() as u32)
-            .filter(|&i| scene.bsdfs[scene.shapes[i as usize].bsdf as usize].lobes().intersects(Lobes::SPECULAR))
+        let shapes = (scene.geometry.placed().into_iter())
+            .filter(|p| scene.bsdfs[scene.shapes[p.shape as usize].bsdf as usize].lobes().intersects(Lobes::SPECULAR))
             .collect();
         Self::from_shapes(scene, shapes)
     }
 
     /// The casters `shapes` of `scene`.
-    pub fn from_shapes(scene: &RenderScene, shapes: Vec<u32>) -> Self {
-        let mut spheres: Vec<(Vec3, f32)> =
-            shapes.iter().map(|&i| bounding_sphere(&scene.geometry.shapes[i as usize])).collect();
+    pub fn from_shapes(scene: &RenderScene, shapes: Vec<PlacedShape>) -> Self {
+        let mut spheres: Vec<(Vec3, f32)> = shapes.iter().map(|&p| bounding_sphere(&scene.geometry, p)).collect();
         if spheres.len() > MAX_CONES {
-            let b = shapes
-                .iter()
-                .fold(crate::geometry::Aabb::EMPTY, |b, &i| b.union(scene.geometry.shapes[i as usize].bounds()));
+            let b = shapes.iter().fold(crate::geometry::Aabb::EMPTY, |b, &p| b.union(scene.geometry.placed_bounds(p)));
             spheres = vec![(b.center(), 0.5 * b.extent().length())];
         }
         spheres.retain(|(c, r)| c.is_finite() && r.is_finite() && *r >= 0.0);
@@ -107,19 +106,26 @@ impl Casters {
     /// A heuristic: a caster visible from the lights only through a gap that all tries miss is dropped
     /// (its caustic would be lost), which needs a visible fraction below about `3 / tries`.
     pub fn reachable(self, scene: &RenderScene, tries: u32, seed: u64) -> Self {
-        let mut reached = vec![false; scene.shapes.len()];
-        for &c in &self.shapes {
-            let shape = &scene.geometry.shapes[c as usize];
+        let mut reached = vec![false; self.shapes.len()];
+        let index: std::collections::HashMap<PlacedShape, usize> =
+            self.shapes.iter().enumerate().map(|(k, &p)| (p, k)).collect();
+        for (ci, &c) in self.shapes.iter().enumerate() {
+            let shape = &scene.geometry.shapes[c.shape as usize];
             let sampler = AreaSampler::new(shape);
+            let instance = scene.geometry.instances.get(c.instance as usize);
+            // Shapes outside groups keep the stream of their shape index.
+            let stream =
+                if instance.is_some() { (c.instance as u64 + 1) << 32 | c.shape as u64 } else { c.shape as u64 };
             for t in 0..tries {
-                if reached[c as usize] {
+                if reached[ci] {
                     break;
                 }
-                let mut rng = SampleStream::for_domain(seed, DOMAIN_REACH, c as u64, t as u64);
+                let mut rng = SampleStream::for_domain(seed, DOMAIN_REACH, stream, t as u64);
                 let Some((li, _, u_pick)) = scene.lights.pick(rng.next_1d()) else { return Self::default() };
                 let light = &scene.lights.lights[li];
                 let lp = light.sample_point(&scene.geometry, u_pick, rng.next_2d());
                 let q = sampler.sample(shape, rng.next_1d(), rng.next_2d()).p;
+                let q = instance.map_or(q, |i| i.to_world.transform_point3(q));
                 let d = q - lp.p;
                 let (o, d) = match light {
                     Light::Area { .. } if lp.n.dot(d) <= 0.0 => continue,
@@ -129,11 +135,14 @@ impl Casters {
                     Light::Environment(e) => (e.towards(lp.n).upstream(q), lp.n),
                 };
                 if let Some(its) = scene.intersect(&Ray::new(o, d), f32::INFINITY) {
-                    reached[its.hit.shape as usize] = true;
+                    let hit = PlacedShape { shape: its.hit.shape, instance: its.hit.instance };
+                    if let Some(&k) = index.get(&hit) {
+                        reached[k] = true;
+                    }
                 }
             }
         }
-        let shapes = self.shapes.into_iter().filter(|&c| reached[c as usize]).collect();
+        let shapes = self.shapes.into_iter().zip(reached).filter_map(|(c, r)| r.then_some(c)).collect();
         Self::from_shapes(scene, shapes)
     }
 

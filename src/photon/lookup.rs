@@ -91,7 +91,7 @@ impl ProgressiveCaustics {
             let b = casters
                 .shapes
                 .iter()
-                .fold(crate::geometry::Aabb::EMPTY, |b, &i| b.union(scene.geometry.shapes[i as usize].bounds()));
+                .fold(crate::geometry::Aabb::EMPTY, |b, &p| b.union(scene.geometry.placed_bounds(p)));
             let scene_cap = AUTO_RADIUS_SCENE * scene.bounds.extent().length();
             (AUTO_RADIUS_CASTERS * b.extent().length()).min(scene_cap).max(f32::MIN_POSITIVE)
         });

@@ -69,6 +69,8 @@ pub fn cornell_box(width: u32, height: u32, spp: u32) -> SceneDesc {
     SceneDesc {
         shapes,
         bsdfs,
+        groups: Vec::new(),
+        instances: Vec::new(),
         point_lights: Vec::new(),
         directional_lights: Vec::new(),
         environment: None,
@@ -85,6 +87,8 @@ pub fn furnace(albedo: f32, emission: f32, width: u32, height: u32) -> SceneDesc
     SceneDesc {
         shapes: vec![s],
         bsdfs: vec![BsdfDesc::Diffuse { reflectance: Rgb::splat(albedo) }],
+        groups: Vec::new(),
+        instances: Vec::new(),
         point_lights: Vec::new(),
         directional_lights: Vec::new(),
         environment: None,
@@ -119,6 +123,8 @@ pub fn glass_sphere_caustic(width: u32, height: u32, spp: u32) -> SceneDesc {
     SceneDesc {
         shapes,
         bsdfs,
+        groups: Vec::new(),
+        instances: Vec::new(),
         point_lights: Vec::new(),
         directional_lights: Vec::new(),
         environment: None,
@@ -138,6 +144,8 @@ pub fn point_over_plane(h: f32, intensity: Rgb, size: f32) -> SceneDesc {
             None,
         )],
         bsdfs: vec![BsdfDesc::Diffuse { reflectance: Rgb::splat(0.5) }],
+        groups: Vec::new(),
+        instances: Vec::new(),
         point_lights: vec![PointLightDesc {
             position: Vec3::new(0.0, 0.0, h),
             intensity,

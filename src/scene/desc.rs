@@ -1,11 +1,11 @@
 //! The plain scene description a loader produces and no backend owns.
 //!
-//! Everything is already in world space and validated: the render-ready scene is built from it without
+//! Everything is already in world space (a group's shapes in the group's space) and validated: the render-ready scene is built from it without
 //! further checks on user input. Each node keeps the place in the scene file it came from.
 
 use crate::camera::Projection;
 use crate::filter::Kernel;
-use crate::geometry::Shape;
+use crate::geometry::{Instance, Shape};
 use glam::{Affine3A, Vec3};
 use std::fmt;
 use std::path::PathBuf;
@@ -82,7 +82,7 @@ pub struct AreaEmitterDesc {
 /// One shape with its material.
 #[derive(Clone, Debug)]
 pub struct ShapeDesc {
-    /// Geometry, in world space.
+    /// Geometry, in world space (in its group's space for a shape of a group).
     pub shape: Shape,
     /// Index into [`SceneDesc::bsdfs`].
     pub bsdf: usize,
@@ -91,6 +91,24 @@ pub struct ShapeDesc {
     /// For a sphere: normals point inwards (Mitsuba's `flip_normals`, or a mirroring `to_world`).
     /// Always false for meshes and quads, whose orientation is in their winding.
     pub flip_normals: bool,
+    /// Where it was declared.
+    pub loc: SourceLoc,
+}
+
+/// A shape group (Mitsuba's `shapegroup`): shapes seen only through the instances of the group.
+#[derive(Clone, Debug)]
+pub struct GroupDesc {
+    /// Indices into [`SceneDesc::shapes`] of its shapes, which are in the group's space.
+    pub shapes: Vec<usize>,
+    /// Where it was declared.
+    pub loc: SourceLoc,
+}
+
+/// A placement of a shape group (Mitsuba's `instance`).
+#[derive(Clone, Debug)]
+pub struct InstanceDesc {
+    /// The group (an index into [`SceneDesc::groups`]) and its placement.
+    pub instance: Instance,
     /// Where it was declared.
     pub loc: SourceLoc,
 }
@@ -307,8 +325,12 @@ impl Default for IntegratorDesc {
 /// A whole scene as loaded.
 #[derive(Clone, Debug)]
 pub struct SceneDesc {
-    /// Shapes with their materials.
+    /// Shapes with their materials: those outside groups, and those of the groups.
     pub shapes: Vec<ShapeDesc>,
+    /// Shape groups.
+    pub groups: Vec<GroupDesc>,
+    /// Instances of the groups.
+    pub instances: Vec<InstanceDesc>,
     /// BSDFs referenced by the shapes.
     pub bsdfs: Vec<BsdfDesc>,
     /// Point and spot lights.

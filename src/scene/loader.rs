@@ -1,8 +1,12 @@
 //! Reading a whole Mitsuba 3 scene file: parameters, ids, top-level objects and the integrator default.
 
 use super::bsdf::build_bsdf;
-use super::desc::{BsdfDesc, DirectionalLightDesc, EnvironmentDesc, PointLightDesc, SceneDesc, SourceLoc};
+use super::desc::{
+    BsdfDesc, DirectionalLightDesc, EnvironmentDesc, GroupDesc, InstanceDesc, PointLightDesc, SceneDesc, ShapeDesc,
+    SourceLoc,
+};
 use super::error::{Result, SceneError};
+use super::instance::{build_instance, group_index};
 use super::integrator::build_integrator;
 use super::props::{Obj, Props};
 use super::sensor::build_camera;
@@ -14,16 +18,35 @@ use std::collections::HashMap;
 use std::path::Path;
 use std::sync::Arc;
 
-/// Collects BSDFs so that one declared with an `id` is stored once however often it is referenced.
+/// Collects BSDFs and shape groups so that one declared with an `id` is stored once however often it is
+/// referenced, and the shapes, groups and instances of the scene.
 pub(crate) struct Builder<'c, 'a, 'i> {
     /// The document.
     pub ctx: &'c Ctx<'a, 'i>,
     bsdfs: Vec<BsdfDesc>,
     by_node: HashMap<Key, usize>,
     default: Option<usize>,
+    /// Every shape: those outside groups and those of the groups.
+    pub shapes: Vec<ShapeDesc>,
+    /// The shape groups.
+    pub groups: Vec<GroupDesc>,
+    /// Index in `groups` of each group element built.
+    pub groups_by_node: HashMap<Key, usize>,
+    /// The instances.
+    pub instances: Vec<InstanceDesc>,
 }
 
 impl<'a, 'i> Builder<'_, 'a, 'i> {
+    /// A top-level `<shape>`: a shape plugin, a shape group (rendered only through its instances) or an
+    /// instance of one.
+    pub fn add_shape(&mut self, obj: Obj<'a, 'i>) -> Result<()> {
+        match self.ctx.attr(obj.node, "type")?.as_deref() {
+            Some("shapegroup") => group_index(self, obj).map(drop),
+            Some("instance") => build_instance(self, obj).map(|i| self.instances.push(i)),
+            _ => build_shape(self, obj).map(|s| self.shapes.push(s)),
+        }
+    }
+
     /// Index of the BSDF `obj` in [`SceneDesc::bsdfs`].
     pub fn bsdf_index(&mut self, obj: Obj<'a, 'i>) -> Result<usize> {
         if let Some(&i) = self.by_node.get(&key(obj.node)) {
@@ -69,8 +92,17 @@ fn load(text: String, path: &Path, defines: &[(String, String)]) -> Result<Scene
 }
 
 fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
-    let mut b = Builder { ctx, bsdfs: Vec::new(), by_node: HashMap::new(), default: None };
-    let (mut shapes, mut point_lights, mut directional_lights) = (Vec::new(), Vec::new(), Vec::new());
+    let mut b = Builder {
+        ctx,
+        bsdfs: Vec::new(),
+        by_node: HashMap::new(),
+        default: None,
+        shapes: Vec::new(),
+        groups: Vec::new(),
+        groups_by_node: HashMap::new(),
+        instances: Vec::new(),
+    };
+    let (mut point_lights, mut directional_lights) = (Vec::new(), Vec::new());
     let mut environment: Option<EnvironmentDesc> = None;
     let (mut camera, mut integrator) = (None, None);
     for c in ctx.children(root) {
@@ -83,7 +115,7 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
         let obj = Obj { node: c, at: c };
         match c.tag_name().name() {
             "alias" => {}
-            "shape" => shapes.push(build_shape(&mut b, obj)?),
+            "shape" => b.add_shape(obj)?,
             "bsdf" => {
                 b.bsdf_index(obj)?;
             }
@@ -112,7 +144,17 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
     };
     // Mitsuba 3 scene.cpp: a scene without an integrator uses "path" with its defaults.
     let integrator = integrator.unwrap_or_default();
-    Ok(SceneDesc { shapes, bsdfs: b.bsdfs, point_lights, directional_lights, environment, camera, integrator })
+    Ok(SceneDesc {
+        shapes: b.shapes,
+        groups: b.groups,
+        instances: b.instances,
+        bsdfs: b.bsdfs,
+        point_lights,
+        directional_lights,
+        environment,
+        camera,
+        integrator,
+    })
 }
 
 /// A top-level emitter.

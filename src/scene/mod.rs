@@ -8,6 +8,7 @@ pub mod builtin;
 pub mod desc;
 mod error;
 mod film;
+mod instance;
 mod integrator;
 mod loader;
 mod mesh;

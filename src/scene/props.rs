@@ -280,6 +280,17 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
             .collect()
     }
 
+    /// Every nested object, whatever its tag, marked as used.
+    pub fn all_objects(&self) -> Vec<Obj<'a, 'i>> {
+        self.objects
+            .iter()
+            .map(|(o, used)| {
+                used.set(true);
+                *o
+            })
+            .collect()
+    }
+
     /// At most one nested object with tag `tag`.
     pub fn object(&self, tag: &str) -> Result<Option<Obj<'a, 'i>>> {
         let objs = self.objects(tag);

@@ -4,12 +4,12 @@ use super::desc::{Rgb, SceneDesc};
 use crate::accel::{self, Accel, AccelError, Backend, BuildHints, BuildQuality};
 use crate::bsdf::{build_bsdf, Bsdf, Lobes};
 use crate::camera::Camera;
-use crate::geometry::{Aabb, Geometry, Hit, Ray, Shape, SurfacePoint};
+use crate::geometry::{Aabb, Geometry, Group, Hit, Ray, Shape, SurfacePoint};
 use crate::light::{Directional, Environment, Light, LightSet};
 use crate::skip::{SkipKind, SkipSet};
 use std::time::{Duration, Instant};
 
-/// Per-shape render data.
+/// Per-shape render data (a group's shape has one, shared by all its instances).
 #[derive(Clone, Copy, Debug)]
 pub struct ShapeInfo {
     /// Index into [`RenderScene::bsdfs`].
@@ -22,7 +22,7 @@ pub struct ShapeInfo {
 
 /// A scene ready for rendering.
 pub struct RenderScene {
-    /// The shapes, in world space.
+    /// The shapes, in world space or in their group's space, with the groups and their instances.
     pub geometry: Geometry,
     /// The intersection backend.
     pub accel: Box<dyn Accel>,
@@ -67,7 +67,15 @@ impl RenderScene {
         hints: &BuildHints,
         no_skip: SkipSet,
     ) -> Result<Self, AccelError> {
-        let geometry = Geometry { shapes: desc.shapes.iter().map(|s| s.shape.clone()).collect() };
+        let geometry = Geometry {
+            shapes: desc.shapes.iter().map(|s| s.shape.clone()).collect(),
+            groups: desc
+                .groups
+                .iter()
+                .map(|g| Group { shapes: g.shapes.iter().map(|&s| s as u32).collect() })
+                .collect(),
+            instances: desc.instances.iter().map(|i| i.instance).collect(),
+        };
         let mut hints = *hints;
         if no_skip.contains(SkipKind::BvhQuality) {
             hints.quality = Some(BuildQuality::Medium);
@@ -124,7 +132,8 @@ impl RenderScene {
         Some(self.intersection(ray, &hit))
     }
 
-    /// The intersection an accelerator's `hit` of `ray` stands for.
+    /// The intersection an accelerator's `hit` of `ray` stands for, in world space (an instanced hit
+    /// too: its shape indexes the per-shape data, its instance places the surface point).
     pub fn intersection(&self, ray: &Ray, hit: &Hit) -> Intersection {
         let hit = *hit;
         let test_err = self.test_errors[hit.shape as usize].get(hit.prim as usize).copied().unwrap_or(0.0);

@@ -1,5 +1,5 @@
-//! Shape plugins: rectangle, cube, disk, sphere and the mesh files (obj, ply, serialized), each with its
-//! optional BSDF and area emitter.
+//! Shape plugins: rectangle, cube, disk, cylinder, sphere and the mesh files (obj, ply, serialized), each
+//! with its optional BSDF and area emitter (`shapegroup` and `instance` are in `instance.rs`).
 
 use super::desc::{AreaEmitterDesc, ShapeDesc};
 use super::error::Result;
@@ -103,7 +103,7 @@ pub(crate) fn build_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>)
                 obj.node,
                 "type",
                 format!(
-                "unsupported shape type \"{other}\"; expected rectangle, cube, disk, sphere, obj, ply or serialized"
+                "unsupported shape type \"{other}\"; expected rectangle, cube, disk, cylinder, sphere, obj, ply, serialized, shapegroup or instance"
             ),
             ))
         }

@@ -3,9 +3,9 @@
 //!
 //! # When two backends agree
 //!
-//! A closest-hit query ([`compare_closest`]) agrees when both miss, or both hit the same primitive at the
-//! same `t` ([`t_agrees`]: relative [`T_TOL`], or a few ulps of the hit point's coordinates) with the same
-//! surface coordinates (`u` and `v` within [`UV_TOL`]: barycentrics on meshes, parallelogram coordinates on
+//! A closest-hit query ([`compare_closest`]) agrees when both miss, or both hit the same primitive (of the
+//! same instance) at the same `t` ([`t_agrees`]: relative [`T_TOL`], or a few ulps of the hit point's
+//! coordinates, in the group's space for an instanced hit: [`t_agrees_on`]) with the same surface coordinates (`u` and `v` within [`UV_TOL`]: barycentrics on meshes, parallelogram coordinates on
 //! quads, 0 on spheres), or hit coincident primitives at the same `t` (a tie: either is the closest hit).
 //! An occlusion query ([`compare_occluded`]) agrees when both give the same answer.
 //!
@@ -51,7 +51,7 @@ pub fn load_mesh(name: &str) -> TriangleMesh {
 
 /// A geometry holding one mesh from `scenes/meshes/`.
 pub fn mesh_geometry(name: &str) -> Geometry {
-    Geometry { shapes: vec![Shape::Mesh(load_mesh(name))] }
+    Geometry::new(vec![Shape::Mesh(load_mesh(name))])
 }
 
 /// Uniform random direction.
@@ -90,7 +90,7 @@ pub fn spheres_and_quads(seed: u64) -> Geometry {
         edge_v: Vec3::X * 30.0,
     }));
     shapes.push(Shape::Sphere(Sphere { center: Vec3::ZERO, radius: 20.0 }));
-    Geometry { shapes }
+    Geometry::new(shapes)
 }
 
 /// Suzanne (968 triangles) among 8 random spheres and 8 random quads.
@@ -106,7 +106,7 @@ pub fn mixed_scene(r: &mut Pcg64) -> Geometry {
         let edge_v = random_dir(r) * r.random_range(0.2..3.0);
         shapes.push(Shape::Quad(Quad { origin, edge_u, edge_v }));
     }
-    Geometry { shapes }
+    Geometry::new(shapes)
 }
 
 /// Incoherent rays: random origins around `b`, random directions.
@@ -140,16 +140,23 @@ pub fn camera_rays(b: &Aabb, n: usize, seed: u64) -> Vec<Ray> {
     rays
 }
 
-/// Geometric normal (unit) of a hit.
+/// `ray` in the space of the shape `h` hit: carried into its group's space for an instanced hit.
+pub fn local_ray(g: &Geometry, ray: &Ray, h: &Hit) -> Ray {
+    g.instances.get(h.instance as usize).map_or(*ray, |i| i.ray_to_local(ray))
+}
+
+/// Geometric normal (unit, world space) of a hit.
 pub fn geometric_normal(g: &Geometry, ray: &Ray, h: &Hit) -> Vec3 {
-    match &g.shapes[h.shape as usize] {
+    let local = local_ray(g, ray, h);
+    let n = match &g.shapes[h.shape as usize] {
         Shape::Mesh(m) => {
             let [a, b, c] = m.triangle(h.prim);
             (b - a).cross(c - a).normalize_or_zero()
         }
-        Shape::Sphere(s) => (ray.at(h.t) - s.center).normalize_or_zero(),
+        Shape::Sphere(s) => (local.at(h.t) - s.center).normalize_or_zero(),
         Shape::Quad(q) => q.normal().normalize_or_zero(),
-    }
+    };
+    g.instances.get(h.instance as usize).map_or(n, |i| i.normal_to_world(n).normalize_or_zero())
 }
 
 /// Rays leaving surfaces: a first ray's hit (found by `accel`) continued in a random direction, the origin
@@ -171,16 +178,18 @@ pub fn surface_rays(g: &Geometry, accel: &dyn Accel, b: &Aabb, n: usize, seed: u
 }
 
 /// `n` seeded rays with their `t_max`: half incoherent from around the scene, half aimed at points inside
-/// the bounds of random shapes (with unnormalised directions); every fourth with a finite `t_max`.
+/// the world bounds of random placed shapes (with unnormalised directions); every fourth with a finite
+/// `t_max`.
 pub fn random_rays(g: &Geometry, r: &mut Pcg64, n: usize) -> Vec<(Ray, f32)> {
     let (lo, hi) = surroundings(&g.bounds());
+    let placed = g.placed();
     (0..n)
         .map(|i| {
             let o = point_in(r, lo, hi);
             let d = if i % 2 == 0 {
                 random_dir(r)
             } else {
-                let sb = g.shapes[r.random_range(0..g.shapes.len())].bounds();
+                let sb = g.placed_bounds(placed[r.random_range(0..placed.len())]);
                 (point_in(r, sb.min, sb.max) - o) * r.random_range(0.1..3.0)
             };
             let t_max = if i % 4 == 3 { r.random_range(0.0..2.0) } else { f32::INFINITY };
@@ -189,8 +198,10 @@ pub fn random_rays(g: &Geometry, r: &mut Pcg64, n: usize) -> Vec<(Ray, f32)> {
         .collect()
 }
 
-/// True when `h` lies so close to an edge (or grazes a sphere) that backends may legitimately differ.
+/// True when `h` lies so close to an edge (or grazes a sphere) that backends may legitimately differ
+/// (judged in the space of the shape hit).
 pub fn near_edge(g: &Geometry, ray: &Ray, h: &Hit) -> bool {
+    let ray = &local_ray(g, ray, h);
     let p = ray.at(h.t);
     match &g.shapes[h.shape as usize] {
         Shape::Mesh(m) => {
@@ -220,6 +231,19 @@ pub fn t_agrees(ray: &Ray, ta: f32, tb: f32) -> bool {
     (ta - tb).abs() <= T_TOL * ta.max(tb) + 16.0 * f32::EPSILON * p / ray.d.length()
 }
 
+/// [`t_agrees`] for two hits on the shape of `h`, judged in that shape's space: for an instanced hit the
+/// ray is carried into its group's space, and its origin's rounding there (about eps `(|M^-1| |o| + |t|)`,
+/// which backends inverting the map on their own in f32 make differently) bounds the agreement too.
+pub fn t_agrees_on(g: &Geometry, ray: &Ray, h: &Hit, ta: f32, tb: f32) -> bool {
+    let Some(inst) = g.instances.get(h.instance as usize) else { return t_agrees(ray, ta, tb) };
+    let local = inst.ray_to_local(ray);
+    let m = inst.to_local.matrix3;
+    let abs_m = glam::Mat3A::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs());
+    let carried = (abs_m * glam::Vec3A::from(ray.o.abs()) + inst.to_local.translation.abs()).max_element();
+    let p = local.o.abs().max(local.at(ta.max(tb)).abs()).max_element().max(carried);
+    (ta - tb).abs() <= T_TOL * ta.max(tb) + 16.0 * f32::EPSILON * p / local.d.length()
+}
+
 /// True when two hits of the same primitive have the same surface coordinates, within `UV_TOL`.
 pub fn uv_agrees(a: &Hit, b: &Hit) -> bool {
     (a.u - b.u).abs() <= UV_TOL && (a.v - b.v).abs() <= UV_TOL
@@ -229,15 +253,19 @@ pub fn uv_agrees(a: &Hit, b: &Hit) -> bool {
 /// coincident primitives (the dragon has duplicated faces), where either answer is the closest hit.
 fn is_tie(g: &Geometry, ray: &Ray, a: &Hit, b: &Hit) -> bool {
     let reach = a.t.max(b.t) * (1.0 + 2.0 * T_TOL) + f32::MIN_POSITIVE;
-    let hit = |h: &Hit| match &g.shapes[h.shape as usize] {
-        Shape::Mesh(m) => {
-            let [p0, p1, p2] = m.triangle(h.prim);
-            ray_triangle(ray, p0, p1, p2, reach).map(|h| h.t)
+    let hit = |h: &Hit| {
+        let ray = &local_ray(g, ray, h);
+        match &g.shapes[h.shape as usize] {
+            Shape::Mesh(m) => {
+                let [p0, p1, p2] = m.triangle(h.prim);
+                ray_triangle(ray, p0, p1, p2, reach).map(|h| h.t)
+            }
+            Shape::Sphere(sp) => ray_sphere(ray, sp, reach).map(|h| h.t),
+            Shape::Quad(q) => ray_quad(ray, q, reach).map(|h| h.t),
         }
-        Shape::Sphere(sp) => ray_sphere(ray, sp, reach).map(|h| h.t),
-        Shape::Quad(q) => ray_quad(ray, q, reach).map(|h| h.t),
     };
-    matches!(hit(b), Some(t) if t_agrees(ray, a.t, t)) && matches!(hit(a), Some(t) if t_agrees(ray, b.t, t))
+    matches!(hit(b), Some(t) if t_agrees_on(g, ray, b, a.t, t))
+        && matches!(hit(a), Some(t) if t_agrees_on(g, ray, a, b.t, t))
 }
 
 /// True when a difference caused by hit `h` of a query up to `t_max` is excused: `h` is near an edge or
@@ -251,14 +279,19 @@ pub fn compare_closest(g: &Geometry, ray: &Ray, t_max: f32, a: Option<Hit>, b: O
     let one_misses = a.is_none() != b.is_none();
     match (a, b) {
         (None, None) => Verdict::Agree,
-        (Some(x), Some(y)) if x.shape == y.shape && x.prim == y.prim && t_agrees(ray, x.t, y.t) => {
+        (Some(x), Some(y))
+            if x.shape == y.shape
+                && x.prim == y.prim
+                && x.instance == y.instance
+                && t_agrees_on(g, ray, &x, x.t, y.t) =>
+        {
             if uv_agrees(&x, &y) {
                 Verdict::Agree
             } else {
                 Verdict::Disagree
             }
         }
-        (Some(x), Some(y)) if t_agrees(ray, x.t, y.t) && is_tie(g, ray, &x, &y) => Verdict::Agree,
+        (Some(x), Some(y)) if t_agrees_on(g, ray, &x, x.t, y.t) && is_tie(g, ray, &x, &y) => Verdict::Agree,
         _ if a.iter().chain(b.iter()).any(|h| excused_by(g, ray, t_max, h, one_misses)) => Verdict::Excused,
         _ => Verdict::Disagree,
     }

@@ -3,6 +3,7 @@
 //! - this file: the backends of this build, seeded generators, rendering a description in memory (through
 //!   the same pipeline as `caustic render`) and comparing images statistically;
 //! - [`accel`] (re-exported here): meshes, geometry sets, ray sets and the rule for "two backends agree";
+//! - [`instancing`]: shape groups placed by random affine maps, and the same shapes flattened into world space;
 //! - [`stress`]: log-uniform numbers and points, random rigid motions and scene scaling;
 //! - [`chi2`]: the chi-square test of a direction sampler against its pdf.
 #![allow(dead_code)]
@@ -11,6 +12,8 @@
 pub mod accel;
 /// Chi-square test of direction samplers.
 pub mod chi2;
+/// Instanced geometry and its flattened twin.
+pub mod instancing;
 /// Log-uniform, rigid-motion and scaling helpers of the stress tests.
 pub mod stress;
 /// Everything of [`accel`], reachable as `common::NAME`.

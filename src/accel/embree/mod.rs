@@ -5,6 +5,11 @@
 //! shape's index in [`Geometry::shapes`], so hits mean the same as in every other backend: meshes are
 //! triangle geometry, quads quad geometry (whose u, v are the parallelogram coordinates), spheres user
 //! geometry calling the shared analytic test. A scene without spheres has no user geometry.
+//!
+//! Each shape group is a scene of its own (its shapes keep their shape indices as geometry IDs), and each
+//! instance an `RTC_GEOMETRY_TYPE_INSTANCE` geometry of the top scene with ID `shapes.len() + index`;
+//! Embree carries the ray into the group's space without renormalising it, so `t` is the world ray's, and
+//! the sphere callbacks and mesh filters get the ray in the group's space.
 
 mod device;
 mod empty;
@@ -20,6 +25,7 @@ pub use scene::{CommittedScene, Scene};
 use super::{Accel, AccelError, BuildHints, BuildQuality, RayQuery};
 use crate::geometry::{Aabb, Geometry, Hit, Ray, Shape, CONDITION_LIMIT};
 use glam::Vec3;
+use std::sync::Arc;
 
 /// The Embree accelerator over one [`Geometry`].
 pub struct EmbreeAccel {
@@ -46,22 +52,39 @@ impl EmbreeAccel {
 
     fn build(geometry: &Geometry, hints: &BuildHints, filtered: bool) -> Result<Self, AccelError> {
         let device = Device::new()?;
-        let mut scene = Scene::new(&device)?;
-        scene.set_build_quality(hints.quality_for(geometry.prim_count() as u64))?;
+        let quality = hints.quality_for(geometry.prim_count() as u64);
         let id_of = |i: usize| {
             u32::try_from(i)
                 .ok()
                 .filter(|&id| id != embree_sys::RTC_INVALID_GEOMETRY_ID)
-                .ok_or_else(|| AccelError::Embree(format!("too many shapes ({})", geometry.shapes.len())))
+                .ok_or_else(|| AccelError::Embree(format!("too many shapes and instances ({i})")))
         };
-        for (i, shape) in geometry.shapes.iter().enumerate() {
-            let id = id_of(i)?;
-            match shape {
-                Shape::Mesh(m) if filtered && m.worst_condition() > CONDITION_LIMIT => scene.attach_mesh(id, m)?,
-                Shape::Mesh(m) => scene.attach_mesh_unfiltered(id, m)?,
-                Shape::Sphere(s) => scene.attach_sphere(id, *s)?,
-                Shape::Quad(q) => scene.attach_quad(id, q)?,
+        let attach = |scene: &mut Scene, i: u32| match &geometry.shapes[i as usize] {
+            Shape::Mesh(m) if filtered && m.worst_condition() > CONDITION_LIMIT => scene.attach_mesh(i, m),
+            Shape::Mesh(m) => scene.attach_mesh_unfiltered(i, m),
+            Shape::Sphere(s) => scene.attach_sphere(i, *s),
+            Shape::Quad(q) => scene.attach_quad(i, q),
+        };
+        id_of(geometry.shapes.len() + geometry.instances.len())?;
+        let mut groups = Vec::with_capacity(geometry.groups.len());
+        for g in &geometry.groups {
+            let mut scene = Scene::new(&device)?;
+            scene.set_build_quality(quality)?;
+            for &i in &g.shapes {
+                attach(&mut scene, i)?;
             }
+            groups.push(Arc::new(scene.commit()?));
+        }
+        let mut scene = Scene::new(&device)?;
+        scene.set_build_quality(quality)?;
+        for i in geometry.top_level() {
+            attach(&mut scene, i)?;
+        }
+        for (k, inst) in geometry.instances.iter().enumerate() {
+            let Some(group) = groups.get(inst.group as usize) else {
+                return Err(AccelError::Embree(format!("instance {k} of unknown group {}", inst.group)));
+            };
+            scene.attach_instance(id_of(geometry.shapes.len() + k)?, group, &inst.to_world)?;
         }
         let has_sphere = geometry.shapes.iter().any(|s| matches!(s, Shape::Sphere(_)));
         if hints.force_user_geometry && !has_sphere {
@@ -71,7 +94,7 @@ impl EmbreeAccel {
             } else {
                 Aabb::new(Vec3::NEG_ONE, Vec3::ONE)
             };
-            scene.attach_empty_user(id_of(geometry.shapes.len())?, b)?;
+            scene.attach_empty_user(id_of(geometry.shapes.len() + geometry.instances.len())?, b)?;
         }
         Ok(Self { scene: scene.commit()? })
     }

@@ -2,7 +2,8 @@
 //! API difference between Embree 3 and Embree 4 (the intersect context against the arguments struct).
 //!
 //! A packet of `n` queries goes to the smallest packet type that holds it; lanes past `n`, and lanes whose
-//! ray Embree must not see (see [`super::scene::embree_valid`]), are inactive and answer no hit.
+//! ray Embree must not see (see [`super::scene::embree_valid`]), are inactive and answer no hit. Hits carry
+//! Embree's raw `instID[0]` in [`Hit::instance`], which the scene turns into the instance's index.
 
 use super::scene::embree_valid;
 use crate::accel::RayQuery;
@@ -63,6 +64,7 @@ macro_rules! packet_width {
                     prim: rh.hit.primID[i],
                     u: rh.hit.u[i],
                     v: rh.hit.v[i],
+                    instance: rh.hit.instID[0][i],
                 });
             }
         }

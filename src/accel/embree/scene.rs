@@ -3,11 +3,12 @@
 use super::device::Device;
 use super::{empty, filter, sphere};
 use crate::accel::{AccelError, BuildQuality, RayQuery};
-use crate::geometry::{Aabb, Hit, Quad, Ray, Sphere, TriangleMesh};
+use crate::geometry::{Aabb, Hit, Quad, Ray, Sphere, TriangleMesh, NO_INSTANCE};
 use embree_sys as sys;
 use embree_sys::RTC_INVALID_GEOMETRY_ID;
-use glam::Vec3;
+use glam::{Affine3A, Vec3};
 use std::ffi::c_void;
+use std::sync::Arc;
 
 /// Vertex stride in bytes: a float3 padded to 16, so every vertex (the last one included) can be read
 /// with one 16-byte SSE load, as Embree requires of vertex buffers.
@@ -91,8 +92,15 @@ struct SceneInner {
     /// User data of the empty user geometries (see [`empty`]); freed only after the scene is released.
     #[allow(clippy::vec_box, reason = "each box's address is a callback's user pointer and must not move")]
     empty_boxes: Vec<Box<Aabb>>,
-    /// By geometry ID: true for parallelograms attached as two triangles, whose hits are mapped back.
+    /// By geometry ID: true for parallelograms attached as two triangles, whose hits are mapped back (in a
+    /// scene with instances, also those of the instanced scenes, whose geometry IDs are distinct).
     quads: Vec<bool>,
+    /// The scenes instanced here; freed only after this scene is released.
+    instanced: Vec<Arc<CommittedScene>>,
+    /// Geometry ID of the first instance; instances take consecutive IDs from it.
+    instance_base: u32,
+    /// Instances attached.
+    instance_count: u32,
     /// Build quality of the scene and of each geometry attached after it was set.
     quality: BuildQuality,
     /// Dropped last: the device outlives the scene.
@@ -130,6 +138,9 @@ impl Scene {
             filtered_meshes: Vec::new(),
             empty_boxes: Vec::new(),
             quads: Vec::new(),
+            instanced: Vec::new(),
+            instance_base: 0,
+            instance_count: 0,
             quality: BuildQuality::Medium,
             device: device.clone(),
         };
@@ -260,6 +271,52 @@ impl Scene {
         self.attach(g, id)
     }
 
+    /// Attaches an instance of the committed scene `group`, placed by `to_world`, with geometry ID `id`.
+    /// Instances take consecutive IDs (the first one's is the base), and a hit in one reports its index
+    /// among them ([`Hit::instance`]); `group`'s geometry IDs must differ from this scene's.
+    pub fn attach_instance(
+        &mut self,
+        id: u32,
+        group: &Arc<CommittedScene>,
+        to_world: &Affine3A,
+    ) -> Result<(), AccelError> {
+        if self.inner.instance_count == 0 {
+            self.inner.instance_base = id;
+        }
+        if id != self.inner.instance_base.wrapping_add(self.inner.instance_count) {
+            return Err(AccelError::Embree(format!("instance geometry ID {id} does not follow the previous one")));
+        }
+        let device = self.inner.device.clone();
+        let g = GeometryHandle::new(&device, sys::RTCGeometryType::RTC_GEOMETRY_TYPE_INSTANCE)?;
+        let m = to_world.matrix3;
+        let t = to_world.translation;
+        // RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR: the three columns of the linear part, then the translation.
+        let xfm: [f32; 12] = [
+            m.x_axis.x, m.x_axis.y, m.x_axis.z, m.y_axis.x, m.y_axis.y, m.y_axis.z, m.z_axis.x, m.z_axis.y, m.z_axis.z,
+            t.x, t.y, t.z,
+        ];
+        // SAFETY: the geometry is live and the instanced scene committed; `self.inner.instanced` keeps that
+        // scene alive until after this scene is released; Embree copies the 12 floats of `xfm` during the call.
+        unsafe {
+            sys::rtcSetGeometryInstancedScene(g.0, group.inner.raw);
+            sys::rtcSetGeometryTransform(g.0, 0, sys::RTCFormat::RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm.as_ptr().cast());
+            sys::rtcCommitGeometry(g.0);
+            sys::rtcAttachGeometryByID(self.inner.raw, g.0, id);
+        }
+        self.inner.device.check(&format!("attaching instance {id}"))?;
+        for (i, _) in group.inner.quads.iter().enumerate().filter(|(_, q)| **q) {
+            if self.inner.quads.len() <= i {
+                self.inner.quads.resize(i + 1, false);
+            }
+            self.inner.quads[i] = true;
+        }
+        if !self.inner.instanced.iter().any(|s| Arc::ptr_eq(s, group)) {
+            self.inner.instanced.push(group.clone());
+        }
+        self.inner.instance_count += 1;
+        Ok(())
+    }
+
     /// Builds the BVH; the committed scene can be queried but no longer edited.
     pub fn commit(self) -> Result<CommittedScene, AccelError> {
         // SAFETY: the scene is live, and no query can run on it yet (queries need a CommittedScene).
@@ -289,9 +346,10 @@ impl CommittedScene {
         self.inner.quality
     }
 
-    /// User geometries attached: the spheres and any empty one.
+    /// User geometries attached: the spheres and any empty one, with those of the instanced scenes.
     pub fn user_geometries(&self) -> usize {
-        self.inner.spheres.len() + self.inner.empty_boxes.len()
+        let own = self.inner.spheres.len() + self.inner.empty_boxes.len();
+        own + self.inner.instanced.iter().map(|s| s.user_geometries()).sum::<usize>()
     }
 
     /// The closest hit on `(0, t_max)`; `None` for invalid rays (non-finite or zero direction), which
@@ -303,18 +361,26 @@ impl CommittedScene {
         let mut rh = sys::RTCRayHit { ray: rtc_ray(ray, t_max), hit: rtc_hit() };
         super::query::intersect1(self.inner.raw, &mut rh);
         let h = rh.hit;
-        (h.geomID != RTC_INVALID_GEOMETRY_ID).then(|| self.hit(rh.ray.tfar, h.geomID, h.primID, h.u, h.v))
+        (h.geomID != RTC_INVALID_GEOMETRY_ID).then(|| {
+            self.hit(Hit { t: rh.ray.tfar, shape: h.geomID, prim: h.primID, u: h.u, v: h.v, instance: h.instID[0] })
+        })
     }
 
-    /// The hit Embree reported, with a parallelogram's triangle barycentrics turned into its coordinates:
+    /// The hit as Embree reported it (`instance` holding `instID[0]`), with the instance's geometry ID
+    /// turned into its index and a parallelogram's triangle barycentrics turned into its coordinates:
     /// `(p0, p1, p3)` spans `p0 + u e_u + v e_v` directly, `(p2, p3, p1)` from the opposite corner.
     #[inline]
-    pub(super) fn hit(&self, t: f32, geom: u32, prim: u32, u: f32, v: f32) -> Hit {
-        if !self.inner.quads.get(geom as usize).copied().unwrap_or(false) {
-            return Hit { t, shape: geom, prim, u, v };
+    pub(super) fn hit(&self, raw: Hit) -> Hit {
+        let instance = if raw.instance == RTC_INVALID_GEOMETRY_ID {
+            NO_INSTANCE
+        } else {
+            raw.instance.wrapping_sub(self.inner.instance_base)
+        };
+        if !self.inner.quads.get(raw.shape as usize).copied().unwrap_or(false) {
+            return Hit { instance, ..raw };
         }
-        let (u, v) = if prim == 0 { (u, v) } else { (1.0 - u, 1.0 - v) };
-        Hit { t, shape: geom, prim: 0, u, v }
+        let (u, v) = if raw.prim == 0 { (raw.u, raw.v) } else { (1.0 - raw.u, 1.0 - raw.v) };
+        Hit { prim: 0, u, v, instance, ..raw }
     }
 
     /// The widest packet query worth making: the CPU's native width.
@@ -331,7 +397,7 @@ impl CommittedScene {
         } else {
             super::packet::intersect(self.inner.raw, queries, hits);
             for h in hits.iter_mut().flatten() {
-                *h = self.hit(h.t, h.shape, h.prim, h.u, h.v);
+                *h = self.hit(*h);
             }
         }
     }

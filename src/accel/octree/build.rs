@@ -1,8 +1,9 @@
 //! Octree construction: equal eight-way splits of the scene box (the report's section 2.2), with every
-//! primitive stored in each child it really overlaps.
+//! primitive stored in each child it really overlaps. An instance is stored as one primitive, in each
+//! child its world bounds overlap; each group gets a tree of its own, in its own space.
 
 use super::overlap::{quad_box, sphere_box, triangle_box};
-use super::{Node, PrimRef, MAX_DEPTH};
+use super::{Node, PrimRef, Tree, INSTANCE, MAX_DEPTH};
 use crate::geometry::{Aabb, Geometry, Shape};
 use glam::Vec3;
 use rayon::prelude::*;
@@ -15,13 +16,6 @@ const MAX_STALL: u32 = 3;
 /// Nodes with more references than this split their eight children in parallel.
 const PARALLEL_REFS: usize = 4096;
 
-/// A flat octree: `nodes[0]` is the root; leaves index `refs`.
-pub(super) struct Built {
-    pub nodes: Vec<Node>,
-    pub refs: Vec<PrimRef>,
-    pub depth: u32,
-}
-
 /// The tree before flattening.
 enum Tmp {
     Leaf(Vec<PrimRef>),
@@ -30,17 +24,27 @@ enum Tmp {
 
 struct Ctx<'a> {
     geometry: &'a Geometry,
+    /// World bounds of each instance.
+    instance_bounds: &'a [Aabb],
     /// Every cell is grown by this much before overlap tests, so rounding never drops a primitive.
     eps: f32,
 }
 
 impl Ctx<'_> {
-    fn shape(&self, r: PrimRef) -> &Shape {
-        &self.geometry.shapes[r.shape as usize]
+    fn bounds(&self, r: PrimRef) -> Aabb {
+        if r.shape == INSTANCE {
+            self.instance_bounds[r.prim as usize]
+        } else {
+            self.geometry.shapes[r.shape as usize].prim_bounds(r.prim)
+        }
     }
 
+    /// Exact overlap for primitives; an instance overlaps every cell its bounds do.
     fn overlaps(&self, r: PrimRef, cell: &Aabb) -> bool {
-        match self.shape(r) {
+        if r.shape == INSTANCE {
+            return true;
+        }
+        match &self.geometry.shapes[r.shape as usize] {
             Shape::Mesh(m) => triangle_box(m.triangle(r.prim), cell),
             Shape::Sphere(s) => sphere_box(s, cell),
             Shape::Quad(q) => quad_box(q, cell),
@@ -54,7 +58,7 @@ impl Ctx<'_> {
     /// The part of the grown cell covered by the primitives' bounds: the box the traversal tests.
     fn tight(&self, cell: &Aabb, refs: &[PrimRef]) -> Aabb {
         let g = self.grown(cell);
-        let b = refs.iter().fold(Aabb::EMPTY, |b, &r| b.union(self.shape(r).prim_bounds(r.prim)));
+        let b = refs.iter().fold(Aabb::EMPTY, |b, &r| b.union(self.bounds(r)));
         Aabb::new(b.min.max(g.min), b.max.min(g.max))
     }
 
@@ -73,10 +77,7 @@ impl Ctx<'_> {
 
     fn child_refs(&self, refs: &[PrimRef], cell: &Aabb) -> Vec<PrimRef> {
         let g = self.grown(cell);
-        refs.iter()
-            .copied()
-            .filter(|&r| self.shape(r).prim_bounds(r.prim).overlaps(&g) && self.overlaps(r, &g))
-            .collect()
+        refs.iter().copied().filter(|&r| self.bounds(r).overlaps(&g) && self.overlaps(r, &g)).collect()
     }
 
     fn build(&self, cell: Aabb, refs: Vec<PrimRef>, depth: u32, stall: u32) -> Tmp {
@@ -136,31 +137,57 @@ fn flatten(t: Tmp, bounds: Aabb, idx: usize, nodes: &mut Vec<Node>, refs: &mut V
     }
 }
 
-/// Builds the octree over every primitive of `geometry`.
-pub(super) fn build(geometry: &Geometry) -> Built {
-    let mut all = Vec::with_capacity(geometry.prim_count());
-    for (si, s) in geometry.shapes.iter().enumerate() {
-        // Primitives with non-finite bounds can never be hit and would poison the scene box.
-        all.extend(
-            (0..s.prim_count())
-                .filter(|&p| {
-                    let b = s.prim_bounds(p);
-                    b.min.is_finite() && b.max.is_finite()
-                })
-                .map(|p| PrimRef { shape: si as u32, prim: p }),
-        );
+fn finite(b: &Aabb) -> bool {
+    b.min.is_finite() && b.max.is_finite()
+}
+
+/// The primitives of `shapes`, without those of non-finite bounds, which can never be hit and would
+/// poison the scene box.
+fn shape_refs(geometry: &Geometry, shapes: &[u32]) -> Vec<PrimRef> {
+    let mut all = Vec::new();
+    for &si in shapes {
+        let s = &geometry.shapes[si as usize];
+        all.extend((0..s.prim_count()).filter(|&p| finite(&s.prim_bounds(p))).map(|p| PrimRef { shape: si, prim: p }));
     }
-    let root = all.iter().fold(Aabb::EMPTY, |b, r| b.union(geometry.shapes[r.shape as usize].prim_bounds(r.prim)));
+    all
+}
+
+/// The scene's tree: the shapes outside every group, and every instance of a known group with finite,
+/// non-empty world bounds.
+pub(super) fn build_top(geometry: &Geometry) -> Tree {
+    let mut refs = shape_refs(geometry, &geometry.top_level());
+    let instance_bounds: Vec<Aabb> =
+        (0..geometry.instances.len() as u32).map(|i| geometry.instance_bounds(i)).collect();
+    refs.extend(
+        (0..geometry.instances.len() as u32)
+            .filter(|&i| {
+                let b = &instance_bounds[i as usize];
+                !b.is_empty() && finite(b) && (geometry.instances[i as usize].group as usize) < geometry.groups.len()
+            })
+            .map(|i| PrimRef { shape: INSTANCE, prim: i }),
+    );
+    build(geometry, &instance_bounds, refs)
+}
+
+/// The tree of group `group`, in its own space.
+pub(super) fn build_group(geometry: &Geometry, group: u32) -> Tree {
+    build(geometry, &[], shape_refs(geometry, &geometry.groups[group as usize].shapes))
+}
+
+/// Builds the octree over `all`.
+fn build(geometry: &Geometry, instance_bounds: &[Aabb], all: Vec<PrimRef>) -> Tree {
     if all.is_empty() {
-        return Built { nodes: Vec::new(), refs: Vec::new(), depth: 0 };
+        return Tree::default();
     }
+    let ctx = Ctx { geometry, instance_bounds, eps: 0.0 };
+    let root = all.iter().fold(Aabb::EMPTY, |b, &r| b.union(ctx.bounds(r)));
     let scale = root.min.abs().max(root.max.abs()).max_element();
     let eps = (1e-6 * root.extent().max_element()).max(8.0 * f32::EPSILON * scale).max(f32::MIN_POSITIVE);
-    let ctx = Ctx { geometry, eps };
+    let ctx = Ctx { eps, ..ctx };
     let tight = ctx.tight(&root, &all);
     let tree = ctx.build(root, all, 0, 0);
     let mut nodes = vec![Node::EMPTY];
     let mut refs = Vec::new();
     let depth = flatten(tree, tight, 0, &mut nodes, &mut refs);
-    Built { nodes, refs, depth }
+    Tree { nodes, refs, depth }
 }

@@ -1,11 +1,16 @@
 //! The native octree of the report the project follows (its section 2.2): the scene box split into eight
 //! equal children while a node holds more than a few primitives, traversed nearest child first.
+//!
+//! Instancing is two-level: each shape group has its own octree in its own space, and the scene's octree
+//! holds the instances as primitives with their world bounds. A ray reaching an instance is carried into
+//! the group's space (not renormalised, so `t` means the same there, see [`crate::geometry::Instance`])
+//! and traced through the group's octree up to the closest hit so far.
 
 mod build;
 mod overlap;
 
 use super::{intersect_prim, Accel};
-use crate::geometry::{Aabb, Geometry, Hit, Ray};
+use crate::geometry::{Aabb, Geometry, Hit, Ray, NO_INSTANCE};
 
 /// Deepest level of the tree; bounds the traversal stack.
 const MAX_DEPTH: usize = 16;
@@ -16,12 +21,15 @@ const GROW: f32 = 1.0 + 4.0 * f32::EPSILON;
 /// High bit of [`Node::count`] marks a leaf.
 const LEAF: u32 = 1 << 31;
 
-/// One primitive of the scene: a shape index and a primitive inside it.
+/// One primitive of the scene: a shape index and a primitive inside it, or ([`INSTANCE`], instance index).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(super) struct PrimRef {
     shape: u32,
     prim: u32,
 }
+
+/// [`PrimRef::shape`] of a reference to a whole instance.
+const INSTANCE: u32 = u32::MAX;
 
 /// A node: its box and either `count` contiguous children from `first` or a leaf's range of references.
 #[derive(Clone, Copy, Debug)]
@@ -71,53 +79,73 @@ impl Counter for (u64, u64) {
     }
 }
 
-/// A flat octree over every primitive of a [`Geometry`]; primitives straddling cells are referenced by each.
-pub struct Octree {
-    geometry: Geometry,
+/// One flat octree: `nodes[0]` is the root; leaves index `refs`.
+#[derive(Default)]
+pub(super) struct Tree {
     nodes: Vec<Node>,
     refs: Vec<PrimRef>,
     depth: u32,
 }
 
+/// A flat octree over every primitive of a [`Geometry`]; primitives straddling cells are referenced by each.
+/// Each shape group has its own tree, which the scene's tree reaches through its instances.
+pub struct Octree {
+    geometry: Geometry,
+    top: Tree,
+    groups: Vec<Tree>,
+}
+
 impl Octree {
     /// Builds the octree (in parallel on the rayon pool; the result does not depend on the thread count).
     pub fn new(geometry: &Geometry) -> Self {
-        let b = build::build(geometry);
-        Self { geometry: geometry.clone(), nodes: b.nodes, refs: b.refs, depth: b.depth }
+        let groups = (0..geometry.groups.len() as u32).map(|g| build::build_group(geometry, g)).collect();
+        Self { geometry: geometry.clone(), top: build::build_top(geometry), groups }
     }
 
-    /// Bytes held by the tree itself (nodes and primitive references), not counting the geometry.
+    fn trees(&self) -> impl Iterator<Item = &Tree> {
+        std::iter::once(&self.top).chain(&self.groups)
+    }
+
+    /// Bytes held by the trees themselves (nodes and primitive references), not counting the geometry.
     pub fn memory_bytes(&self) -> usize {
-        self.nodes.len() * std::mem::size_of::<Node>() + self.refs.len() * std::mem::size_of::<PrimRef>()
+        self.trees()
+            .map(|t| t.nodes.len() * std::mem::size_of::<Node>() + t.refs.len() * std::mem::size_of::<PrimRef>())
+            .sum()
     }
 
-    /// Number of nodes.
+    /// Number of nodes, over the scene's tree and the groups' trees.
     pub fn node_count(&self) -> usize {
-        self.nodes.len()
+        self.trees().map(|t| t.nodes.len()).sum()
     }
 
-    /// Number of primitive references in the leaves (at least the number of primitives).
+    /// Number of primitive references in the leaves (at least the number of primitives; an instance counts
+    /// once per leaf holding it).
     pub fn ref_count(&self) -> usize {
-        self.refs.len()
+        self.trees().map(|t| t.refs.len()).sum()
     }
 
-    /// Depth of the deepest leaf (the root is depth 0).
+    /// Depth of the deepest leaf (the root is depth 0), a group's tree counting below its instance's leaf.
     pub fn depth(&self) -> u32 {
-        self.depth
+        let group = self.groups.iter().map(|t| t.depth + 1).max();
+        if self.top.refs.iter().any(|r| r.shape == INSTANCE) {
+            self.top.depth + group.unwrap_or(0)
+        } else {
+            self.top.depth
+        }
     }
 
     /// Work of one closest-hit query: `(nodes visited, primitives tested)`. For tests of the tree's quality.
     #[doc(hidden)]
     pub fn traversal_stats(&self, ray: &Ray, t_max: f32) -> (u64, u64) {
         let mut c = (0, 0);
-        self.traverse::<false>(ray, t_max, &mut c);
+        self.traverse::<false>(&self.top, ray, t_max, &mut c);
         c
     }
 
-    /// Visits the nodes the ray crosses, nearest first; `ANY` returns the first hit found.
+    /// Visits the nodes of `tree` the ray crosses, nearest first; `ANY` returns the first hit found.
     #[inline]
-    fn traverse<const ANY: bool>(&self, ray: &Ray, t_max: f32, counter: &mut impl Counter) -> Option<Hit> {
-        if !ray.is_valid() || t_max.is_nan() || t_max <= 0.0 || self.nodes.is_empty() {
+    fn traverse<const ANY: bool>(&self, tree: &Tree, ray: &Ray, t_max: f32, counter: &mut impl Counter) -> Option<Hit> {
+        if !ray.is_valid() || t_max.is_nan() || t_max <= 0.0 || tree.nodes.is_empty() {
             return None;
         }
         let inv_d = ray.d.recip();
@@ -125,7 +153,7 @@ impl Octree {
         let mut t_best = t_max;
         let mut stack = [(0u32, 0f32); STACK_SIZE];
         let mut sp = 0;
-        if let Some((t0, _)) = self.nodes[0].bounds.intersect_p(ray, inv_d, t_max * GROW) {
+        if let Some((t0, _)) = tree.nodes[0].bounds.intersect_p(ray, inv_d, t_max * GROW) {
             stack[0] = (0, t0);
             sp = 1;
         }
@@ -137,14 +165,26 @@ impl Octree {
                 continue;
             }
             counter.node();
-            let node = &self.nodes[ni as usize];
+            let node = &tree.nodes[ni as usize];
             if node.is_leaf() {
-                for r in &self.refs[node.range()] {
+                for r in &tree.refs[node.range()] {
                     counter.prim();
-                    let shape = &self.geometry.shapes[r.shape as usize];
-                    if let Some(h) = intersect_prim(shape, r.prim, ray, t_best) {
+                    let found = if r.shape == INSTANCE {
+                        self.instance_hit::<ANY>(r.prim, ray, t_best, counter)
+                    } else {
+                        let shape = &self.geometry.shapes[r.shape as usize];
+                        intersect_prim(shape, r.prim, ray, t_best).map(|h| Hit {
+                            t: h.t,
+                            shape: r.shape,
+                            prim: r.prim,
+                            u: h.u,
+                            v: h.v,
+                            instance: NO_INSTANCE,
+                        })
+                    };
+                    if let Some(h) = found {
                         t_best = h.t;
-                        best = Some(Hit { t: h.t, shape: r.shape, prim: r.prim, u: h.u, v: h.v });
+                        best = Some(h);
                         if ANY {
                             return best;
                         }
@@ -156,7 +196,7 @@ impl Octree {
             let mut order = [(0u32, 0f32); 8];
             let mut n = 0;
             for ci in node.range() {
-                if let Some((t0, _)) = self.nodes[ci].bounds.intersect_p(ray, inv_d, t_best * GROW) {
+                if let Some((t0, _)) = tree.nodes[ci].bounds.intersect_p(ray, inv_d, t_best * GROW) {
                     let mut j = n;
                     while j > 0 && order[j - 1].1 < t0 {
                         order[j] = order[j - 1];
@@ -172,15 +212,31 @@ impl Octree {
         }
         best
     }
+
+    /// The closest hit (or with `ANY` the first) before `t_max` in instance `instance`: the ray carried into
+    /// its group's space, where `t` means the same, and traced through the group's tree.
+    #[inline]
+    fn instance_hit<const ANY: bool>(
+        &self,
+        instance: u32,
+        ray: &Ray,
+        t_max: f32,
+        counter: &mut impl Counter,
+    ) -> Option<Hit> {
+        let inst = &self.geometry.instances[instance as usize];
+        let tree = self.groups.get(inst.group as usize)?;
+        let h = self.traverse::<ANY>(tree, &inst.ray_to_local(ray), t_max, counter)?;
+        Some(Hit { instance, ..h })
+    }
 }
 
 impl Accel for Octree {
     fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
-        self.traverse::<false>(ray, t_max, &mut ())
+        self.traverse::<false>(&self.top, ray, t_max, &mut ())
     }
 
     fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
-        self.traverse::<true>(ray, t_max, &mut ()).is_some()
+        self.traverse::<true>(&self.top, ray, t_max, &mut ()).is_some()
     }
 
     fn name(&self) -> &'static str {
