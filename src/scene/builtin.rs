@@ -77,6 +77,8 @@ pub fn cornell_box(width: u32, height: u32, spp: u32) -> SceneDesc {
     SceneDesc {
         shapes,
         bsdfs,
+        groups: Vec::new(),
+        instances: Vec::new(),
         emitters: Vec::new(),
         camera: camera(Vec3::new(0.0, 0.0, 3.9), Vec3::ZERO, 39.3, width, height, spp),
         integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
@@ -90,6 +92,8 @@ pub fn furnace(albedo: f32, emission: f32, width: u32, height: u32) -> SceneDesc
     s.flip_normals = true;
     SceneDesc {
         shapes: vec![s],
+        groups: Vec::new(),
+        instances: Vec::new(),
         bsdfs: vec![diffuse(Rgb::splat(albedo))],
         emitters: Vec::new(),
         camera: camera(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0), 90.0, width, height, 16),
@@ -115,6 +119,8 @@ pub fn glass_sphere_caustic(width: u32, height: u32, spp: u32) -> SceneDesc {
     SceneDesc {
         shapes,
         bsdfs,
+        groups: Vec::new(),
+        instances: Vec::new(),
         emitters: Vec::new(),
         camera: camera(Vec3::new(0.4, 2.6, 2.4), Vec3::new(0.4, 0.0, 0.0), 32.0, width, height, spp),
         integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
@@ -131,6 +137,8 @@ pub fn point_over_plane(h: f32, intensity: Rgb, size: f32) -> SceneDesc {
             0,
             None,
         )],
+        groups: Vec::new(),
+        instances: Vec::new(),
         bsdfs: vec![diffuse(Rgb::splat(0.5))],
         emitters: vec![EmitterDesc::new(PointLight { position: Vec3::new(0.0, 0.0, h), intensity })],
         camera: camera(Vec3::new(0.0, -2.0, 2.0), Vec3::ZERO, 60.0, 8, 8, 1),

@@ -62,7 +62,7 @@ pub(crate) fn build_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>)
     let p = Props::new(ctx, obj.node)?;
     let Some((_, build)) = PLUGINS.iter().find(|(name, _)| *name == p.ty) else {
         let names: Vec<&str> = PLUGINS.iter().map(|(n, _)| *n).collect();
-        let msg = format!("unsupported shape type \"{}\"; expected {}", p.ty, names.join(", "));
+        let msg = format!("unsupported shape type \"{}\"; expected {}, shapegroup or instance", p.ty, names.join(", "));
         return Err(ctx.attr_err(obj.node, "type", msg));
     };
     let (m, m_node) = p.transform("to_world")?.unwrap_or((DMat4::IDENTITY, obj.node));
