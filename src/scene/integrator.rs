@@ -1,5 +1,6 @@
 //! Integrator plugins: Mitsuba's `path`, `direct` and `moment` (which renders its nested integrator; the
-//! moment images are not made), and the project's own `fiveterm`.
+//! moment images are not made), `volpath` and `volpathmis` (which are `path` in a scene without media, and
+//! caustic refuses every `<medium>`), and the project's own `fiveterm`.
 
 use super::desc::{FiveTermDesc, IntegratorDesc, PhotonFilter};
 use super::error::Result;
@@ -11,8 +12,8 @@ pub(crate) fn build_integrator<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> R
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
     match p.ty.as_str() {
-        "path" => {
-            // Mitsuba 3 path.cpp: max_depth -1 (unlimited), rr_depth 5.
+        "path" | "volpath" | "volpathmis" => {
+            // Mitsuba 3 path.cpp and volpath.cpp: max_depth -1 (unlimited), rr_depth 5.
             let max_depth = p.int_in("max_depth", -1, -1, i32::MAX as i64)? as i32;
             let rr_depth = p.int_in("rr_depth", 5, 1, i32::MAX as i64)? as i32;
             let hide_emitters = p.bool_or("hide_emitters", false)?;
@@ -103,7 +104,7 @@ pub(crate) fn build_integrator<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> R
         other => Err(ctx.attr_err(
             obj.node,
             "type",
-            format!("unsupported integrator type \"{other}\"; expected path, direct, moment or fiveterm"),
+            format!("unsupported integrator type \"{other}\"; expected path, volpath, volpathmis, direct, moment or fiveterm"),
         )),
     }
 }

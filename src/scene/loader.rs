@@ -32,6 +32,8 @@ pub(crate) struct Builder<'c, 'a, 'i> {
     pub groups_by_node: HashMap<Key, usize>,
     /// The instances.
     pub instances: Vec<InstanceDesc>,
+    /// Area emitters that shapes carry, nested or by `<ref>`.
+    pub area_emitters_used: std::collections::HashSet<Key>,
 }
 
 impl<'a, 'i> Builder<'_, 'a, 'i> {
@@ -99,8 +101,11 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
         groups: Vec::new(),
         groups_by_node: HashMap::new(),
         instances: Vec::new(),
+        area_emitters_used: Default::default(),
     };
     let mut emitters = Vec::<EmitterDesc>::new();
+    // Top-level area emitters, declared for shapes to reference by id.
+    let mut area_declarations = Vec::new();
     let (mut camera, mut integrator) = (None, None);
     for c in ctx.children(root) {
         if c.is_text() && c.text().is_some_and(|t| !t.trim().is_empty()) {
@@ -116,6 +121,7 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
             "bsdf" => {
                 b.bsdf_index(obj)?;
             }
+            "emitter" if ctx.attr(c, "type")?.as_deref() == Some("area") => area_declarations.push(c),
             "emitter" => {
                 let e = emitter(ctx, obj)?;
                 if e.light.is_environment() && emitters.iter().any(|o| o.light.is_environment()) {
@@ -134,6 +140,9 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
                 ))
             }
         }
+    }
+    if let Some(&unused) = area_declarations.iter().find(|n| !b.area_emitters_used.contains(&key(**n))) {
+        return Err(ctx.err(unused, "an area emitter must be nested inside a <shape> or referenced by one (<ref id=\"...\"/>)"));
     }
     let Some(camera) = camera else {
         return Err(ctx.err(root, "the scene has no <sensor>; expected one <sensor type=\"perspective\">"));
@@ -159,7 +168,7 @@ fn emitter<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<EmitterDesc> {
         return Ok(EmitterDesc { light: build(&p)?, loc: ctx.loc(obj.at) });
     }
     if p.ty == "area" {
-        return Err(ctx.err(obj.node, "an area emitter must be nested inside a <shape>"));
+        return Err(ctx.err(obj.node, "an area emitter must be nested inside a <shape> or referenced by one"));
     }
     let names: Vec<&str> = crate::light::PLUGINS.iter().map(|(n, _)| *n).collect();
     let msg = format!("unsupported emitter type \"{}\"; expected {} (or area inside a shape)", p.ty, names.join(", "));

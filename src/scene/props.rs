@@ -69,6 +69,8 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
                 objects.push((Obj { node: ctx.lookup(c)?, at: c }, Cell::new(false)));
             } else if tag == "alias" {
                 continue;
+            } else if tag == "animation" {
+                return Err(ctx.err(c, "<animation> (motion blur) is not supported; give a fixed <transform>"));
             } else if tag == "default" || tag == "path" {
                 return Err(ctx.err(c, format!("<{tag}> is only allowed directly inside <scene>")));
             } else {

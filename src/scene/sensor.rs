@@ -19,6 +19,10 @@ pub(crate) fn build_camera<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Resul
     // Mitsuba 3 sensor.cpp: near_clip 1e-2, far_clip 1e4.
     let near_clip = p.float_in("near_clip", 1e-2, |v| v > 0.0, "positive")?;
     let far_clip = p.float_in("far_clip", 1e4, |v| v > near_clip, "greater than near_clip")?;
+    // Mitsuba 3 sensor.cpp: the shutter opens at 0 and stays open 0. Nothing moves in a caustic scene
+    // (`<animation>` is refused), so the shutter only has to be valid.
+    let shutter_open = p.float_in("shutter_open", 0.0, |t| t.is_finite(), "finite")?;
+    p.float_in("shutter_close", 0.0, |t| t >= shutter_open && t.is_finite(), "at least shutter_open")?;
     let film = match p.object("film")? {
         Some(f) => build_film(ctx, f)?,
         // Mitsuba 3: hdrfilm 768 x 576 with a Gaussian filter.
@@ -31,7 +35,7 @@ pub(crate) fn build_camera<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Resul
     };
     let input = SensorInput { aspect: film.width as f32 / film.height as f32, to_world };
     let (projection, params) = build_projection(&p, &input)?;
-    let mut accepted = vec!["to_world", "near_clip", "far_clip"];
+    let mut accepted = vec!["to_world", "near_clip", "far_clip", "shutter_open", "shutter_close"];
     accepted.extend_from_slice(params);
     p.finish(&accepted)?;
     Ok(CameraDesc {

@@ -78,7 +78,10 @@ pub(crate) fn build_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>)
     };
     let emitter = match p.object("emitter")? {
         None => None,
-        Some(e) => Some(area_emitter(&p, e, &shape)?),
+        Some(e) => {
+            b.area_emitters_used.insert(crate::scene::xml::key(e.node));
+            Some(area_emitter(&p, e, &shape)?)
+        }
     };
     p.finish(accepted)?;
     Ok(ShapeDesc { shape, bsdf, emitter, flip_normals: inside_out, loc: ctx.loc(obj.at) })
