@@ -45,7 +45,9 @@ pub fn read(path: &Path) -> Result<Bitmap, String> {
     let bitmap = if head.starts_with(&[0x76, 0x2f, 0x31, 0x01]) {
         read_exr(path)?
     } else {
-        let format = image::guess_format(&head).map_err(|_| {
+        // TGA has no signature: it is known by its extension, as Mitsuba knows it.
+        let by_name = image::ImageFormat::from_path(path).ok().filter(|f| *f == image::ImageFormat::Tga);
+        let format = image::guess_format(&head).ok().or(by_name).ok_or_else(|| {
             format!("\"{shown}\" is not an image of a known format (OpenEXR, HDR, PNG, JPEG, BMP, TGA)")
         })?;
         read_other(path, format)?

@@ -66,11 +66,12 @@ pub fn power_heuristic(pdf_a: f32, pdf_b: f32) -> f32 {
     }
 }
 
-/// A piecewise-constant distribution over `n` bins (pbrt-v4's `PiecewiseConstant1D`, on bin indices).
+/// A piecewise-constant distribution over `n` bins (pbrt-v4's `PiecewiseConstant1D`, on bin indices), its
+/// cumulative weights in double precision so that the smallest bins of a large table keep their share.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Distribution1d {
     /// Normalised cumulative weights, one per bin (the last is 1).
-    cdf: Vec<f32>,
+    cdf: Vec<f64>,
     /// Sum of the weights.
     total: f64,
 }
@@ -86,18 +87,13 @@ impl Distribution1d {
                 acc
             })
             .collect();
-        let cdf = if acc > 0.0 { sums.iter().map(|s| (s / acc) as f32).collect() } else { vec![0.0; sums.len()] };
+        let cdf = if acc > 0.0 { sums.iter().map(|s| s / acc).collect() } else { vec![0.0; sums.len()] };
         Self { cdf, total: acc }
     }
 
-    /// Sum of the weights.
-    pub fn total(&self) -> f64 {
-        self.total
-    }
-
-    /// Probability of bin `i`.
-    pub fn pmf(&self, i: usize) -> f32 {
-        let lo = if i == 0 { 0.0 } else { self.cdf[i - 1] };
+    /// Probability of bin `i` (0 past the last bin).
+    pub fn pmf(&self, i: usize) -> f64 {
+        let lo = i.checked_sub(1).and_then(|k| self.cdf.get(k)).copied().unwrap_or(0.0);
         self.cdf.get(i).map_or(0.0, |hi| hi - lo)
     }
 
@@ -107,9 +103,10 @@ impl Distribution1d {
         if !(self.total > 0.0) {
             return None;
         }
+        let u = u as f64;
         let i = self.cdf.partition_point(|&c| c <= u).min(self.cdf.len() - 1);
         let i = (i..self.cdf.len()).chain((0..i).rev()).find(|&j| self.pmf(j) > 0.0)?;
-        let lo = if i == 0 { 0.0 } else { self.cdf[i - 1] };
-        Some((i, ((u - lo) / self.pmf(i)).clamp(0.0, 1.0 - f32::EPSILON)))
+        let lo = i.checked_sub(1).map_or(0.0, |k| self.cdf[k]);
+        Some((i, (((u - lo) / self.pmf(i)) as f32).clamp(0.0, 1.0 - f32::EPSILON)))
     }
 }

@@ -187,6 +187,10 @@ fn readers_decode_exr_hdr_and_srgb_png_to_the_same_linear_pixels() {
         .flat_map(|y| (0..w).flat_map(move |x| value(x, y).to_array().map(|c| (c * 255.0).round() as u8)))
         .collect();
     image::RgbImage::from_raw(w, h, bytes.clone()).expect("png").save(dir.join("a.png")).expect("png written");
+    let rgb8 = image::RgbImage::from_raw(w, h, bytes.clone()).expect("image");
+    for ext in ["tga", "bmp", "jpg"] {
+        rgb8.save(dir.join(format!("a.{ext}"))).expect("written");
+    }
     let exr = bitmap::read(&dir.join("a.exr")).expect("exr read");
     let hdr = bitmap::read(&dir.join("a.hdr")).expect("hdr read");
     let png = bitmap::read(&dir.join("a.png")).expect("png read");
@@ -207,6 +211,12 @@ fn readers_decode_exr_hdr_and_srgb_png_to_the_same_linear_pixels() {
             );
             assert!((png.at(x, y) - linear).abs().max_element() < 1e-6, "png {} vs {linear}", png.at(x, y));
         }
+    }
+    // TGA (known by its extension) and BMP hold the same bytes; JPEG about them (lossy, chroma subsampled).
+    for (ext, tolerance) in [("tga", 1e-6), ("bmp", 1e-6), ("jpg", 0.15)] {
+        let img = bitmap::read(&dir.join(format!("a.{ext}"))).unwrap_or_else(|e| panic!("{ext}: {e}"));
+        let worst = img.pixels.iter().zip(&png.pixels).map(|(a, b)| (*a - *b).abs().max_element()).fold(0.0, f32::max);
+        assert!(worst < tolerance, "{ext}: {worst}");
     }
     // sRGB decoding: 0.5 encodes about 0.214 of linear light.
     assert!((bitmap::srgb_to_linear(0.5) - 0.214_04).abs() < 1e-4);

@@ -113,6 +113,7 @@ fn malformed_inputs_give_located_errors() {
         (scene("<emitter type=\"§projector\"/>"), "unsupported emitter type \"projector\""),
         (scene("§<emitter type=\"area\" id=\"lonely\"/>"), "an area emitter must be nested inside a <shape> or referenced by one"),
         (scene("<emitter type=\"area\" id=\"e\"><float name=\"§power\" value=\"1\"/></emitter><shape type=\"sphere\"><ref id=\"e\"/></shape>"), "`power` is not a parameter"),
+        (scene("<emitter type=\"area\" id=\"e\"/><shape type=\"sphere\"><ref id=\"e\"/></shape><shape type=\"cube\">§<ref id=\"e\"/></shape>"), "already attached to another shape"),
         ("<scene version=\"3.0.0\"><sensor type=\"perspective\"><float name=\"shutter_open\" value=\"1\"/><float name=\"shutter_close\" value=\"§0.5\"/></sensor></scene>".into(), "at least shutter_open"),
         (sphere("§<animation name=\"to_world\"/>"), "<animation> (motion blur) is not supported"),
         (scene("<emitter type=\"constant\"/>\n§<emitter type=\"constant\"/>"), "only one environment emitter"),

@@ -136,14 +136,15 @@ fn integrators_read_mitsubas_parameters() {
 fn referenced_area_emitters_volpath_and_shutters_read_as_in_mitsuba() {
     let s = load(
         r#"<emitter type="area" id="glow"><rgb name="radiance" value="2, 3, 4"/></emitter>
+           <emitter type="area" id="dim"><rgb name="radiance" value="0.5"/></emitter>
            <shape type="sphere"><ref id="glow"/></shape>
-           <shape type="rectangle"><ref id="glow"/></shape>
+           <shape type="rectangle"><ref id="dim"/></shape>
            <shape type="cube"/>
            <integrator type="volpath"><integer name="max_depth" value="7"/><boolean name="hide_emitters" value="true"/></integrator>"#,
     )
     .unwrap();
     let radiance: Vec<Option<Vec3>> = s.shapes.iter().map(|x| x.emitter.as_ref().map(|e| e.radiance)).collect();
-    assert_eq!(radiance, vec![Some(Vec3::new(2.0, 3.0, 4.0)), Some(Vec3::new(2.0, 3.0, 4.0)), None]);
+    assert_eq!(radiance, vec![Some(Vec3::new(2.0, 3.0, 4.0)), Some(Vec3::splat(0.5)), None]);
     assert_eq!(s.integrator, IntegratorDesc::Path { max_depth: 7, rr_depth: 5, hide_emitters: true });
     let s = load(r#"<integrator type="volpathmis"/>"#).unwrap();
     assert_eq!(s.integrator, IntegratorDesc::path(-1, 5));

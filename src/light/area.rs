@@ -51,10 +51,6 @@ impl Light for AreaLight {
         PI * self.sampler.area() * self.radiance
     }
 
-    fn is_delta(&self) -> bool {
-        false
-    }
-
     fn placed(&self, _: SceneSphere) -> Arc<dyn Light> {
         Arc::new(self.clone())
     }

@@ -39,10 +39,6 @@ impl Light for Constant {
         4.0 * PI * self.towards(Vec3::Z).disk_area() * self.radiance
     }
 
-    fn is_delta(&self) -> bool {
-        false
-    }
-
     fn is_environment(&self) -> bool {
         true
     }

@@ -77,10 +77,6 @@ impl Light for Directional {
         self.disk_area() * self.irradiance
     }
 
-    fn is_delta(&self) -> bool {
-        true
-    }
-
     fn placed(&self, sphere: SceneSphere) -> Arc<dyn Light> {
         Arc::new(Self::new(self.direction, self.irradiance, sphere))
     }

@@ -32,10 +32,8 @@ pub struct EnvTable {
     height: u32,
     /// Radiance (scale applied), `(width + 1) * height`, rows from the +y pole.
     texels: Vec<Rgb>,
-    /// Mean luminance of each cell, `width * (height - 1)`.
-    cell_luminance: Vec<f32>,
-    /// Integral of luminance over the sphere.
-    luminance_integral: f64,
+    /// Solid angle of the cells of each row.
+    cell_solid_angle: Vec<f64>,
     /// Integral of radiance over the sphere.
     radiance_integral: Rgb,
     /// Rows of cells chosen by their summed weight.
@@ -56,30 +54,25 @@ impl EnvTable {
             texels.push(image.at(0, y) * scale);
         }
         let row_cos = |j: u32| (PI * j as f32 / (h - 1) as f32).cos() as f64;
-        let (mut cell_luminance, mut columns, mut row_weights) = (Vec::new(), Vec::new(), Vec::new());
-        let (mut luminance_integral, mut radiance_integral) = (0.0f64, glam::DVec3::ZERO);
+        let (mut cell_solid_angle, mut columns, mut row_weights) = (Vec::new(), Vec::new(), Vec::new());
+        let mut radiance_integral = glam::DVec3::ZERO;
         for j in 0..h - 1 {
-            let cell_solid_angle = TAU as f64 / w as f64 * (row_cos(j) - row_cos(j + 1)).max(0.0);
-            let start = cell_luminance.len();
-            for i in 0..w {
-                let at = |x: u32, y: u32| texels[(y * (w + 1) + x) as usize];
-                let mean = 0.25 * (at(i, j) + at(i + 1, j) + at(i, j + 1) + at(i + 1, j + 1));
-                cell_luminance.push(luminance(mean).max(0.0));
-                radiance_integral += mean.as_dvec3() * cell_solid_angle;
-            }
-            let row = &cell_luminance[start..];
-            let row_sum: f64 = row.iter().map(|&l| l as f64).sum();
-            luminance_integral += row_sum * cell_solid_angle;
-            row_weights.push(row_sum * cell_solid_angle);
-            columns.push(Distribution1d::new(row.iter().map(|&l| l as f64)));
+            let solid_angle = TAU as f64 / w as f64 * (row_cos(j) - row_cos(j + 1)).max(0.0);
+            let at = |x: u32, y: u32| texels[(y * (w + 1) + x) as usize].as_dvec3();
+            let means: Vec<glam::DVec3> =
+                (0..w).map(|i| 0.25 * (at(i, j) + at(i + 1, j) + at(i, j + 1) + at(i + 1, j + 1))).collect();
+            let lum: Vec<f64> = means.iter().map(|m| luminance(m.as_vec3()).max(0.0) as f64).collect();
+            radiance_integral += means.iter().sum::<glam::DVec3>() * solid_angle;
+            row_weights.push(lum.iter().sum::<f64>() * solid_angle);
+            columns.push(Distribution1d::new(lum));
+            cell_solid_angle.push(solid_angle);
         }
         let max = texels.iter().map(|t| t.max_element()).fold(0.0f32, f32::max);
         Self {
             width: w,
             height: h,
             texels,
-            cell_luminance,
-            luminance_integral,
+            cell_solid_angle,
             radiance_integral: radiance_integral.as_vec3(),
             rows: Distribution1d::new(row_weights),
             columns,
@@ -123,11 +116,16 @@ impl EnvTable {
         self.density(i, j)
     }
 
+    /// Density of the cell `(i, j)`: the probability with which [`EnvTable::sample`] picks it, over its solid
+    /// angle (the cell's mean luminance over the map's integral, in the sampler's own numbers).
     fn density(&self, i: u32, j: u32) -> f32 {
-        if !(self.luminance_integral > 0.0) {
-            return 0.0;
+        let p = self.rows.pmf(j as usize) * self.columns[j as usize].pmf(i as usize);
+        let solid_angle = self.cell_solid_angle[j as usize];
+        if p > 0.0 && solid_angle > 0.0 {
+            (p / solid_angle) as f32
+        } else {
+            0.0
         }
-        (self.cell_luminance[(j * self.width + i) as usize] as f64 / self.luminance_integral) as f32
     }
 }
 
@@ -173,10 +171,6 @@ impl Light for EnvMap {
     /// The radiance over every direction through the disk covering the scene.
     fn power(&self) -> Rgb {
         PI * self.sphere.radius * self.sphere.radius * self.table.radiance_integral
-    }
-
-    fn is_delta(&self) -> bool {
-        false
     }
 
     fn is_environment(&self) -> bool {
@@ -267,12 +261,13 @@ pub(crate) fn build(p: &Props) -> Result<Arc<dyn Light>> {
         );
         return Err(ctx.attr_err(fnode, "value", msg));
     }
-    let bad = image.pixels.iter().filter(|c| !c.is_finite() || c.min_element() < 0.0).count();
-    if let Some(first) = image.pixels.iter().position(|c| !c.is_finite() || c.min_element() < 0.0) {
+    let invalid = |c: &glam::Vec3| !(*c * scale * 4.0).is_finite() || c.min_element() < 0.0;
+    let bad = image.pixels.iter().filter(|c| invalid(c)).count();
+    if let Some(first) = image.pixels.iter().position(invalid) {
         let (x, y) = (first as u32 % image.width, first as u32 / image.width);
         let c = image.pixels[first];
         let msg = format!(
-            "the environment map \"{file}\" has {bad} pixels that are NaN, infinite or negative, the first at ({x}, {y}): {} {} {}",
+            "the environment map \"{file}\" has {bad} pixels that are NaN, infinite or negative, the first at ({x}, {y}): {} {} {} (pixels that overflow times `scale` count as infinite)",
             c.x, c.y, c.z
         );
         return Err(ctx.attr_err(fnode, "value", msg));

@@ -109,9 +109,6 @@ pub trait Light: Send + Sync + Debug {
     /// Emitted flux in watts (for lights at infinity: what crosses the disk covering the scene).
     fn power(&self) -> Rgb;
 
-    /// True for lights that no ray can hit.
-    fn is_delta(&self) -> bool;
-
     /// True for a light surrounding the scene that rays leaving it see (`constant`, `envmap`).
     fn is_environment(&self) -> bool {
         false

@@ -53,10 +53,6 @@ impl Light for PointLight {
         4.0 * PI * self.intensity
     }
 
-    fn is_delta(&self) -> bool {
-        true
-    }
-
     fn placed(&self, _: SceneSphere) -> Arc<dyn Light> {
         Arc::new(*self)
     }

@@ -79,10 +79,6 @@ impl Light for SpotLight {
         self.spot.weighted_solid_angle() * self.intensity
     }
 
-    fn is_delta(&self) -> bool {
-        true
-    }
-
     fn placed(&self, _: SceneSphere) -> Arc<dyn Light> {
         Arc::new(*self)
     }

@@ -142,7 +142,9 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
         }
     }
     if let Some(&unused) = area_declarations.iter().find(|n| !b.area_emitters_used.contains(&key(**n))) {
-        return Err(ctx.err(unused, "an area emitter must be nested inside a <shape> or referenced by one (<ref id=\"...\"/>)"));
+        return Err(
+            ctx.err(unused, "an area emitter must be nested inside a <shape> or referenced by one (<ref id=\"...\"/>)")
+        );
     }
     let Some(camera) = camera else {
         return Err(ctx.err(root, "the scene has no <sensor>; expected one <sensor type=\"perspective\">"));
@@ -166,9 +168,6 @@ fn emitter<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<EmitterDesc> {
     let p = Props::new(ctx, obj.node)?;
     if let Some((_, build)) = crate::light::PLUGINS.iter().find(|(name, _)| *name == p.ty) {
         return Ok(EmitterDesc { light: build(&p)?, loc: ctx.loc(obj.at) });
-    }
-    if p.ty == "area" {
-        return Err(ctx.err(obj.node, "an area emitter must be nested inside a <shape> or referenced by one"));
     }
     let names: Vec<&str> = crate::light::PLUGINS.iter().map(|(n, _)| *n).collect();
     let msg = format!("unsupported emitter type \"{}\"; expected {} (or area inside a shape)", p.ty, names.join(", "));

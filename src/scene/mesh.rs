@@ -66,7 +66,9 @@ const CYLINDER_ASPECT: f64 = 8.0;
 const CYLINDER_MAX_TRIANGLES: u64 = 1 << 18;
 
 /// Segments and rings for a cylinder of world-space `length` and `radius`: 512 segments, fewer for thin
-/// long tubes, and rings along the axis so that no quad is longer than [`CYLINDER_ASPECT`] times its width.
+/// long tubes, and rings along the axis so that no quad is longer than [`CYLINDER_ASPECT`] times its width
+/// (up to the triangle cap, reached past a length of about 1600 radii; quads of tubes shorter than their
+/// segments are wide are not bounded, nor is the stretch of an instance's `to_world`).
 pub(crate) fn cylinder_tessellation(length: f64, radius: f64) -> (u32, u32) {
     let rings = |n: u32| {
         let width = std::f64::consts::TAU * radius / n as f64;

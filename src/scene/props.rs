@@ -126,7 +126,6 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
         }
     }
 
-    /// A `<float>` with a default, checked by `ok` (which describes the accepted range).
     /// An index of refraction given as a `<float>` or a material name in a `<string>` (Mitsuba's
     /// `lookup_ior`), `default` naming the material when absent.
     pub fn ior(&self, name: &str, default: &str) -> Result<f32> {
@@ -143,6 +142,7 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
         }
     }
 
+    /// A `<float>` with a default, checked by `ok` (which describes the accepted range).
     pub fn float_in(&self, name: &str, default: f32, ok: impl Fn(f32) -> bool, range: &str) -> Result<f32> {
         match self.float(name)? {
             None => Ok(default),

@@ -147,14 +147,19 @@ impl RenderScene {
         }
     }
 
-    /// True when some shape has a specular lobe (a potential caustic caster).
-    pub fn has_specular(&self) -> bool {
-        self.shapes.iter().any(|s| self.bsdfs[s.bsdf as usize].lobes().intersects(Lobes::SPECULAR))
+    /// The lobes of every shape the scene places (top-level shapes, and group shapes once per instance).
+    fn placed_lobes(&self) -> impl Iterator<Item = Lobes> + '_ {
+        self.geometry.placed().into_iter().map(|p| self.bsdfs[self.shapes[p.shape as usize].bsdf as usize].lobes())
     }
 
-    /// Shapes whose BSDF has no diffuse lobe: shadow rays from them could only meet a zero BSDF.
+    /// True when some placed shape has a specular lobe (a potential caustic caster).
+    pub fn has_specular(&self) -> bool {
+        self.placed_lobes().any(|l| l.intersects(Lobes::SPECULAR))
+    }
+
+    /// Placed shapes whose BSDF has no diffuse lobe: shadow rays from them could only meet a zero BSDF.
     pub fn purely_specular_shapes(&self) -> usize {
-        self.shapes.iter().filter(|s| !self.bsdfs[s.bsdf as usize].lobes().intersects(Lobes::DIFFUSE)).count()
+        self.placed_lobes().filter(|l| !l.intersects(Lobes::DIFFUSE)).count()
     }
 
     /// The brightest emitted radiance or point intensity over the scene's size squared: the film's

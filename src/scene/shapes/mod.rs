@@ -79,7 +79,12 @@ pub(crate) fn build_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>)
     let emitter = match p.object("emitter")? {
         None => None,
         Some(e) => {
-            b.area_emitters_used.insert(crate::scene::xml::key(e.node));
+            // Mitsuba 3 endpoint.cpp: an emitter "can only be attached to a single shape".
+            if !b.area_emitters_used.insert(crate::scene::xml::key(e.node)) {
+                return Err(
+                    ctx.err(e.at, "this area emitter is already attached to another shape; give each shape its own")
+                );
+            }
             Some(area_emitter(&p, e, &shape)?)
         }
     };
