@@ -76,11 +76,7 @@ fn a_distant_light_lights_a_plane_by_lamberts_law() {
     let direction = Vec3::new(0.6, 0.0, -0.8);
     desc.emitters = vec![EmitterDesc::new(Directional::new(direction, Rgb::splat(2.0), SceneSphere::default()))];
     let expected = 0.5 * 2.0 * 0.8 / std::f32::consts::PI;
-    for integrator in [
-        IntegratorDesc::path(-1, 5),
-        IntegratorDesc::Direct { emitter_samples: 1, bsdf_samples: 1, hide_emitters: false },
-        IntegratorDesc::FiveTerm(FiveTermDesc::default()),
-    ] {
+    for integrator in common::light_integrators() {
         desc.integrator = integrator.clone();
         let m = image_mean(&render_desc(&desc, Backend::Brute, 4, 3));
         for c in 0..3 {
@@ -95,11 +91,7 @@ fn a_distant_light_lights_a_plane_by_lamberts_law() {
 fn a_constant_environment_lights_a_plane_with_its_albedo() {
     let mut desc = caustic::scene::builtin::point_over_plane(1.0, Rgb::ZERO, 50.0);
     desc.emitters = vec![EmitterDesc::new(Constant { radiance: Rgb::splat(0.8), sphere: SceneSphere::default() })];
-    for integrator in [
-        IntegratorDesc::path(-1, 5),
-        IntegratorDesc::Direct { emitter_samples: 1, bsdf_samples: 1, hide_emitters: false },
-        IntegratorDesc::FiveTerm(FiveTermDesc::default()),
-    ] {
+    for integrator in common::light_integrators() {
         desc.integrator = integrator.clone();
         // 2048 samples in each of 64 pixels: the five-term's uniform light samples (half of them below the
         // horizon) leave a relative standard error of 0.36%, the others less; the bound is four of it.

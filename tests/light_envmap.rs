@@ -136,7 +136,7 @@ fn a_constant_map_in_a_white_furnace_gives_its_value_everywhere() {
     let file = scratch().join("grey.exr");
     let l = Rgb::new(0.6, 0.7, 0.8);
     write_exr(&file, 8, 5, |_, _| l);
-    let scene = |emitter: &str, integrator: &str| {
+    let scene = |emitter: &str| {
         format!(
             r#"<scene version="3.0.0">
   <sensor type="perspective"><float name="fov" value="30"/>
@@ -145,17 +145,14 @@ fn a_constant_map_in_a_white_furnace_gives_its_value_everywhere() {
   </sensor>
   {emitter}
   <shape type="sphere"><bsdf type="diffuse"><rgb name="reflectance" value="1"/></bsdf></shape>
-  {integrator}
 </scene>"#
         )
     };
     let envmap = format!(r#"<emitter type="envmap"><string name="filename" value="{}"/></emitter>"#, file.display());
     let constant = r#"<emitter type="constant"><rgb name="radiance" value="0.6, 0.7, 0.8"/></emitter>"#;
-    let path = Some(IntegratorDesc::path(-1, 5));
-    let direct = Some(IntegratorDesc::Direct { emitter_samples: 1, bsdf_samples: 1, hide_emitters: false });
-    for integrator in [path, direct, Some(IntegratorDesc::FiveTerm(FiveTermDesc::default()))] {
-        let mut desc = load_scene_str(&scene(&envmap, ""), &file, &[]).expect("scene loads");
-        desc.integrator = integrator.clone().expect("integrator");
+    for integrator in common::light_integrators() {
+        let mut desc = load_scene_str(&scene(&envmap), &file, &[]).expect("scene loads");
+        desc.integrator = integrator.clone();
         let film = render_desc(&desc, Backend::Octree, 64, 1);
         for y in 0..12 {
             for x in 0..12 {
@@ -166,7 +163,7 @@ fn a_constant_map_in_a_white_furnace_gives_its_value_everywhere() {
         }
         let m = image_mean(&film);
         assert!((m - l).abs().max_element() < 0.01, "{integrator:?}: mean {m}");
-        let mut twin = load_scene_str(&scene(constant, ""), &file, &[]).expect("scene loads");
+        let mut twin = load_scene_str(&scene(constant), &file, &[]).expect("scene loads");
         twin.integrator = desc.integrator.clone();
         let z = common::z_test(&film, &render_desc(&twin, Backend::Octree, 64, 2), 0.01);
         assert_eq!(z.rejected, 0, "{integrator:?}: envmap and constant differ: {z:?}");

@@ -6,71 +6,16 @@
 
 mod common;
 
-use caustic::accel::{Accel, Backend, BruteForce, Octree};
+use caustic::accel::{Accel, Backend};
 use caustic::geometry::{Geometry, Group, Hit, Instance, Quad, Ray, Shape, Sphere, SurfacePoint, TriangleMesh};
 use common::stress::{log_point, log_uniform};
-use common::{backends, random_dir, rng};
+use common::{backends, random_dir, rng, OneShapeScenes};
 use glam::{DMat4, DVec3};
 use rand::Rng;
 use rand_pcg::Pcg64;
 
 const PRIMS: usize = 300;
 const RAYS: usize = 300;
-
-#[cfg(feature = "embree")]
-struct EmbreeOne(caustic::accel::embree::CommittedScene);
-
-#[cfg(feature = "embree")]
-impl Accel for EmbreeOne {
-    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
-        self.0.intersect(ray, t_max)
-    }
-    fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
-        self.0.occluded(ray, t_max)
-    }
-    fn name(&self) -> &'static str {
-        "embree"
-    }
-}
-
-/// Builds many one-instance scenes; Embree scenes share one device.
-struct Builder {
-    #[cfg(feature = "embree")]
-    device: caustic::accel::embree::Device,
-}
-
-impl Builder {
-    fn new() -> Self {
-        Self {
-            #[cfg(feature = "embree")]
-            device: caustic::accel::embree::Device::new().expect("Embree device"),
-        }
-    }
-
-    fn build(&self, backend: Backend, g: &Geometry) -> Box<dyn Accel> {
-        match backend {
-            Backend::Brute => Box::new(BruteForce::new(g)),
-            Backend::Octree => Box::new(Octree::new(g)),
-            #[cfg(feature = "embree")]
-            Backend::Embree => {
-                use caustic::accel::embree::Scene;
-                let mut group = Scene::new(&self.device).expect("scene");
-                match &g.shapes[0] {
-                    Shape::Mesh(m) => group.attach_mesh(0, m),
-                    Shape::Sphere(sp) => group.attach_sphere(0, *sp),
-                    Shape::Quad(q) => group.attach_quad(0, q),
-                }
-                .expect("attach");
-                let group = std::sync::Arc::new(group.commit().expect("commit"));
-                let mut top = Scene::new(&self.device).expect("scene");
-                top.attach_instance(1, &group, &g.instances[0].to_world).expect("instance");
-                Box::new(EmbreeOne(top.commit().expect("commit")))
-            }
-            #[cfg(not(feature = "embree"))]
-            Backend::Embree => unreachable!("no Embree in this build"),
-        }
-    }
-}
 
 /// A random affine map: rotation, scales log-uniform in [1/8, 8] within a factor 8 of each other (one
 /// axis mirrored half the time), translation log-uniform in [1e-3, 1e4].
@@ -126,7 +71,7 @@ fn aim(accel: &dyn Accel, g: &Geometry, r: &mut Pcg64) -> Option<(SurfacePoint, 
 
 /// Spawned rays that hit their own surface again, of `PRIMS` placed shapes of `kind` on `backend`
 /// (spheres only outwards, where no hit is possible).
-fn rehits(backend: Backend, b: &Builder, kind: usize, seed: u64) -> (usize, usize, usize, Vec<String>) {
+fn rehits(backend: Backend, b: &OneShapeScenes, kind: usize, seed: u64) -> (usize, usize, usize, Vec<String>) {
     let mut r = rng(seed);
     let (mut prims, mut rays, mut bad, mut failures, mut attempts) = (0, 0, 0, Vec::new(), 0);
     while prims < PRIMS && attempts < 20 * PRIMS {
@@ -168,7 +113,7 @@ fn rehits(backend: Backend, b: &Builder, kind: usize, seed: u64) -> (usize, usiz
 
 #[test]
 fn spawned_rays_never_rehit_instanced_surfaces() {
-    let b = Builder::new();
+    let b = OneShapeScenes::new();
     let mut failed = Vec::new();
     for backend in backends() {
         for (kind, name) in ["triangles", "quads", "spheres"].into_iter().enumerate() {

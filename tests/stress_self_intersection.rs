@@ -6,62 +6,13 @@ mod common;
 use caustic::accel::{Accel, Backend, BruteForce};
 use caustic::geometry::{Geometry, Hit, Quad, Ray, Shape, Sphere, SurfacePoint, TriangleMesh};
 use common::stress::{log_point, log_uniform, random_rigid};
-use common::{backends, random_dir, rng};
+use common::{backends, random_dir, rng, OneShapeScenes};
 use glam::Vec3;
 use rand::Rng;
 use rand_pcg::Pcg64;
 
 const PRIMS: usize = 1000;
 const RAYS: usize = 1000;
-
-#[cfg(feature = "embree")]
-struct EmbreeOne(caustic::accel::embree::CommittedScene);
-
-#[cfg(feature = "embree")]
-impl Accel for EmbreeOne {
-    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
-        self.0.intersect(ray, t_max)
-    }
-    fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
-        self.0.occluded(ray, t_max)
-    }
-    fn name(&self) -> &'static str {
-        "embree"
-    }
-}
-
-/// Builds many one-primitive scenes; Embree scenes share one device.
-struct Builder {
-    #[cfg(feature = "embree")]
-    device: caustic::accel::embree::Device,
-}
-
-impl Builder {
-    fn new() -> Self {
-        Self {
-            #[cfg(feature = "embree")]
-            device: caustic::accel::embree::Device::new().expect("Embree device"),
-        }
-    }
-
-    fn build(&self, backend: Backend, g: &Geometry) -> Box<dyn Accel> {
-        match backend {
-            Backend::Brute => Box::new(BruteForce::new(g)),
-            #[cfg(feature = "embree")]
-            Backend::Embree => {
-                let mut s = caustic::accel::embree::Scene::new(&self.device).expect("scene");
-                match &g.shapes[0] {
-                    Shape::Mesh(m) => s.attach_mesh(0, m),
-                    Shape::Sphere(sp) => s.attach_sphere(0, *sp),
-                    Shape::Quad(q) => s.attach_quad(0, q),
-                }
-                .expect("attach");
-                Box::new(EmbreeOne(s.commit().expect("commit")))
-            }
-            other => caustic::accel::build(other, g).expect("backend"),
-        }
-    }
-}
 
 /// True when `t` lies off the plane through `sp` by more than a few error bounds, in exact arithmetic: a
 /// target closer than that is on the surface and needs its own error bound and normal.
@@ -105,7 +56,7 @@ fn random_triangle(r: &mut Pcg64, spread: f32) -> TriangleMesh {
     TriangleMesh { positions, indices: vec![[0, 1, 2]], normals: None }
 }
 
-fn triangles(backend: Backend, b: &Builder, seed: u64, spread: f32) -> Count {
+fn triangles(backend: Backend, b: &OneShapeScenes, seed: u64, spread: f32) -> Count {
     let mut r = rng(seed);
     let mut c = Count::default();
     let mut attempts = 0;
@@ -151,7 +102,7 @@ fn random_sphere(r: &mut Pcg64) -> Sphere {
     Sphere { center, radius: (lo.ln() + r.random::<f32>() * (1e6f32.ln() - lo.ln())).exp() }
 }
 
-fn spheres(backend: Backend, b: &Builder, seed: u64) -> Count {
+fn spheres(backend: Backend, b: &OneShapeScenes, seed: u64) -> Count {
     let mut r = rng(seed);
     let mut c = Count::default();
     while c.prims < PRIMS {
@@ -198,7 +149,7 @@ fn spheres(backend: Backend, b: &Builder, seed: u64) -> Count {
 }
 
 fn check_triangles(backend: Backend, spread: f32) {
-    let c = triangles(backend, &Builder::new(), 1, spread);
+    let c = triangles(backend, &OneShapeScenes::new(), 1, spread);
     println!("{backend}: {} triangles, {} rays, {} failures", c.prims, c.rays, c.failed);
     if c.failed > 0 {
         eprintln!("{}", c.failures.join("\n"));
@@ -236,7 +187,7 @@ fn embree_extreme_slivers() {
 
 #[test]
 fn spawned_rays_never_hit_their_own_sphere() {
-    let b = Builder::new();
+    let b = OneShapeScenes::new();
     for backend in backends() {
         let c = spheres(backend, &b, 2);
         println!("{backend}: {} spheres, {} rays, {} failures", c.prims, c.rays, c.failed);
@@ -267,7 +218,7 @@ fn point_on(g: &Geometry, shape: u32, u: f32, v: f32) -> SurfacePoint {
 #[test]
 fn shadow_rays_between_facing_quads_are_never_blocked() {
     let mut r = rng(3);
-    let b = Builder::new();
+    let b = OneShapeScenes::new();
     let mut tested = 0;
     for backend in backends() {
         for &size in &[1e-5f32, 1e-3, 1.0, 1e3, 1e5] {

@@ -340,3 +340,62 @@ pub fn compare(g: &Geometry, a: &dyn Accel, b: &dyn Accel, rays: &[(Ray, f32)]) 
         })
         .reduce(|| (0, 0, 0), |x, y| (x.0 + y.0, x.1 + y.1, x.2 + y.2))
 }
+
+/// A committed Embree scene as an [`Accel`] (the stress tests build many small scenes on one device).
+#[cfg(feature = "embree")]
+struct EmbreeOne(caustic::accel::embree::CommittedScene);
+
+#[cfg(feature = "embree")]
+impl Accel for EmbreeOne {
+    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
+        self.0.intersect(ray, t_max)
+    }
+    fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+        self.0.occluded(ray, t_max)
+    }
+    fn name(&self) -> &'static str {
+        "embree"
+    }
+}
+
+/// Builds many one-shape scenes (the shape alone, or in a group placed by one instance); Embree scenes share
+/// one device.
+pub struct OneShapeScenes {
+    #[cfg(feature = "embree")]
+    device: caustic::accel::embree::Device,
+}
+
+impl OneShapeScenes {
+    /// The builder, with its Embree device when the build has Embree.
+    pub fn new() -> Self {
+        Self {
+            #[cfg(feature = "embree")]
+            device: caustic::accel::embree::Device::new().expect("Embree device"),
+        }
+    }
+
+    /// `backend` over `g`, whose shape 0 is its only shape (top level, or in the group of its only instance).
+    pub fn build(&self, backend: caustic::accel::Backend, g: &Geometry) -> Box<dyn Accel> {
+        match backend {
+            #[cfg(feature = "embree")]
+            caustic::accel::Backend::Embree => {
+                use caustic::accel::embree::Scene;
+                let mut s = Scene::new(&self.device).expect("scene");
+                match &g.shapes[0] {
+                    Shape::Mesh(m) => s.attach_mesh(0, m),
+                    Shape::Sphere(sp) => s.attach_sphere(0, *sp),
+                    Shape::Quad(q) => s.attach_quad(0, q),
+                }
+                .expect("attach");
+                let Some(instance) = g.instances.first() else {
+                    return Box::new(EmbreeOne(s.commit().expect("commit")));
+                };
+                let group = std::sync::Arc::new(s.commit().expect("commit"));
+                let mut top = Scene::new(&self.device).expect("scene");
+                top.attach_instance(1, &group, &instance.to_world).expect("instance");
+                Box::new(EmbreeOne(top.commit().expect("commit")))
+            }
+            other => caustic::accel::build(other, g).expect("backend"),
+        }
+    }
+}

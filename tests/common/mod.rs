@@ -131,6 +131,17 @@ pub fn z_test(a: &Film, b: &Film, alpha: f64) -> ZTest {
     ZTest { min_p, tests, rejected }
 }
 
+/// The integrators that sample lights, with their defaults: `path`, Mitsuba's `direct` with one emitter and
+/// one BSDF sample, and the five-term split.
+pub fn light_integrators() -> [caustic::scene::desc::IntegratorDesc; 3] {
+    use caustic::scene::desc::{FiveTermDesc, IntegratorDesc};
+    [
+        IntegratorDesc::path(-1, 5),
+        IntegratorDesc::Direct { emitter_samples: 1, bsdf_samples: 1, hide_emitters: false },
+        IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+    ]
+}
+
 /// Mean of the beauty image over all pixels.
 pub fn image_mean(f: &Film) -> glam::Vec3 {
     let mut s = glam::DVec3::ZERO;
