@@ -83,16 +83,15 @@ fn read_exr(path: &Path) -> Result<Bitmap, String> {
 
 fn read_other(path: &Path, format: image::ImageFormat) -> Result<Bitmap, String> {
     let shown = path.display();
-    let open = || {
-        let mut r = image::ImageReader::open(path).map_err(|e| format!("cannot read image \"{shown}\": {e}"))?;
-        r.set_format(format);
-        Ok::<_, String>(r)
-    };
-    let (w, h) = open()?.into_dimensions().map_err(|e| format!("cannot read image \"{shown}\": {e}"))?;
+    let mut reader = image::ImageReader::open(path).map_err(|e| format!("cannot read image \"{shown}\": {e}"))?;
+    reader.set_format(format);
+    let decoder = reader.into_decoder().map_err(|e| format!("cannot read image \"{shown}\": {e}"))?;
+    let (w, h) = image::ImageDecoder::dimensions(&decoder);
     if (w as u64) * (h as u64) > MAX_PIXELS {
         return Err(format!("image \"{shown}\" claims {w}x{h} pixels, more than {MAX_PIXELS}"));
     }
-    let decoded = open()?.decode().map_err(|e| format!("cannot decode image \"{shown}\": {e}"))?;
+    let decoded =
+        image::DynamicImage::from_decoder(decoder).map_err(|e| format!("cannot decode image \"{shown}\": {e}"))?;
     let linear = matches!(decoded, image::DynamicImage::ImageRgb32F(_) | image::DynamicImage::ImageRgba32F(_));
     let rgb = decoded.to_rgb32f();
     let pixels = rgb

@@ -55,7 +55,7 @@ impl Directional {
     }
 
     /// The point `p` of the emitting disk, with the disk's area density.
-    pub(super) fn disk_point(&self, p: Vec3) -> LightPoint {
+    pub(crate) fn disk_point(&self, p: Vec3) -> LightPoint {
         LightPoint {
             p,
             p_err: Vec3::ZERO,

@@ -219,37 +219,29 @@ impl Casters {
     fn sample_distant(&self, l: &Directional, u_disk: f32, u: Vec2) -> Option<EmissionSample> {
         let frame = Frame::from_normal(l.direction);
         let plane = l.centre - l.direction * l.radius;
-        let discs: Vec<(Vec2, f32)> = self
-            .spheres
-            .iter()
-            .map(|&(c, r)| {
-                let local = frame.to_local(c - plane);
-                (Vec2::new(local.x, local.y), r)
-            })
-            .collect();
-        let total: f32 = discs.iter().map(|(_, r)| std::f32::consts::PI * r * r).sum();
+        let disc = |&(c, r): &(Vec3, f32)| {
+            let local = frame.to_local(c - plane);
+            (Vec2::new(local.x, local.y), r)
+        };
+        let area = |r: f32| std::f32::consts::PI * r * r;
+        let total: f32 = self.spheres.iter().map(|s| area(s.1)).sum();
         if !(total > 0.0) {
             return None;
         }
         let mut target = u_disk * total;
-        let chosen = discs
+        let chosen = self
+            .spheres
             .iter()
-            .position(|(_, r)| {
-                target -= std::f32::consts::PI * r * r;
+            .position(|s| {
+                target -= area(s.1);
                 target < 0.0
             })
-            .unwrap_or(discs.len() - 1);
-        let (c, r) = discs[chosen];
+            .unwrap_or(self.spheres.len() - 1);
+        let (c, r) = disc(&self.spheres[chosen]);
         let offset = c + r * crate::sampling::square_to_disk(u);
-        let holding = discs.iter().filter(|(c, r)| (offset - *c).length_squared() <= r * r).count().max(1);
-        let point = LightPoint {
-            p: l.plane_point(offset),
-            p_err: Vec3::ZERO,
-            n: l.direction,
-            on_surface: false,
-            emission: l.irradiance,
-            pdf_area: holding as f32 / total,
-        };
+        let holding =
+            self.spheres.iter().map(disc).filter(|(c, r)| (offset - *c).length_squared() <= r * r).count().max(1);
+        let point = LightPoint { pdf_area: holding as f32 / total, ..l.disk_point(l.plane_point(offset)) };
         Some(EmissionSample { point, d: l.direction, pdf_dir: 1.0, emitted: l.irradiance })
     }
 }
