@@ -100,15 +100,12 @@ impl RenderScene {
             });
             shapes.push(ShapeInfo { bsdf: s.bsdf as u32, light, flip: s.flip_normals });
         }
-        let scene_bounds = geometry.bounds();
-        let sphere = SceneSphere {
-            centre: scene_bounds.center(),
-            radius: (0.5 * scene_bounds.extent().length()).max(f32::MIN_POSITIVE),
-        };
+        let bounds = geometry.bounds();
+        let sphere =
+            SceneSphere { centre: bounds.center(), radius: (0.5 * bounds.extent().length()).max(f32::MIN_POSITIVE) };
         lights.extend(desc.emitters.iter().map(|e| e.light.placed(sphere)));
         let lights = LightSet::new(lights);
         let lights = if no_skip.contains(SkipKind::LightSelection) { lights.without_shortcut() } else { lights };
-        let bounds = geometry.bounds();
         let test_errors = geometry.shapes.iter().map(Shape::foreign_test_errors).collect();
         let camera = Camera::new(&desc.camera);
         Ok(Self { geometry, accel, bsdfs, shapes, lights, camera, bounds, accel_build_time, test_errors })
@@ -165,10 +162,6 @@ impl RenderScene {
     /// The brightest emitted radiance or point intensity over the scene's size squared: the film's
     /// fixed-point reference.
     pub fn radiance_scale(&self) -> f32 {
-        self.radiance_scale_of_lights()
-    }
-
-    fn radiance_scale_of_lights(&self) -> f32 {
         let diag = self.bounds.extent().length().max(f32::MIN_POSITIVE);
         self.lights.lights.iter().map(|l| l.radiance_scale(diag)).filter(|v| v.is_finite()).fold(0.0f32, f32::max)
     }
