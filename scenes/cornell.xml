@@ -125,6 +125,8 @@ Units: the box spans [-1, 1]^3, floor at y = -1, open front at z = +1; the camer
         <bsdf type="dielectric">
             <float name="int_ior" value="1.6"/>
             <string name="ext_ior" value="air"/>
+            <!-- Our extension: the report's Schlick approximation (Mitsuba's dielectric is exact). -->
+            <string name="fresnel" value="schlick"/>
         </bsdf>
     </shape>
 

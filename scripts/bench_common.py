@@ -19,9 +19,6 @@ SCENES = {
     "dragon": ("scenes/cornell_dragon.xml", None),
     "glass_bunny": ("scenes/glass_bunny.xml", None),
 }
-# Scenes whose dielectrics make caustic (Schlick's Fresnel) and Mitsuba (exact Fresnel) converge to
-# slightly different images: each renderer is measured against its own reference there.
-DIELECTRIC = {"cornell_glass", "glass_bunny"}
 
 
 def region_rmse(img, ref, region):
@@ -71,10 +68,8 @@ def write_exr(path, img):
     bmp.convert(mi.Bitmap.PixelFormat.RGB, mi.Struct.Type.Float16, False).write(path)
 
 
-def reference(name, family):
-    """The stored reference of `name` for `family` ("caustic" or "mitsuba"), falling back to Mitsuba's
-    where the two renderers agree."""
+def reference(name):
+    """The stored converged reference of `name` (Mitsuba's path tracer), and its path."""
     from imgcompare import read_exr
-    own = os.path.join(REF_DIR, f"{name}.{family}.exr")
-    path = own if os.path.exists(own) else os.path.join(REF_DIR, f"{name}.mitsuba.exr")
+    path = os.path.join(REF_DIR, f"{name}.mitsuba.exr")
     return read_exr(path), os.path.relpath(path, ROOT)

@@ -2,13 +2,13 @@
 
 mod common;
 
-use caustic::bsdf::{Blend, Bsdf, Dielectric, Lambertian, Lobes, Mirror, OrenNayar, Transport, TwoSided};
+use caustic::bsdf::{Blend, Bsdf, Conductor, Dielectric, Lambertian, Lobes, OrenNayar, Plastic, Transport, TwoSided};
 use common::chi2::{self, chi2_sf, ln_gamma, run, sidak, Chi2Config};
 use glam::{Vec2, Vec3};
 use std::sync::Arc;
 
 /// Number of BSDF chi-square tests in this file, for the Sidak correction.
-const N_TESTS: usize = 34;
+const N_TESTS: usize = 42;
 /// Family-wise significance level.
 const ALPHA: f64 = 0.01;
 
@@ -78,7 +78,7 @@ fn oren_nayar() {
 
 #[test]
 fn blend_diffuse_mirror_masked_to_diffuse() {
-    let b = Blend::new(0.4, Arc::new(Lambertian::new(Vec3::splat(0.5))), Arc::new(Mirror::new(Vec3::ONE)));
+    let b = Blend::new(0.4, Arc::new(Lambertian::new(Vec3::splat(0.5))), Arc::new(Conductor::mirror(Vec3::ONE)));
     for a in ANGLES {
         check("blend lambertian+mirror, DIFFUSE", &b, wo_at(a, false), Lobes::DIFFUSE, true);
     }
@@ -97,9 +97,20 @@ fn blend_rough_glass_masked_to_diffuse() {
 /// probability of picking the diffuse component.
 #[test]
 fn blend_all_lobes_continuous_part() {
-    let b = Blend::new(0.25, Arc::new(Mirror::new(Vec3::ONE)), Arc::new(Lambertian::new(Vec3::splat(0.6))));
+    let b = Blend::new(0.25, Arc::new(Conductor::mirror(Vec3::ONE)), Arc::new(Lambertian::new(Vec3::splat(0.6))));
     for a in ANGLES {
         check("blend mirror+lambertian, ALL (cont.)", &b, wo_at(a, false), Lobes::ALL, false);
+    }
+}
+
+/// Plastic's diffuse lobe, alone and as the continuous part of the whole (its probability then depends on
+/// `F(wo)`).
+#[test]
+fn plastic() {
+    let b = Plastic::new(1.49, Vec3::new(0.7, 0.4, 0.2), Vec3::ONE, false, false);
+    for a in ANGLES {
+        check("plastic, diffuse", &b, wo_at(a, false), Lobes::DIFFUSE, true);
+        check("plastic, ALL (cont.)", &b, wo_at(a, false), Lobes::ALL, false);
     }
 }
 

@@ -1,6 +1,6 @@
 //! Lobe masks split a BSDF into parts whose expectations add up to the whole.
 
-use caustic::bsdf::{reflect, Blend, Bsdf, Dielectric, Lambertian, Lobes, Mirror, Transport};
+use caustic::bsdf::{reflect, Blend, Bsdf, Conductor, Dielectric, Lambertian, Lobes, Transport};
 use glam::{Vec2, Vec3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
@@ -31,7 +31,7 @@ fn estimate(b: &dyn Bsdf, wo: Vec3, mask: Lobes, n: usize, seed: u64) -> (f64, f
 #[test]
 fn diffuse_plus_mirror_masks() {
     let (w, rho, tint) = (0.35f32, 0.6f32, 0.9f32);
-    let b = Blend::new(w, Arc::new(Lambertian::new(Vec3::splat(rho))), Arc::new(Mirror::new(Vec3::splat(tint))));
+    let b = Blend::new(w, Arc::new(Lambertian::new(Vec3::splat(rho))), Arc::new(Conductor::mirror(Vec3::splat(tint))));
     assert_eq!(b.lobes(), Lobes::DIFFUSE | Lobes::SPECULAR_REFLECTION);
     let n = 400_000;
     for (k, deg) in [0.0f32, 40.0, 80.0].into_iter().enumerate() {
@@ -83,13 +83,13 @@ fn three_lobes_of_diffuse_plus_glass_add_up() {
 
 #[test]
 fn empty_and_foreign_masks_give_nothing() {
-    let b = Blend::new(0.5, Arc::new(Lambertian::new(Vec3::ONE)), Arc::new(Mirror::new(Vec3::ONE)));
+    let b = Blend::new(0.5, Arc::new(Lambertian::new(Vec3::ONE)), Arc::new(Conductor::mirror(Vec3::ONE)));
     let wo = Vec3::new(0.3, 0.0, 0.95).normalize();
     assert!(b.sample(wo, 0.5, Vec2::splat(0.5), Lobes::NONE, Transport::Radiance).is_none());
     assert!(b.sample(wo, 0.5, Vec2::splat(0.5), Lobes::SPECULAR_TRANSMISSION, Transport::Radiance).is_none());
     assert_eq!(b.eval(wo, Vec3::Z, Lobes::NONE), Vec3::ZERO);
     assert_eq!(b.pdf(wo, Vec3::Z, Lobes::SPECULAR), 0.0);
-    let only_first = Blend::new(0.0, Arc::new(Lambertian::new(Vec3::ONE)), Arc::new(Mirror::new(Vec3::ONE)));
+    let only_first = Blend::new(0.0, Arc::new(Lambertian::new(Vec3::ONE)), Arc::new(Conductor::mirror(Vec3::ONE)));
     assert_eq!(only_first.lobes(), Lobes::DIFFUSE);
 }
 
@@ -102,7 +102,7 @@ fn diffuse_constants_equal_the_evaluated_bsdf() {
     let bsdfs: Vec<(&str, Arc<dyn Bsdf>)> = vec![
         ("lambertian", lambert()),
         ("twosided", Arc::new(TwoSided::new(lambert()))),
-        ("blend with a mirror", Arc::new(Blend::new(0.3, lambert(), Arc::new(Mirror::new(Vec3::ONE))))),
+        ("blend with a mirror", Arc::new(Blend::new(0.3, lambert(), Arc::new(Conductor::mirror(Vec3::ONE))))),
         ("blend of two", Arc::new(Blend::new(0.6, lambert(), Arc::new(TwoSided::new(lambert()))))),
     ];
     let mut rng = Pcg64::seed_from_u64(11);

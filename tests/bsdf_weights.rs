@@ -1,6 +1,9 @@
 //! Per-sample consistency (`weight == f |cos| / pdf`), white furnaces, and Oren-Nayar's limits.
 
-use caustic::bsdf::{Blend, Bsdf, Dielectric, Lambertian, Lobes, Mirror, OrenNayar, Transport, TwoSided};
+use caustic::bsdf::{
+    Blend, Bsdf, ComplexIor, Conductor, Dielectric, Lambertian, Lobes, OrenNayar, Plastic, ThinDielectric, Transport,
+    TwoSided,
+};
 use glam::{Vec2, Vec3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
@@ -24,12 +27,21 @@ fn white_bsdfs() -> Vec<(&'static str, Box<dyn Bsdf>, Transport)> {
         ("oren-nayar 1", Box::new(OrenNayar::new(white, 1.0)), r),
         ("oren-nayar 1e4", Box::new(OrenNayar::new(white, 1e4)), r),
         ("oren-nayar inf", Box::new(OrenNayar::new(white, f32::INFINITY)), r),
-        ("mirror", Box::new(Mirror::new(white)), r),
+        ("mirror", Box::new(Conductor::mirror(white)), r),
         // Flux is conserved across glass; radiance is not (it scales by eta^2), so glass runs on importance.
         ("glass", Box::new(Dielectric::new(1.5, 1.0, white, white)), Transport::Importance),
-        ("blend", Box::new(Blend::new(0.3, Arc::new(Lambertian::new(white)), Arc::new(Mirror::new(white)))), r),
+        ("blend", Box::new(Blend::new(0.3, Arc::new(Lambertian::new(white)), Arc::new(Conductor::mirror(white)))), r),
         ("twosided lambertian", Box::new(TwoSided::new(Arc::new(Lambertian::new(white)))), r),
+        ("gold", Box::new(Conductor::new(white, gold())), r),
+        ("thin glass", Box::new(ThinDielectric::new(1.5, 1.0, white, white)), r),
+        ("plastic", Box::new(Plastic::new(1.49, white, white, false, false)), r),
+        ("plastic nonlinear", Box::new(Plastic::new(1.49, white, white, false, true)), r),
     ]
+}
+
+/// Mitsuba's RGB index of gold.
+fn gold() -> ComplexIor {
+    ComplexIor { eta: Vec3::new(0.1431, 0.3749, 1.4425), k: Vec3::new(3.9831, 2.3857, 1.6032) }
 }
 
 #[test]
@@ -43,9 +55,12 @@ fn weight_is_f_cos_over_pdf() {
         Box::new(OrenNayar::new(grey, 1.0)),
         Box::new(OrenNayar::new(grey, 1e4)),
         Box::new(Blend::new(0.6, Arc::new(Lambertian::new(grey)), Arc::new(OrenNayar::new(Vec3::ONE, 0.8)))),
-        Box::new(Blend::new(0.5, Arc::new(Mirror::new(grey)), Arc::new(OrenNayar::new(grey, 0.8)))),
+        Box::new(Blend::new(0.5, Arc::new(Conductor::mirror(grey)), Arc::new(OrenNayar::new(grey, 0.8)))),
         Box::new(Blend::new(0.3, Arc::new(OrenNayar::new(grey, 0.2)), Arc::new(Dielectric::new(1.5, 1.0, grey, grey)))),
         Box::new(TwoSided::new(Arc::new(OrenNayar::new(grey, 0.5)))),
+        Box::new(Plastic::new(1.49, grey, Vec3::ONE, false, false)),
+        Box::new(Plastic::new(1.9, grey, Vec3::new(0.8, 0.8, 0.5), true, true)),
+        Box::new(Blend::new(0.4, Arc::new(ThinDielectric::new(1.5, 1.0, grey, grey)), Arc::new(Lambertian::new(grey)))),
     ];
     let mut checked = 0;
     for b in &bsdfs {
@@ -150,6 +165,49 @@ fn mean_weight_matches_quadrature_of_eval() {
     }
 }
 
+/// Plastic's diffuse lobe alone: its sampled mean weight is the quadrature of `eval`; with the specular lobe
+/// added, `F(wo)` more; and the thin pane reflects and transmits everything between its two lobes.
+#[test]
+fn plastic_and_thin_glass_albedos() {
+    let mut rng = Pcg64::seed_from_u64(4);
+    let n = 200_000;
+    for nonlinear in [false, true] {
+        let b = Plastic::new(1.49, Vec3::splat(0.7), Vec3::ONE, false, nonlinear);
+        for deg in [0.0, 45.0, 80.0] {
+            let wo = wo_at(deg, 0.4);
+            let mean = |mask: Lobes, rng: &mut Pcg64| {
+                let (mut s1, mut s2) = (0.0f64, 0.0f64);
+                for _ in 0..n {
+                    let u = Vec2::new(rng.random(), rng.random());
+                    let w = b.sample(wo, rng.random(), u, mask, Transport::Radiance).map_or(0.0, |s| s.weight.x as f64);
+                    s1 += w;
+                    s2 += w * w;
+                }
+                let m = s1 / n as f64;
+                (m, ((s2 / n as f64 - m * m).max(0.0) / n as f64).sqrt())
+            };
+            let q = albedo_quadrature(&b, wo);
+            let (d, se) = mean(Lobes::DIFFUSE, &mut rng);
+            assert!(
+                (d - q).abs() < 4.0 * se + 2e-3 * q,
+                "nonlinear {nonlinear} at {deg}: MC {d} +- {se}, quadrature {q}"
+            );
+            let (all, se) = mean(Lobes::ALL, &mut rng);
+            let f = caustic::bsdf::fresnel::dielectric(wo.z, 1.49) as f64;
+            assert!((all - q - f).abs() < 4.0 * se + 2e-3, "nonlinear {nonlinear} at {deg}: {all} vs {q} + {f}");
+        }
+    }
+    let pane = ThinDielectric::new(1.5, 1.0, Vec3::ONE, Vec3::ONE);
+    for deg in [0.0, 40.0, 85.0] {
+        let wo = wo_at(deg, 0.2);
+        let r = pane.sample(wo, 0.5, Vec2::ZERO, Lobes::SPECULAR_REFLECTION, Transport::Radiance).expect("r");
+        let t = pane.sample(wo, 0.5, Vec2::ZERO, Lobes::SPECULAR_TRANSMISSION, Transport::Radiance).expect("t");
+        assert!((r.weight.x + t.weight.x - 1.0).abs() < 1e-6 && t.wi == -wo);
+        let f = caustic::bsdf::fresnel::dielectric(wo.z, 1.5);
+        assert!((r.weight.x - 2.0 * f / (1.0 + f)).abs() < 1e-6);
+    }
+}
+
 fn random_hemisphere(rng: &mut Pcg64) -> Vec3 {
     let z: f32 = rng.random::<f32>().max(1e-4);
     let phi = 2.0 * PI * rng.random::<f32>();
@@ -222,7 +280,9 @@ fn one_sided_bsdfs_are_black_from_below() {
     let bsdfs: Vec<Box<dyn Bsdf>> = vec![
         Box::new(Lambertian::new(Vec3::ONE)),
         Box::new(OrenNayar::new(Vec3::ONE, 0.5)),
-        Box::new(Mirror::new(Vec3::ONE)),
+        Box::new(Conductor::mirror(Vec3::ONE)),
+        Box::new(Conductor::new(Vec3::ONE, gold())),
+        Box::new(Plastic::new(1.49, Vec3::ONE, Vec3::ONE, false, false)),
     ];
     for b in &bsdfs {
         for (wo, wi) in [(below, above), (above, below), (below, below)] {

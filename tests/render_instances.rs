@@ -11,10 +11,8 @@ mod common;
 use caustic::accel::Backend;
 use caustic::photon::plan;
 use caustic::scene::desc::{FiveTermDesc, IntegratorDesc, SceneDesc};
-use caustic::scene::load_scene_str;
 use caustic::scene::render_scene::RenderScene;
 use common::{render_desc, z_test};
-use std::path::Path;
 
 /// The shapes of the two groups, each with its own `to_world` (inside the group).
 const BLOCKS: &[(&str, &str, &str)] = &[
@@ -67,21 +65,7 @@ fn scene(instanced: bool, places: usize, integrator: &str) -> SceneDesc {
             body.extend(at[..places].iter().flat_map(|place| shapes.iter().map(|s| shape(s, place))));
         }
     }
-    let xml = format!(
-        r#"<scene version="3.0.0">
-    <path value="include"/>
-    <sensor type="perspective">
-        <float name="fov" value="39.3"/>
-        <transform name="to_world"><lookat origin="0, 0, 3.9" target="0, 0, 0" up="0, 1, 0"/></transform>
-        <film type="hdrfilm"><integer name="width" value="40"/><integer name="height" value="30"/><rfilter type="box"/></film>
-    </sensor>
-    <include filename="room.xml"/>
-    {body}
-    {integrator}
-</scene>"#
-    );
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes/instanced_twin.xml");
-    load_scene_str(&xml, &path, &[]).unwrap_or_else(|e| panic!("{e}"))
+    common::room_scene(&body, integrator, "instanced_twin.xml")
 }
 
 const PATH: &str = "<integrator type=\"path\"><integer name=\"max_depth\" value=\"6\"/></integrator>";

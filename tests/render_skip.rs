@@ -4,7 +4,7 @@
 
 mod common;
 use caustic::accel::Backend;
-use caustic::bsdf::{Dielectric, Mirror};
+use caustic::bsdf::{Conductor, Dielectric};
 use caustic::film::Film;
 use caustic::light::{AreaLight, AreaSampler, Light, LightSet, PointLight};
 use caustic::pipeline::RenderSettings;
@@ -21,7 +21,7 @@ const SIZE: u32 = 16;
 /// The Cornell box with its first sphere a mirror and its second glass: two surfaces without a diffuse lobe.
 fn specular_box() -> SceneDesc {
     let mut desc = cornell_box(SIZE, SIZE, 0);
-    desc.bsdfs.push(Arc::new(Mirror::new(Rgb::splat(0.9))));
+    desc.bsdfs.push(Arc::new(Conductor::mirror(Rgb::splat(0.9))));
     desc.bsdfs.push(Arc::new(Dielectric::new(1.5, 1.0, Rgb::ONE, Rgb::ONE)));
     desc.shapes[6].bsdf = 4;
     desc.shapes[7].bsdf = 5;

@@ -107,8 +107,9 @@ fn grazing_incidence_reflects_everything() {
     let bsdf = glass(1.5, 1.0);
     for z in [1e-7f32, f32::MIN_POSITIVE, 1e-45, -1e-45, -1e-7] {
         let wo = Vec3::new((1.0 - z * z).sqrt(), 0.0, z);
-        let f = caustic::bsdf::fresnel::schlick(z, 1.5);
-        assert!(f > 0.9999 && f <= 1.0, "Fresnel at cos {z}: {f}");
+        for f in [caustic::bsdf::fresnel::schlick(z, 1.5), caustic::bsdf::fresnel::dielectric(z, 1.5)] {
+            assert!(f > 0.9999 && f <= 1.0, "Fresnel at cos {z}: {f}");
+        }
         let mut reflected = 0;
         for i in 0..1000 {
             if let Some(s) =

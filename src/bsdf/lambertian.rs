@@ -59,7 +59,7 @@ impl Bsdf for Lambertian {
 
     fn sample(&self, wo: Vec3, _u_lobe: f32, u: Vec2, mask: Lobes, _mode: Transport) -> Option<BsdfSample> {
         let (wi, pdf) = sample_diffuse_lobe(wo, u, mask)?;
-        Some(BsdfSample { wi, weight: self.reflectance, pdf, lobe: Lobes::DIFFUSE })
+        Some(BsdfSample { wi, weight: self.reflectance, pdf, lobe: Lobes::DIFFUSE, eta: 1.0 })
     }
 
     fn diffuse_constant(&self, wo: Vec3) -> Option<Rgb> {

@@ -18,18 +18,26 @@ use std::ops::BitOr;
 use std::sync::Arc;
 
 mod blend;
+mod conductor;
+mod conductor_data;
 mod dielectric;
 pub mod fresnel;
 mod lambertian;
-mod mirror;
+mod mask;
+mod null;
 mod oren_nayar;
+mod plastic;
+mod thin_dielectric;
 mod twosided;
 
 pub use blend::Blend;
-pub use dielectric::{refract, Dielectric};
+pub use conductor::{reflect, ComplexIor, Conductor};
+pub use dielectric::{refract, Dielectric, FresnelModel};
 pub use lambertian::Lambertian;
-pub use mirror::{reflect, Mirror};
+pub use null::Null;
 pub use oren_nayar::OrenNayar;
+pub use plastic::Plastic;
+pub use thin_dielectric::ThinDielectric;
 pub use twosided::TwoSided;
 
 /// A set of lobes.
@@ -100,6 +108,9 @@ pub struct BsdfSample {
     pub pdf: f32,
     /// The single lobe that was sampled.
     pub lobe: Lobes,
+    /// The index of refraction on `wi`'s side over `wo`'s (1 unless the sample refracted), Mitsuba's
+    /// `BSDFSample3f::eta`: radiance crossing into a denser medium is scaled by `1 / eta^2`.
+    pub eta: f32,
 }
 
 /// A BSDF: immutable, shared by all threads.
@@ -131,10 +142,14 @@ pub(crate) type BuildFn =
 pub(crate) const PLUGINS: &[(&str, BuildFn)] = &[
     ("diffuse", lambertian::build),
     ("roughdiffuse", oren_nayar::build),
-    ("conductor", mirror::build),
+    ("conductor", conductor::build),
     ("dielectric", dielectric::build),
+    ("thindielectric", thin_dielectric::build),
+    ("plastic", plastic::build),
     ("blendbsdf", blend::build),
     ("twosided", twosided::build),
+    ("mask", mask::build),
+    ("null", null::build),
 ];
 
 /// Reflectances and tints lie in `[0, 1]`.

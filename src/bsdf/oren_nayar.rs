@@ -94,7 +94,7 @@ impl Bsdf for OrenNayar {
     fn sample(&self, wo: Vec3, _u_lobe: f32, u: Vec2, mask: Lobes, _mode: Transport) -> Option<BsdfSample> {
         let (wi, pdf) = sample_diffuse_lobe(wo, u, mask)?;
         let weight = self.f(wo, wi) * wi.z / pdf;
-        weight.is_finite().then_some(BsdfSample { wi, weight, pdf, lobe: Lobes::DIFFUSE })
+        weight.is_finite().then_some(BsdfSample { wi, weight, pdf, lobe: Lobes::DIFFUSE, eta: 1.0 })
     }
 }
 

@@ -35,6 +35,8 @@ pub struct PathTracer {
 pub struct PathState {
     rng: SampleStream,
     throughput: Rgb,
+    /// The product of the squared relative indices the path refracted through (Mitsuba's `eta^2`).
+    eta2: f32,
     /// Solid-angle pdf of the last BSDF sample, for weighting emission it finds against light sampling.
     prev_pdf: f32,
     /// The last vertex scattered through a Dirac lobe (or is the camera): emission found is not weighted.
@@ -67,8 +69,15 @@ impl Integrator for PathTracer {
     }
 
     fn start(&self, camera: RayQuery, rng: SampleStream) -> Walker<PathState> {
-        let state =
-            PathState { rng, throughput: Rgb::ONE, prev_pdf: 1.0, prev_delta: true, prev_p: Vec3::ZERO, depth: 0 };
+        let state = PathState {
+            rng,
+            throughput: Rgb::ONE,
+            eta2: 1.0,
+            prev_pdf: 1.0,
+            prev_delta: true,
+            prev_p: Vec3::ZERO,
+            depth: 0,
+        };
         Walker { query: camera, role: ROLE_MAIN, state }
     }
 
@@ -115,9 +124,11 @@ impl Integrator for PathTracer {
         s.prev_p = its.sp.p;
         w.query = RayQuery::new(its.sp.spawn(frame.to_world(bs.wi)), f32::INFINITY);
         s.depth += 1;
-        // Russian roulette (Mitsuba 3's rule, without its eta^2 factor).
+        // Russian roulette (Mitsuba 3's rule): on the throughput with the radiance scaling of refractions
+        // undone, so that paths inside glass are not ended for the 1 / eta^2 they carry.
+        s.eta2 *= bs.eta * bs.eta;
         if s.depth as i32 >= self.rr_depth {
-            let q = s.throughput.max_element().min(0.95);
+            let q = (s.throughput.max_element() * s.eta2).min(0.95);
             if !(s.rng.next_1d() < q) {
                 return false;
             }

@@ -152,3 +152,24 @@ pub fn image_mean(f: &Film) -> glam::Vec3 {
     }
     (s / (f.width * f.height) as f64).as_vec3()
 }
+
+/// The room of `tests/scenes/` (`include/room.xml`) seen by a 40x30 perspective camera, with `body` (shapes)
+/// and `integrator` (an `<integrator>` element) added; `name` places the scene file in `tests/scenes/` for
+/// its relative paths and messages.
+pub fn room_scene(body: &str, integrator: &str, name: &str) -> SceneDesc {
+    let xml = format!(
+        r#"<scene version="3.0.0">
+    <path value="include"/>
+    <sensor type="perspective">
+        <float name="fov" value="39.3"/>
+        <transform name="to_world"><lookat origin="0, 0, 3.9" target="0, 0, 0" up="0, 1, 0"/></transform>
+        <film type="hdrfilm"><integer name="width" value="40"/><integer name="height" value="30"/><rfilter type="box"/></film>
+    </sensor>
+    <include filename="room.xml"/>
+    {body}
+    {integrator}
+</scene>"#
+    );
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes").join(name);
+    caustic::scene::load_scene_str(&xml, &path, &[]).unwrap_or_else(|e| panic!("{e}"))
+}

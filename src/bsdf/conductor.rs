@@ -1,0 +1,127 @@
+//! `conductor`: a smooth metal, a Dirac reflection lobe weighted by the conductor Fresnel term of its complex
+//! index of refraction, and tinted by `specular_reflectance`. Mitsuba 3's parameters: a `material` name (see
+//! [`conductor_data`](super::conductor_data)) or `eta` and `k`; the default `material="none"` is the perfect
+//! mirror, which reflects everything.
+
+use super::fresnel;
+use super::{Bsdf, BsdfSample, Lobes, Transport};
+use crate::scene::desc::Rgb;
+use crate::scene::props::Props;
+use crate::scene::Result;
+use glam::{Vec2, Vec3};
+use std::sync::Arc;
+
+/// Mirror reflection about the normal in the local frame.
+pub fn reflect(wo: Vec3) -> Vec3 {
+    Vec3::new(-wo.x, -wo.y, wo.z)
+}
+
+/// The complex index of refraction `eta + i k` of a conductor, per channel, relative to the exterior.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ComplexIor {
+    /// Real part.
+    pub eta: Rgb,
+    /// Imaginary part (the extinction coefficient).
+    pub k: Rgb,
+}
+
+impl ComplexIor {
+    /// The Fresnel reflectance at `cos_i > 0`.
+    pub fn reflectance(&self, cos_i: f32) -> Rgb {
+        fresnel::conductor(cos_i, self.eta, self.k)
+    }
+}
+
+/// The parameters every conductor reads (`conductor`, `roughconductor`).
+pub(crate) const PARAMS: [&str; 4] = ["material", "eta", "k", "specular_reflectance"];
+
+/// Reads a conductor's `material` or `eta`/`k` (Mitsuba 3's rules: either a material or the two values,
+/// `material="none"` by default). `None` is the perfect mirror: `eta = 0, k = 1`, whose reflectance is 1.
+pub(crate) fn read_ior(p: &Props) -> Result<Option<ComplexIor>> {
+    let material = p.string("material")?;
+    let explicit = p.child("eta").or_else(|| p.child("k"));
+    let ior = match (material, explicit) {
+        (Some((m, n)), Some(_)) if m != "none" => {
+            return Err(p.ctx.attr_err(
+                n,
+                "value",
+                format!("give either `material` or `eta` and `k`, not both (material \"{m}\")"),
+            ));
+        }
+        (Some((m, n)), None) if m != "none" => match super::conductor_data::MATERIALS.iter().find(|e| e.0 == m) {
+            Some(&(_, eta, k)) => ComplexIor { eta: Vec3::from(eta), k: Vec3::from(k) },
+            None => {
+                let names: Vec<&str> = super::conductor_data::MATERIALS.iter().map(|e| e.0).collect();
+                return Err(p.ctx.attr_err(
+                    n,
+                    "value",
+                    format!("unknown conductor material \"{m}\"; known: none, {}", names.join(", ")),
+                ));
+            }
+        },
+        _ => {
+            let ok = |c: f32| c >= 0.0 && c.is_finite();
+            let eta = p.color("eta", Vec3::ZERO, ok, "finite and >= 0")?;
+            let k = p.color("k", Vec3::ONE, ok, "finite and >= 0")?;
+            ComplexIor { eta, k }
+        }
+    };
+    Ok((ior != ComplexIor { eta: Vec3::ZERO, k: Vec3::ONE }).then_some(ior))
+}
+
+/// A Dirac reflection lobe, one-sided like Mitsuba's `conductor`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Conductor {
+    /// Reflectance tint.
+    pub specular_reflectance: Rgb,
+    /// The index of refraction; `None` for the perfect mirror.
+    pub ior: Option<ComplexIor>,
+}
+
+impl Conductor {
+    /// The perfect mirror with this tint (`material="none"`).
+    pub fn mirror(specular_reflectance: Rgb) -> Self {
+        Self { specular_reflectance, ior: None }
+    }
+
+    /// A metal of complex index `ior`, tinted.
+    pub fn new(specular_reflectance: Rgb, ior: ComplexIor) -> Self {
+        Self { specular_reflectance, ior: Some(ior) }
+    }
+}
+
+impl Bsdf for Conductor {
+    fn lobes(&self) -> Lobes {
+        Lobes::SPECULAR_REFLECTION
+    }
+
+    fn eval(&self, _wo: Vec3, _wi: Vec3, _mask: Lobes) -> Rgb {
+        Rgb::ZERO
+    }
+
+    fn pdf(&self, _wo: Vec3, _wi: Vec3, _mask: Lobes) -> f32 {
+        0.0
+    }
+
+    fn sample(&self, wo: Vec3, _u_lobe: f32, _u: Vec2, mask: Lobes, _mode: Transport) -> Option<BsdfSample> {
+        if !mask.intersects(Lobes::SPECULAR_REFLECTION) || wo.z <= 0.0 {
+            return None;
+        }
+        let f = self.ior.map_or(Rgb::ONE, |ior| ior.reflectance(wo.z));
+        Some(BsdfSample {
+            wi: reflect(wo),
+            weight: self.specular_reflectance * f,
+            pdf: 1.0,
+            lobe: Lobes::SPECULAR_REFLECTION,
+            eta: 1.0,
+        })
+    }
+}
+
+/// Reads a `<bsdf type="conductor">`.
+pub(crate) fn build(p: &Props, _: &mut super::Nested) -> Result<Arc<dyn Bsdf>> {
+    let ior = read_ior(p)?;
+    let specular_reflectance = p.color("specular_reflectance", Vec3::ONE, super::unit, "in [0, 1]")?;
+    p.finish(&PARAMS)?;
+    Ok(Arc::new(Conductor { specular_reflectance, ior }))
+}

@@ -1,0 +1,21 @@
+//! `mask`: Mitsuba 3's opacity mask over one nested BSDF, `f = opacity f_nested`, the rest of the light
+//! passing straight through (`opacity` default 0.5). It is the blend of the nested BSDF and [`Null`] with
+//! weight `1 - opacity` on the null part, which samples them as Mitsuba does: the nested BSDF with
+//! probability `opacity`, else straight on.
+
+use super::{Blend, Bsdf, Null};
+use crate::scene::props::Props;
+use crate::scene::Result;
+use std::sync::Arc;
+
+/// Reads a `<bsdf type="mask">` and its nested BSDF.
+pub(crate) fn build<'a, 'i>(p: &Props<'_, 'a, 'i>, nested: &mut super::Nested<'_, 'a, 'i>) -> Result<Arc<dyn Bsdf>> {
+    let opacity = p.float_in("opacity", 0.5, super::unit, "in [0, 1]")?;
+    let inner = p.objects("bsdf");
+    let [one] = inner.as_slice() else {
+        return Err(p.ctx.err(p.node, format!("mask needs exactly one nested BSDF, found {}", inner.len())));
+    };
+    let b = nested(*one)?;
+    p.finish(&["opacity"])?;
+    Ok(Arc::new(Blend::new(1.0 - opacity, b, Arc::new(Null))))
+}
