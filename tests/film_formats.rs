@@ -79,3 +79,30 @@ fn each_pixel_format_writes_mitsubas_channels() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The same image always writes the same EXR file, byte for byte (the compressor works in parallel and must
+/// not write the chunks in the order they finish): merged or resumed renders are compared as files.
+#[test]
+fn an_image_writes_the_same_exr_bytes_every_time() {
+    let xml = r#"<scene version="3.0.0">
+        <sensor type="perspective"><float name="fov" value="40"/>
+            <transform name="to_world"><lookat origin="0, 0, 4" target="0, 0, 0" up="0, 1, 0"/></transform>
+            <film type="hdrfilm"><integer name="width" value="256"/><integer name="height" value="1024"/></film>
+        </sensor>
+        <shape type="sphere"><float name="radius" value="0.8"/></shape>
+        <emitter type="point"><point name="position" value="0, 2, 4"/><rgb name="intensity" value="20"/></emitter>
+        </scene>"#;
+    let desc = load_scene_str(xml, Path::new("bytes.xml"), &[]).expect("scene");
+    let film = render_with(&desc, &RenderSettings::on(Backend::Brute).spp(1)).film;
+    let dir = std::env::temp_dir().join(format!("caustic_exr_bytes_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let first = dir.join("0.exr");
+    write_image(&film, &first, 0, desc.camera.film.pixel_format).unwrap();
+    let bytes = std::fs::read(&first).unwrap();
+    for i in 1..8 {
+        let path = dir.join(format!("{i}.exr"));
+        write_image(&film, &path, 0, desc.camera.film.pixel_format).unwrap();
+        assert!(std::fs::read(&path).unwrap() == bytes, "write {i} differs from the first");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

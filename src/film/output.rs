@@ -141,6 +141,9 @@ fn write_exr(film: &Film, path: &Path, terms: u8, format: PixelFormat) -> Result
     }
     push(&mut list, "variance", RGB, pixels(&|x, y| film.variance(x, y)));
     let channels = AnyChannels::sort(list.into());
-    let layer = Layer::new((w as usize, h as usize), LayerAttributes::default(), Encoding::FAST_LOSSLESS, channels);
+    // Chunks in increasing order: the parallel compressor would otherwise write them in the order they finish,
+    // and the same image would give different files.
+    let encoding = Encoding { line_order: LineOrder::Increasing, ..Encoding::FAST_LOSSLESS };
+    let layer = Layer::new((w as usize, h as usize), LayerAttributes::default(), encoding, channels);
     Image::from_layer(layer).write().to_file(path).map_err(|e| e.to_string())
 }
