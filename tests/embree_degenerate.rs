@@ -27,7 +27,7 @@ fn degenerate_triangles_never_hit() {
         [1, 2, 1], // a segment, twice
         [4, 5, 6], // the one real triangle
     ];
-    let g = Geometry::new(vec![Shape::Mesh(TriangleMesh { positions, indices, normals: None })]);
+    let g = Geometry::new(vec![Shape::Mesh(TriangleMesh { positions, indices, normals: None, uvs: None })]);
     let e = EmbreeAccel::new(&g).expect("embree builds");
     let mut rng = rng(21);
     let mut real_hits = 0;
@@ -55,7 +55,12 @@ fn degenerate_triangles_never_hit() {
 
 #[test]
 fn out_of_range_index_is_an_error() {
-    let mesh = TriangleMesh { positions: vec![Vec3::ZERO, Vec3::X, Vec3::Y], indices: vec![[0, 1, 3]], normals: None };
+    let mesh = TriangleMesh {
+        positions: vec![Vec3::ZERO, Vec3::X, Vec3::Y],
+        indices: vec![[0, 1, 3]],
+        normals: None,
+        uvs: None,
+    };
     let g = Geometry::new(vec![Shape::Mesh(mesh)]);
     match EmbreeAccel::new(&g) {
         Err(AccelError::Embree(msg)) => assert!(msg.contains("shape 0"), "{msg}"),

@@ -11,7 +11,7 @@ use glam::Vec3;
 fn mesh(tris: &[[Vec3; 3]]) -> Shape {
     let positions = tris.iter().flatten().copied().collect();
     let indices = (0..tris.len() as u32).map(|i| [3 * i, 3 * i + 1, 3 * i + 2]).collect();
-    Shape::Mesh(TriangleMesh { positions, indices, normals: None })
+    Shape::Mesh(TriangleMesh { positions, indices, normals: None, uvs: None })
 }
 
 /// The octree and brute force agree on `n` incoherent rays and as many camera rays.

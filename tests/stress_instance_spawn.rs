@@ -34,7 +34,12 @@ fn random_map(r: &mut Pcg64) -> DMat4 {
 /// One shape in a group placed once by a random map.
 fn placed(shape: Shape, r: &mut Pcg64) -> Geometry {
     let instance = Instance::new(0, &random_map(r)).expect("invertible");
-    Geometry { shapes: vec![shape], groups: vec![Group { shapes: vec![0] }], instances: vec![instance] }
+    Geometry {
+        shapes: vec![shape],
+        groups: vec![Group { shapes: vec![0] }],
+        instances: vec![instance],
+        uv_maps: Vec::new(),
+    }
 }
 
 /// A random triangle, quad or sphere of size log-uniform in [1e-3, 1e3] near the group's origin.
@@ -43,7 +48,12 @@ fn random_shape(r: &mut Pcg64, kind: usize) -> Shape {
     let c = random_dir(r) * size * r.random::<f32>();
     let v = |r: &mut Pcg64| c + random_dir(r) * size;
     match kind {
-        0 => Shape::Mesh(TriangleMesh { positions: vec![v(r), v(r), v(r)], indices: vec![[0, 1, 2]], normals: None }),
+        0 => Shape::Mesh(TriangleMesh {
+            positions: vec![v(r), v(r), v(r)],
+            indices: vec![[0, 1, 2]],
+            normals: None,
+            uvs: None,
+        }),
         1 => Shape::Quad(Quad { origin: v(r), edge_u: random_dir(r) * size, edge_v: random_dir(r) * size }),
         _ => Shape::Sphere(Sphere { center: c, radius: size }),
     }

@@ -32,6 +32,7 @@ fn add(desc: &mut SceneDesc, shape: Shape, bsdf: Arc<dyn Bsdf>, emitter: Option<
         bsdf: desc.bsdfs.len() - 1,
         emitter: emitter.map(|radiance| AreaEmitterDesc { radiance }),
         flip_normals: false,
+        uv: Default::default(),
         loc: SourceLoc::default(),
     });
 }
@@ -220,8 +221,12 @@ fn lights_of_zero_area_or_zero_power_change_nothing() {
     let q = Quad { origin: Vec3::new(0.3, 0.5, -0.5), edge_u: Vec3::X * 0.2, edge_v: Vec3::ZERO };
     add(&mut with, Shape::Quad(q), black.clone(), Some(Rgb::splat(10.0)));
     add(&mut with, sphere(Vec3::new(-0.5, 0.5, 0.0), 0.0), black.clone(), Some(Rgb::splat(10.0)));
-    let tri =
-        TriangleMesh { positions: vec![Vec3::ZERO, Vec3::X, Vec3::X * 2.0], indices: vec![[0, 1, 2]], normals: None };
+    let tri = TriangleMesh {
+        positions: vec![Vec3::ZERO, Vec3::X, Vec3::X * 2.0],
+        indices: vec![[0, 1, 2]],
+        normals: None,
+        uvs: None,
+    };
     add(&mut with, Shape::Mesh(tri), black, Some(Rgb::splat(10.0)));
     with.emitters.push(EmitterDesc::new(PointLight { position: Vec3::new(0.0, 0.5, 0.0), intensity: Rgb::ZERO }));
     for backend in backends() {
@@ -289,7 +294,7 @@ fn degenerate_and_sliver_triangles() {
     ];
     let indices = vec![[0, 1, 2], [0, 0, 1], [0, 1, 4], [1, 4, 5], [2, 3, 0], [2, 2, 2], [0, 4, 5]];
     let normals = Some(vec![Vec3::Z, Vec3::Z, Vec3::Z, Vec3::X, Vec3::Z, Vec3::Y]);
-    let mesh = TriangleMesh { positions: p, indices, normals };
+    let mesh = TriangleMesh { positions: p, indices, normals, uvs: None };
     let mut desc = cornell_box(RES, RES, 0);
     add(&mut desc, Shape::Mesh(mesh.clone()), diffuse(Rgb::splat(0.5)), None);
     add(&mut desc, Shape::Mesh(TriangleMesh { normals: None, ..mesh.clone() }), glass(1.5, 1.0), None);

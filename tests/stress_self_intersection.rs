@@ -53,7 +53,7 @@ fn random_triangle(r: &mut Pcg64, spread: f32) -> TriangleMesh {
     let hi = if spread >= 1e12 { 1e6 } else { log_uniform(r, 1e-6, 1e6).abs() };
     let lo = (hi / spread).max(1e-6);
     let positions = (0..3).map(|_| m.transform_point3(log_point(r, lo, hi))).collect();
-    TriangleMesh { positions, indices: vec![[0, 1, 2]], normals: None }
+    TriangleMesh { positions, indices: vec![[0, 1, 2]], normals: None, uvs: None }
 }
 
 fn triangles(backend: Backend, b: &OneShapeScenes, seed: u64, spread: f32) -> Count {

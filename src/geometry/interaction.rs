@@ -4,10 +4,12 @@
 //! re-projection onto spheres) instead of `o + t d`, and carry a conservative bound on their rounding
 //! error. New rays leave along the geometric normal by that bound and are rounded away from the surface
 //! (pbrt-v4, section 6.8.6), so no fixed epsilon is needed at any scene scale. Every backend uses this code.
+//! Texture coordinates and the `u` tangent follow each shape's Mitsuba parameterisation (see [`super::uv`]).
 
 use super::aabb::gamma;
+use super::uv::{cylinder_uv, disk_uv, sphere_uv, triangle_uv, ObjectMap, UvHit, UvMap};
 use super::{Frame, Geometry, Hit, Ray, Shape};
-use glam::Vec3;
+use glam::{Affine3A, Mat3, Vec2, Vec3};
 
 /// A point on a surface.
 #[derive(Clone, Copy, Debug)]
@@ -20,6 +22,11 @@ pub struct SurfacePoint {
     pub ng: Vec3,
     /// Unit shading normal, on the same side as `ng`.
     pub ns: Vec3,
+    /// Texture coordinates (Mitsuba's `si.uv`, by the shape's parameterisation: [`super::UvMap`]).
+    pub uv: Vec2,
+    /// Derivative of the position along `u`, not normalised (Mitsuba's `si.dp_du`, from which its shading
+    /// frame takes its first tangent: `ns`-orthogonalised, `coordinate_system(ns)` where it is zero).
+    pub dpdu: Vec3,
     /// Shape index.
     pub shape: u32,
     /// Primitive index.
@@ -121,24 +128,27 @@ impl Geometry {
     /// the normals by the inverse transpose (as Mitsuba's `instance` does, so a mirroring instance keeps
     /// outward normals outward).
     pub fn surface_point_with(&self, ray: &Ray, hit: &Hit, test_err: f32) -> SurfacePoint {
-        let (p, p_err, ng, ns) = match self.instances.get(hit.instance as usize) {
+        let (l, UvHit { uv, dpdu }) = match self.instances.get(hit.instance as usize) {
             None => self.local_surface(ray, hit, test_err),
             Some(inst) => {
-                let (p, p_err, ng, ns) = self.local_surface(&inst.ray_to_local(ray), hit, test_err);
-                let (p, p_err) = inst.point_to_world(p, p_err);
-                let ng = inst.normal_to_world(ng).normalize_or_zero();
-                (p, p_err, ng, inst.normal_to_world(ns).normalize_or_zero())
+                let (l, t) = self.local_surface(&inst.ray_to_local(ray), hit, test_err);
+                let (p, p_err) = inst.point_to_world(l.p, l.p_err);
+                let ng = inst.normal_to_world(l.ng).normalize_or_zero();
+                let ns = inst.normal_to_world(l.ns).normalize_or_zero();
+                (Local { p, p_err, ng, ns }, UvHit { uv: t.uv, dpdu: inst.vector_to_world(t.dpdu) })
             }
         };
+        let Local { p, p_err, ng, ns } = l;
         let ng = if ng == Vec3::ZERO { -ray.d.normalize_or_zero() } else { ng };
         let ns = if ns == Vec3::ZERO { ng } else { ns };
         let ns = if ns.dot(ng) < 0.0 { -ns } else { ns };
-        SurfacePoint { p, p_err, ng, ns, shape: hit.shape, prim: hit.prim, instance: hit.instance }
+        SurfacePoint { p, p_err, ng, ns, uv, dpdu, shape: hit.shape, prim: hit.prim, instance: hit.instance }
     }
 
     /// Position, error bound, geometric and shading normals of `hit` in its shape's own space (`ray` is
-    /// in that space too).
-    fn local_surface(&self, ray: &Ray, hit: &Hit, test_err: f32) -> (Vec3, Vec3, Vec3, Vec3) {
+    /// in that space too), with its texture coordinates and `u` tangent there.
+    fn local_surface(&self, ray: &Ray, hit: &Hit, test_err: f32) -> (Local, UvHit) {
+        let map = self.uv_maps.get(hit.shape as usize).copied().unwrap_or_default();
         match &self.shapes[hit.shape as usize] {
             Shape::Mesh(m) => {
                 let [a, b, c] = m.triangle(hit.prim);
@@ -148,16 +158,27 @@ impl Geometry {
                 // pbrt-v4 equation 6.23, and the error of Embree's own test (see `foreign_test_error`).
                 let p_err = gamma(7) * ((b0 * a).abs() + (b1 * b).abs() + (b2 * c).abs()) + Vec3::splat(test_err);
                 let ng = (b - a).cross(c - a).normalize_or_zero();
+                let [ia, ib, ic] = m.indices[hit.prim as usize];
                 let ns = m
                     .normals
                     .as_ref()
-                    .map(|n| {
-                        let [ia, ib, ic] = m.indices[hit.prim as usize];
-                        (b0 * n[ia as usize] + b1 * n[ib as usize] + b2 * n[ic as usize]).normalize_or_zero()
-                    })
+                    .map(|n| (b0 * n[ia as usize] + b1 * n[ib as usize] + b2 * n[ic as usize]).normalize_or_zero())
                     .filter(|n| *n != Vec3::ZERO)
                     .unwrap_or(ng);
-                (p, p_err, ng, ns)
+                let t = match map {
+                    UvMap::Disk(o) => disk_uv(&o, p),
+                    UvMap::Cylinder(o) => cylinder_uv(&o, p),
+                    UvMap::Swapped => {
+                        // Mitsuba's triangle is (a, c, b): its barycentrics and face normal are swapped ours.
+                        let tex = m.uvs.as_ref().map(|t| [t[ia as usize], t[ic as usize], t[ib as usize]]);
+                        triangle_uv([a, c, b], tex, b2, b1, -ng)
+                    }
+                    _ => {
+                        let tex = m.uvs.as_ref().map(|t| [t[ia as usize], t[ib as usize], t[ic as usize]]);
+                        triangle_uv([a, b, c], tex, b1, b2, ng)
+                    }
+                };
+                (Local { p, p_err, ng, ns }, t)
             }
             Shape::Sphere(s) => {
                 let hit_p = ray.at(hit.t);
@@ -167,7 +188,18 @@ impl Geometry {
                 let p = s.center + s.radius * n;
                 // Re-projection error (pbrt-v4 equation 6.24) plus the rounding of the centre offset.
                 let p_err = gamma(5) * (s.radius * n).abs() + gamma(1) * p.abs();
-                (p, p_err, n, n)
+                let t = match map {
+                    UvMap::Sphere(o) => sphere_uv(&o, n),
+                    // A sphere placed without a map: its object space is its own frame.
+                    _ => sphere_uv(
+                        &ObjectMap {
+                            to_object: Affine3A::IDENTITY,
+                            to_shape: Mat3::from_diagonal(Vec3::splat(s.radius)),
+                        },
+                        n,
+                    ),
+                };
+                (Local { p, p_err, ng: n, ns: n }, t)
             }
             Shape::Quad(q) => {
                 let (u, v) = (hit.u, hit.v);
@@ -175,10 +207,22 @@ impl Geometry {
                 let p_err =
                     gamma(4) * (q.origin.abs() + (u * q.edge_u).abs() + (v * q.edge_v).abs()) + Vec3::splat(test_err);
                 let ng = q.normal().normalize_or_zero();
-                (p, p_err, ng, ng)
+                let t = match map {
+                    UvMap::Swapped => UvHit { uv: Vec2::new(v, u), dpdu: q.edge_v },
+                    _ => UvHit { uv: Vec2::new(u, v), dpdu: q.edge_u },
+                };
+                (Local { p, p_err, ng, ns: ng }, t)
             }
         }
     }
+}
+
+/// A surface point in its shape's space, before the instance's map.
+struct Local {
+    p: Vec3,
+    p_err: Vec3,
+    ng: Vec3,
+    ns: Vec3,
 }
 
 #[cfg(test)]

@@ -9,6 +9,7 @@ mod instance;
 pub(crate) mod interaction;
 pub mod intersect;
 mod shape;
+pub mod uv;
 
 pub use aabb::Aabb;
 pub use frame::Frame;
@@ -17,6 +18,7 @@ pub use interaction::{
     foreign_test_error, offset_origin, triangle_condition, SurfacePoint, CONDITION_LIMIT, SHADOW_EPSILON,
 };
 pub use shape::{Geometry, Quad, Shape, Sphere, TriangleMesh};
+pub use uv::{ObjectMap, UvMap};
 
 use glam::Vec3;
 

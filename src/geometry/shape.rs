@@ -1,8 +1,9 @@
 //! The backend-neutral shape description that every accelerator is built from.
 
 use super::instance::{Group, Instance, PlacedShape, NO_INSTANCE};
+use super::uv::UvMap;
 use super::Aabb;
-use glam::Vec3;
+use glam::{Vec2, Vec3};
 
 /// A triangle mesh in world space.
 #[derive(Clone, Debug, Default)]
@@ -13,6 +14,9 @@ pub struct TriangleMesh {
     pub indices: Vec<[u32; 3]>,
     /// Optional per-vertex shading normals (same length as `positions`).
     pub normals: Option<Vec<Vec3>>,
+    /// Optional per-vertex texture coordinates (same length as `positions`), as Mitsuba stores them
+    /// (the OBJ loader's `flip_tex_coords` already applied).
+    pub uvs: Option<Vec<Vec2>>,
 }
 
 impl TriangleMesh {
@@ -160,12 +164,15 @@ pub struct Geometry {
     pub groups: Vec<Group>,
     /// Placements of the groups (Mitsuba's `instance`).
     pub instances: Vec<Instance>,
+    /// Per shape, how its texture coordinates are found (indexed like `shapes`; a shape past the end of
+    /// the list, as in geometry made without a scene, uses [`UvMap::Primitive`]).
+    pub uv_maps: Vec<UvMap>,
 }
 
 impl Geometry {
-    /// World-space shapes without groups or instances.
+    /// World-space shapes without groups or instances, with their primitives' own texture coordinates.
     pub fn new(shapes: Vec<Shape>) -> Self {
-        Self { shapes, groups: Vec::new(), instances: Vec::new() }
+        Self { shapes, groups: Vec::new(), instances: Vec::new(), uv_maps: Vec::new() }
     }
 
     /// Indices of the shapes outside every group, in order.

@@ -19,6 +19,7 @@ fn shape(shape: Shape, bsdf: usize, emitter: Option<Rgb>) -> ShapeDesc {
         bsdf,
         emitter: emitter.map(|radiance| AreaEmitterDesc { radiance }),
         flip_normals: false,
+        uv: crate::geometry::UvMap::Primitive,
         loc: SourceLoc::default(),
     }
 }

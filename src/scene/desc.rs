@@ -49,6 +49,8 @@ pub struct ShapeDesc {
     /// For a sphere: normals point inwards (Mitsuba's `flip_normals`, or a mirroring `to_world`).
     /// Always false for meshes and quads, whose orientation is in their winding.
     pub flip_normals: bool,
+    /// How its texture coordinates are found (Mitsuba's parameterisation of the shape it stands for).
+    pub uv: crate::geometry::UvMap,
     /// Where it was declared.
     pub loc: SourceLoc,
 }

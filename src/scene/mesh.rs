@@ -1,38 +1,49 @@
 //! Triangle meshes made by the loader: Mitsuba's `cube` and `disk`, transforms, flips and smooth normals.
 
 use crate::geometry::TriangleMesh;
-use glam::{DMat3, DMat4, Vec3};
+use glam::{DMat3, DMat4, Vec2, Vec3};
 
 /// Segments of the triangle fan that stands for Mitsuba's analytic `disk` (caustic has no disk shape).
 pub(crate) const DISK_SEGMENTS: u32 = 128;
 
-/// Mitsuba's `cube`: `[-1, 1]^3`, 12 triangles wound counter-clockwise seen from outside, flat shaded.
+/// Mitsuba's `cube`: `[-1, 1]^3`, 12 triangles wound counter-clockwise seen from outside, flat shaded, four
+/// vertices per face carrying Mitsuba's texture coordinates (`src/shapes/cube.cpp`: every face maps onto
+/// `[0, 1]^2`, affinely, so they interpolate exactly over any split of the face).
 pub(crate) fn cube() -> TriangleMesh {
-    let positions = (0..8).map(|i| Vec3::new(sign(i & 1), sign(i & 2), sign(i & 4))).collect::<Vec<_>>();
     // (normal axis, sign, tangent 1, tangent 2) with t1 x t2 = normal
     let faces = [(0, 1.0, 1, 2), (0, -1.0, 2, 1), (1, 1.0, 2, 0), (1, -1.0, 0, 2), (2, 1.0, 0, 1), (2, -1.0, 1, 0)];
-    let mut indices = Vec::with_capacity(12);
+    let (mut positions, mut uvs, mut indices) =
+        (Vec::with_capacity(24), Vec::with_capacity(24), Vec::with_capacity(12));
     for (axis, s, t1, t2) in faces {
-        let corner = |a: f32, b: f32| {
-            let mut p = [0.0f32; 3];
+        let base = positions.len() as u32;
+        for (a, b) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+            let mut p = Vec3::ZERO;
             p[axis] = s;
             p[t1] = a;
             p[t2] = b;
-            (p[0] > 0.0) as u32 | ((p[1] > 0.0) as u32) << 1 | ((p[2] > 0.0) as u32) << 2
-        };
-        let q = [corner(-1.0, -1.0), corner(1.0, -1.0), corner(1.0, 1.0), corner(-1.0, 1.0)];
-        indices.push([q[0], q[1], q[2]]);
-        indices.push([q[0], q[2], q[3]]);
+            positions.push(p);
+            uvs.push(cube_face_uv(axis, s, p));
+        }
+        indices.push([base, base + 1, base + 2]);
+        indices.push([base, base + 2, base + 3]);
     }
-    TriangleMesh { positions, indices, normals: None }
+    TriangleMesh { positions, indices, normals: None, uvs: Some(uvs) }
 }
 
-fn sign(bit: u32) -> f32 {
-    if bit != 0 {
-        1.0
-    } else {
-        -1.0
-    }
+/// Mitsuba's texture coordinates of point `p` on the cube face of normal `sign` along `axis`: each
+/// coordinate is `(1 + c) / 2` or `(1 - c) / 2` of one tangent coordinate `c` (read off the vertex
+/// and texture-coordinate tables of `src/shapes/cube.cpp`).
+fn cube_face_uv(axis: usize, sign: f32, p: Vec3) -> Vec2 {
+    // (u's axis and sign, v's axis and sign) per face
+    let ((ua, us), (va, vs)) = match (axis, sign > 0.0) {
+        (0, true) => ((1, 1.0), (2, -1.0)),
+        (0, false) => ((1, 1.0), (2, 1.0)),
+        (1, true) => ((0, -1.0), (2, -1.0)),
+        (1, false) => ((2, 1.0), (0, 1.0)),
+        (_, true) => ((1, 1.0), (0, 1.0)),
+        (_, false) => ((1, -1.0), (0, 1.0)),
+    };
+    Vec2::new(0.5 * (1.0 + us * p[ua]), 0.5 * (1.0 + vs * p[va]))
 }
 
 /// Mitsuba's `disk` (unit radius in z = 0, normal +z) as a fan of [`DISK_SEGMENTS`] triangles.
@@ -43,7 +54,7 @@ pub(crate) fn disk() -> TriangleMesh {
         positions.push(Vec3::new(phi.cos(), phi.sin(), 0.0));
     }
     let indices = (0..DISK_SEGMENTS).map(|i| [0, 1 + i, 1 + (i + 1) % DISK_SEGMENTS]).collect();
-    TriangleMesh { positions, indices, normals: None }
+    TriangleMesh { positions, indices, normals: None, uvs: None }
 }
 
 /// Most segments around a tessellated `cylinder`: the polygon then lies within `1 - cos(pi / 512)`, 1.9e-5
@@ -104,7 +115,7 @@ pub(crate) fn cylinder(segments: u32, rings: u32) -> TriangleMesh {
             })
         })
         .collect();
-    TriangleMesh { positions, indices, normals: Some(normals) }
+    TriangleMesh { positions, indices, normals: Some(normals), uvs: None }
 }
 
 /// Applies `m` to positions and its inverse transpose to normals (renormalised).

@@ -2,11 +2,13 @@
 
 use super::values::parse_f32;
 use crate::geometry::TriangleMesh;
-use glam::Vec3;
+use glam::{Vec2, Vec3};
 use std::path::Path;
 
-/// Reads an OBJ file in object space: triangulated, one index per vertex, normals as stored (if any).
-pub(crate) fn read_obj(path: &Path) -> Result<TriangleMesh, String> {
+/// Reads an OBJ file in object space: triangulated, one index per vertex (a vertex for each distinct
+/// position, texture coordinate and normal triple, as Mitsuba 3's `obj.cpp` keys them), normals as stored
+/// (if any), texture coordinates with `v` replaced by `1 - v` when `flip_tex_coords` (Mitsuba's default).
+pub(crate) fn read_obj(path: &Path, flip_tex_coords: bool) -> Result<TriangleMesh, String> {
     let name = path.display();
     let bytes = std::fs::read(path).map_err(|e| format!("cannot read mesh file \"{name}\": {e}"))?;
     let text = String::from_utf8(bytes).map_err(|e| {
@@ -17,8 +19,8 @@ pub(crate) fn read_obj(path: &Path) -> Result<TriangleMesh, String> {
     let (models, _) = tobj::load_obj_buf(&mut text.as_bytes(), &opts, |_| Err(tobj::LoadError::OpenFileFailed))
         .map_err(|e| format!("mesh file \"{name}\": {e}"))?;
     let mut mesh = TriangleMesh::default();
-    let mut normals = Vec::new();
-    let mut with_normals = 0;
+    let (mut normals, mut uvs) = (Vec::new(), Vec::new());
+    let (mut with_normals, mut with_uvs) = (0, 0);
     for m in &models {
         let m = &m.mesh;
         let base = mesh.positions.len() as u32;
@@ -27,6 +29,11 @@ pub(crate) fn read_obj(path: &Path) -> Result<TriangleMesh, String> {
         if !m.normals.is_empty() {
             with_normals += 1;
             normals.extend(m.normals.chunks_exact(3).map(|c| Vec3::new(c[0], c[1], c[2])));
+        }
+        if !m.texcoords.is_empty() {
+            with_uvs += 1;
+            let v = |v: f32| if flip_tex_coords { 1.0 - v } else { v };
+            uvs.extend(m.texcoords.chunks_exact(2).map(|c| Vec2::new(c[0], v(c[1]))));
         }
     }
     if mesh.indices.is_empty() {
@@ -37,6 +44,14 @@ pub(crate) fn read_obj(path: &Path) -> Result<TriangleMesh, String> {
             return Err(format!("mesh file \"{name}\" gives normals for some face vertices but not for others"));
         }
         mesh.normals = Some(normals);
+    }
+    if with_uvs > 0 {
+        if with_uvs != models.len() || uvs.len() != mesh.positions.len() {
+            return Err(format!(
+                "mesh file \"{name}\" gives texture coordinates for some face vertices but not for others"
+            ));
+        }
+        mesh.uvs = Some(uvs);
     }
     Ok(mesh)
 }
@@ -62,7 +77,17 @@ fn scan(text: &str) -> Result<(), (usize, String)> {
                     nvn += 1;
                 }
             }
-            Some("vt") => nvt += 1,
+            Some("vt") => {
+                // Mitsuba 3 reads two numbers (u, v); a third (w) is ignored.
+                let nums: Vec<&str> = tok.collect();
+                if nums.len() < 2 {
+                    return Err(err(format!("`vt` needs two numbers, found {}", nums.len())));
+                }
+                for s in &nums[..2] {
+                    parse_f32(s).map_err(err)?;
+                }
+                nvt += 1;
+            }
             Some("f") => {
                 let corners: Vec<&str> = tok.collect();
                 if corners.len() < 3 {

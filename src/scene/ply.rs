@@ -1,10 +1,11 @@
 //! Stanford PLY meshes (ASCII and binary of either byte order), as Mitsuba 3's `ply` reads them: vertex
-//! positions, optional normals (`nx`, `ny`, `nz`) and texture coordinates (`u`/`v`, `s`/`t` or
-//! `texture_u`/`texture_v`, read and not used until textures are), and polygonal faces (`vertex_indices`
-//! or `vertex_index`), split into triangle fans. Other elements and properties are skipped.
+//! positions, optional normals (`nx`, `ny`, `nz`) and texture coordinates (`u`/`v`, else
+//! `texture_u`/`texture_v`, else `s`/`t`, in Mitsuba's order of preference; `v` replaced by `1 - v` with
+//! `flip_tex_coords`, false by default for PLY), and polygonal faces (`vertex_indices` or `vertex_index`),
+//! split into triangle fans. Other elements and properties are skipped.
 
 use crate::geometry::TriangleMesh;
-use glam::Vec3;
+use glam::{Vec2, Vec3};
 use std::path::Path;
 
 /// A scalar type of the format.
@@ -102,11 +103,16 @@ impl Reader<'_> {
     }
 }
 
-/// Reads a PLY file in object space; normals as stored (if any).
-pub(crate) fn read_ply(path: &Path) -> Result<TriangleMesh, String> {
+/// Reads a PLY file in object space; normals as stored (if any), texture coordinates flipped vertically
+/// with `flip_tex_coords`.
+pub(crate) fn read_ply(path: &Path, flip_tex_coords: bool) -> Result<TriangleMesh, String> {
     let name = path.display();
     let bytes = std::fs::read(path).map_err(|e| format!("cannot read mesh file \"{name}\": {e}"))?;
-    parse(&bytes).map_err(|m| format!("PLY file \"{name}\": {m}"))
+    let mut mesh = parse(&bytes).map_err(|m| format!("PLY file \"{name}\": {m}"))?;
+    if flip_tex_coords {
+        mesh.uvs.iter_mut().flatten().for_each(|t| t.y = 1.0 - t.y);
+    }
+    Ok(mesh)
 }
 
 /// The largest element count accepted (a guard against absurd headers before allocating).
@@ -171,7 +177,7 @@ fn parse(bytes: &[u8]) -> Result<TriangleMesh, String> {
     };
     let mut r = Reader { format, bytes, pos: body, tokens: text.split_ascii_whitespace() };
     let mut mesh = TriangleMesh::default();
-    let mut normals = Vec::new();
+    let (mut normals, mut uvs) = (Vec::new(), Vec::new());
     let mut faces: Vec<Vec<u32>> = Vec::new();
     for e in &elements {
         let find_prop = |names: &[&str]| e.props.iter().position(|p| names.contains(&p.name.as_str()));
@@ -180,6 +186,9 @@ fn parse(bytes: &[u8]) -> Result<TriangleMesh, String> {
             Some([find_prop(&[names[0]])?, find_prop(&[names[1]])?, find_prop(&[names[2]])?])
         };
         let (xyz, nxyz) = (columns(["x", "y", "z"]), columns(["nx", "ny", "nz"]));
+        let uv = [["u", "v"], ["texture_u", "texture_v"], ["s", "t"]]
+            .iter()
+            .find_map(|[u, v]| Some([find_prop(&[u])?, find_prop(&[v])?]));
         let face_list = find_prop(&["vertex_indices", "vertex_index"]);
         let is_vertex = e.name == "vertex";
         let is_face = e.name == "face";
@@ -222,6 +231,9 @@ fn parse(bytes: &[u8]) -> Result<TriangleMesh, String> {
                 if let Some(nxyz) = nxyz {
                     normals.push(v(nxyz));
                 }
+                if let Some([u, v]) = uv {
+                    uvs.push(Vec2::new(row[u] as f32, row[v] as f32));
+                }
             }
         }
     }
@@ -242,6 +254,9 @@ fn parse(bytes: &[u8]) -> Result<TriangleMesh, String> {
     }
     if !normals.is_empty() {
         mesh.normals = Some(normals);
+    }
+    if !uvs.is_empty() {
+        mesh.uvs = Some(uvs);
     }
     Ok(mesh)
 }

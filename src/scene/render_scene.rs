@@ -76,6 +76,7 @@ impl RenderScene {
                 .map(|g| Group { shapes: g.shapes.iter().map(|&s| s as u32).collect() })
                 .collect(),
             instances: desc.instances.iter().map(|i| i.instance).collect(),
+            uv_maps: desc.shapes.iter().map(|s| s.uv).collect(),
         };
         let mut hints = *hints;
         if no_skip.contains(SkipKind::BvhQuality) {

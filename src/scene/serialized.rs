@@ -1,11 +1,11 @@
 //! Mitsuba's `serialized` meshes: a file of zlib-compressed shapes with a table of their offsets at its end
 //! (the format of Mitsuba 0.6's documentation, versions 3 and 4). Positions, optional vertex normals and
-//! texture coordinates (read, unused until textures are) and vertex colours (skipped), in single or double
-//! precision, with 32- or 64-bit indices.
+//! texture coordinates (stored as they are: Mitsuba 3's `serialized.cpp` has no `flip_tex_coords`) and
+//! vertex colours (skipped), in single or double precision, with 32- or 64-bit indices.
 
 use crate::geometry::TriangleMesh;
 use flate2::read::ZlibDecoder;
-use glam::Vec3;
+use glam::{Vec2, Vec3};
 use std::io::Read;
 use std::path::Path;
 
@@ -96,9 +96,8 @@ fn parse(bytes: &[u8], index: u32) -> Result<TriangleMesh, String> {
         mesh.normals = Some((0..vertices).map(|_| vec3(&mut s)).collect::<Result<_, _>>()?);
     }
     if flags & HAS_TEXCOORDS != 0 {
-        for _ in 0..2 * vertices {
-            real(&mut s)?;
-        }
+        let uv = |s: &mut Stream| -> Result<Vec2, String> { Ok(Vec2::new(real(s)?, real(s)?)) };
+        mesh.uvs = Some((0..vertices).map(|_| uv(&mut s)).collect::<Result<_, _>>()?);
     }
     if flags & HAS_COLORS != 0 {
         for _ in 0..3 * vertices {

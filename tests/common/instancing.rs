@@ -51,7 +51,7 @@ pub fn instanced(seed: u64, similar_spheres: bool) -> Geometry {
         let m = random_map(&mut r, similar_spheres, false);
         instances.push(Instance::new(1, &m).expect("invertible"));
     }
-    Geometry { shapes, groups, instances }
+    Geometry { shapes, groups, instances, uv_maps: Vec::new() }
 }
 
 /// The world-space copy of every placed shape of `g`, in the order of [`Geometry::placed`] (so shape `k`
@@ -70,6 +70,7 @@ fn flatten(g: &Geometry, p: PlacedShape) -> Shape {
             positions: mesh.positions.iter().map(|&v| m.transform_point3(v)).collect(),
             indices: mesh.indices,
             normals: mesh.normals.map(|n| n.iter().map(|&n| inst.normal_to_world(n).normalize()).collect()),
+            uvs: mesh.uvs,
         }),
         Shape::Quad(q) => Shape::Quad(Quad {
             origin: m.transform_point3(q.origin),

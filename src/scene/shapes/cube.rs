@@ -1,7 +1,7 @@
 //! `cube`: Mitsuba 3's cube `[-1, 1]^3` with outward faces, placed by `to_world`.
 
 use super::{Placed, Placement};
-use crate::geometry::Shape;
+use crate::geometry::{Shape, UvMap};
 use crate::scene::mesh::{cube, flip, transform_mesh};
 use crate::scene::props::Props;
 use crate::scene::Result;
@@ -13,5 +13,10 @@ pub(crate) fn build(_: &Props, pl: &Placement) -> Result<Placed> {
     if pl.flip_normals {
         flip(&mut mesh);
     }
-    Ok(Placed { shape: Shape::Mesh(mesh), inside_out: false, params: &["to_world", "flip_normals"] })
+    Ok(Placed {
+        shape: Shape::Mesh(mesh),
+        inside_out: false,
+        uv: UvMap::Primitive,
+        params: &["to_world", "flip_normals"],
+    })
 }

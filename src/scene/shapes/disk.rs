@@ -1,7 +1,7 @@
 //! `disk`: Mitsuba 3's unit disk in the `z = 0` plane, facing +z, placed by `to_world` (a fan of triangles).
 
 use super::{Placed, Placement};
-use crate::geometry::Shape;
+use crate::geometry::{ObjectMap, Shape, UvMap};
 use crate::scene::mesh::{disk, flip, transform_mesh};
 use crate::scene::props::Props;
 use crate::scene::Result;
@@ -13,5 +13,7 @@ pub(crate) fn build(_: &Props, pl: &Placement) -> Result<Placed> {
     if (pl.det < 0.0) != pl.flip_normals {
         flip(&mut mesh);
     }
-    Ok(Placed { shape: Shape::Mesh(mesh), inside_out: false, params: &["to_world", "flip_normals"] })
+    // Mitsuba's flip_normals scales z by -1, which leaves (x, y) and so the texture coordinates alone.
+    let uv = UvMap::Disk(ObjectMap::new(&pl.m));
+    Ok(Placed { shape: Shape::Mesh(mesh), inside_out: false, uv, params: &["to_world", "flip_normals"] })
 }

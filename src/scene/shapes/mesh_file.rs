@@ -1,8 +1,9 @@
 //! `obj`, `ply` and `serialized`: triangle meshes read from files (Mitsuba 3's `filename`, `face_normals`
-//! false, `flip_tex_coords` true, `shape_index` 0), placed by `to_world`.
+//! false, `flip_tex_coords` (true for OBJ, false for PLY, absent for serialized), `shape_index` 0), placed
+//! by `to_world`.
 
 use super::{Placed, Placement};
-use crate::geometry::{Shape, TriangleMesh};
+use crate::geometry::{Shape, TriangleMesh, UvMap};
 use crate::scene::mesh::{flip, transform_mesh, vertex_normals};
 use crate::scene::obj::read_obj;
 use crate::scene::ply::read_ply;
@@ -14,27 +15,31 @@ use glam::{DMat4, Vec3};
 /// Reads a `<shape type="obj">`, `"ply"` or `"serialized"`.
 pub(crate) fn build(p: &Props, pl: &Placement) -> Result<Placed> {
     let mesh = mesh_file(p, &pl.m, pl.flip_normals)?;
-    Ok(Placed { shape: Shape::Mesh(mesh), inside_out: false, params: MESH_FILE_PARAMS })
+    let params = if p.ty == "serialized" { SERIALIZED_PARAMS } else { MESH_FILE_PARAMS };
+    // `flip_normals` swaps vertices 1 and 2 of every triangle here (Mitsuba negates the normals instead).
+    let uv = if pl.flip_normals { UvMap::Swapped } else { UvMap::Primitive };
+    Ok(Placed { shape: Shape::Mesh(mesh), inside_out: false, uv, params })
 }
 
-/// Parameters of the mesh-file shapes (`shape_index` only for `serialized`).
-const MESH_FILE_PARAMS: &[&str] =
-    &["filename", "face_normals", "flip_normals", "flip_tex_coords", "shape_index", "to_world"];
+/// Parameters of `obj` and `ply`.
+const MESH_FILE_PARAMS: &[&str] = &["filename", "face_normals", "flip_normals", "flip_tex_coords", "to_world"];
 
-/// `obj`, `ply` and `serialized` (Mitsuba 3: `filename`, `face_normals` false, `flip_tex_coords` true,
-/// `shape_index` 0): the mesh in world space, with vertex normals computed where the file has none.
+/// Parameters of `serialized`.
+const SERIALIZED_PARAMS: &[&str] = &["filename", "face_normals", "flip_normals", "shape_index", "to_world"];
+
+/// `obj`, `ply` and `serialized` (Mitsuba 3: `filename`, `face_normals` false, `flip_tex_coords` true for
+/// `obj.cpp` and false for `ply.cpp`, `shape_index` 0): the mesh in world space, with vertex normals
+/// computed where the file has none.
 fn mesh_file(p: &Props, m: &DMat4, flip_normals: bool) -> Result<TriangleMesh> {
     let ctx = p.ctx;
     let Some((file, fnode)) = p.string("filename")? else {
         return Err(ctx.err(p.node, format!("a {} shape needs <string name=\"filename\">", p.ty)));
     };
     let face_normals = p.bool_or("face_normals", false)?;
-    // Texture coordinates are not used yet, so their orientation does not matter.
-    let _ = p.bool_or("flip_tex_coords", true)?;
     let path = ctx.resolve(&file);
     let read = match p.ty.as_str() {
-        "obj" => read_obj(&path),
-        "ply" => read_ply(&path),
+        "obj" => read_obj(&path, p.bool_or("flip_tex_coords", true)?),
+        "ply" => read_ply(&path, p.bool_or("flip_tex_coords", false)?),
         _ => {
             let index = p.int_in("shape_index", 0, 0, u32::MAX as i64)? as u32;
             read_serialized(&path, index)
@@ -47,6 +52,10 @@ fn mesh_file(p: &Props, m: &DMat4, flip_normals: bool) -> Result<TriangleMesh> {
     transform_mesh(&mut mesh, m);
     if !mesh.positions.iter().all(|p| p.is_finite()) {
         let msg = format!("mesh \"{file}\" has vertices that are not finite after `to_world`");
+        return Err(ctx.attr_err(fnode, "value", msg));
+    }
+    if mesh.uvs.iter().flatten().any(|t| !t.is_finite()) {
+        let msg = format!("mesh \"{file}\" has texture coordinates that are not finite");
         return Err(ctx.attr_err(fnode, "value", msg));
     }
     if let Some(n) = &mesh.normals {

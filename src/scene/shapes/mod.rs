@@ -13,7 +13,7 @@ use super::desc::{AreaEmitterDesc, ShapeDesc};
 use super::error::Result;
 use super::loader::Builder;
 use super::props::{Obj, Props};
-use crate::geometry::Shape;
+use crate::geometry::{Shape, UvMap};
 use glam::{DMat3, DMat4};
 use roxmltree::Node;
 
@@ -36,6 +36,8 @@ pub(crate) struct Placed {
     pub shape: Shape,
     /// For a sphere: its normals point inwards.
     pub inside_out: bool,
+    /// How its texture coordinates are found.
+    pub uv: UvMap,
     /// The parameters the plugin reads.
     pub params: &'static [&'static str],
 }
@@ -71,7 +73,7 @@ pub(crate) fn build_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>)
         return Err(ctx.err(m_node, "`to_world` is singular (it flattens the shape); expected an invertible transform"));
     }
     let flip_normals = p.bool_or("flip_normals", false)?;
-    let Placed { shape, inside_out, params: accepted } = build(&p, &Placement { m, m_node, det, flip_normals })?;
+    let Placed { shape, inside_out, uv, params: accepted } = build(&p, &Placement { m, m_node, det, flip_normals })?;
     let bsdf = match p.object("bsdf")? {
         Some(o) => b.bsdf_index(o)?,
         None => b.default_bsdf(),
@@ -89,7 +91,7 @@ pub(crate) fn build_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>)
         }
     };
     p.finish(accepted)?;
-    Ok(ShapeDesc { shape, bsdf, emitter, flip_normals: inside_out, loc: ctx.loc(obj.at) })
+    Ok(ShapeDesc { shape, bsdf, emitter, flip_normals: inside_out, uv, loc: ctx.loc(obj.at) })
 }
 
 /// An `<emitter type="area">` nested in a shape (read by `light::area`).

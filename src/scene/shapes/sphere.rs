@@ -2,7 +2,7 @@
 //! by `to_world` (rotations, uniform scales and translations only).
 
 use super::{Placed, Placement};
-use crate::geometry::{Shape, Sphere};
+use crate::geometry::{ObjectMap, Shape, Sphere, UvMap};
 use crate::scene::props::Props;
 use crate::scene::Result;
 use glam::{DMat3, DMat4, DVec3, Vec3};
@@ -28,5 +28,7 @@ pub(crate) fn build(p: &Props, pl: &Placement) -> Result<Placed> {
     // A mirroring to_world turns the sphere inside out, as in Mitsuba's update().
     let inside_out = pl.flip_normals != (pl.det < 0.0);
     let s = Sphere { center: full.transform_point3(DVec3::ZERO).as_vec3(), radius: r as f32 };
-    Ok(Placed { shape: Shape::Sphere(s), inside_out, params: &["center", "radius", "to_world", "flip_normals"] })
+    // Mitsuba's uv comes from the direction in the object space of `full` (a mirror included).
+    let uv = UvMap::Sphere(ObjectMap::new(&full));
+    Ok(Placed { shape: Shape::Sphere(s), inside_out, uv, params: &["center", "radius", "to_world", "flip_normals"] })
 }
