@@ -1,5 +1,6 @@
 //! Reading images as linear RGB: OpenEXR and Radiance HDR as stored, 8- and 16-bit formats (PNG, JPEG,
-//! BMP, TGA) decoded from sRGB, as Mitsuba 3's `Bitmap` converts them to linear floats.
+//! BMP, TGA) decoded from sRGB, as Mitsuba 3's `Bitmap` converts them to linear floats. [`read_texels`]
+//! reads them for textures: grey images as one channel, and 8- and 16-bit values optionally left raw.
 
 use crate::color::Rgb;
 use std::io::Read;
@@ -35,25 +36,78 @@ pub fn srgb_to_linear(c: f32) -> f32 {
     }
 }
 
-/// Reads the image at `path`; the message says why it could not be read.
-pub fn read(path: &Path) -> Result<Bitmap, String> {
+/// An image as a texture stores it: one channel (grey images, as Mitsuba's `Y` format) or three, alpha
+/// dropped, rows top to bottom.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Texels {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// Channels per pixel: 1 or 3.
+    pub channels: usize,
+    /// `width * height * channels` values, row-major from the top-left corner.
+    pub data: Vec<f32>,
+}
+
+/// Reads the image at `path` for a texture: grey 8- and 16-bit images (with or without alpha) as one
+/// channel, everything else as RGB; 8- and 16-bit values decoded from sRGB unless `raw` (Mitsuba's
+/// `raw`, which keeps the stored values); OpenEXR and HDR as stored.
+pub fn read_texels(path: &Path, raw: bool) -> Result<Texels, String> {
+    let format = detect(path)?;
+    let Some(format) = format else {
+        let b = read_exr(path)?;
+        let data = b.pixels.iter().flat_map(|p| p.to_array()).collect();
+        return Ok(Texels { width: b.width, height: b.height, channels: 3, data });
+    };
+    let decoded = decode(path, format)?;
+    let float = matches!(decoded, image::DynamicImage::ImageRgb32F(_) | image::DynamicImage::ImageRgba32F(_));
+    let grey = matches!(
+        decoded,
+        image::DynamicImage::ImageLuma8(_)
+            | image::DynamicImage::ImageLumaA8(_)
+            | image::DynamicImage::ImageLuma16(_)
+            | image::DynamicImage::ImageLumaA16(_)
+    );
+    let (width, height) = (decoded.width(), decoded.height());
+    let (channels, mut data) =
+        if grey { (1, decoded.to_luma32f().into_raw()) } else { (3, decoded.to_rgb32f().into_raw()) };
+    if !(float || raw) {
+        data.iter_mut().for_each(|c| *c = srgb_to_linear(*c));
+    }
+    if width == 0 || height == 0 {
+        return Err(format!("image \"{}\" is empty", path.display()));
+    }
+    Ok(Texels { width, height, channels, data })
+}
+
+/// The format of the image at `path` by its first bytes (TGA by its extension), `None` for OpenEXR.
+fn detect(path: &Path) -> Result<Option<image::ImageFormat>, String> {
     let shown = path.display();
     let mut head = Vec::new();
     std::fs::File::open(path)
         .and_then(|f| f.take(64).read_to_end(&mut head))
         .map_err(|e| format!("cannot read image \"{shown}\": {e}"))?;
-    let bitmap = if head.starts_with(&[0x76, 0x2f, 0x31, 0x01]) {
-        read_exr(path)?
-    } else {
-        // TGA has no signature: it is known by its extension, as Mitsuba knows it.
-        let by_name = image::ImageFormat::from_path(path).ok().filter(|f| *f == image::ImageFormat::Tga);
-        let format = image::guess_format(&head).ok().or(by_name).ok_or_else(|| {
-            format!("\"{shown}\" is not an image of a known format (OpenEXR, HDR, PNG, JPEG, BMP, TGA)")
-        })?;
-        read_other(path, format)?
+    if head.starts_with(&[0x76, 0x2f, 0x31, 0x01]) {
+        return Ok(None);
+    }
+    // TGA has no signature: it is known by its extension, as Mitsuba knows it.
+    let by_name = image::ImageFormat::from_path(path).ok().filter(|f| *f == image::ImageFormat::Tga);
+    let format = image::guess_format(&head)
+        .ok()
+        .or(by_name)
+        .ok_or_else(|| format!("\"{shown}\" is not an image of a known format (OpenEXR, HDR, PNG, JPEG, BMP, TGA)"))?;
+    Ok(Some(format))
+}
+
+/// Reads the image at `path`; the message says why it could not be read.
+pub fn read(path: &Path) -> Result<Bitmap, String> {
+    let bitmap = match detect(path)? {
+        None => read_exr(path)?,
+        Some(format) => read_other(path, format)?,
     };
     if bitmap.width == 0 || bitmap.height == 0 {
-        return Err(format!("image \"{shown}\" is empty"));
+        return Err(format!("image \"{}\" is empty", path.display()));
     }
     Ok(bitmap)
 }
@@ -81,7 +135,8 @@ fn read_exr(path: &Path) -> Result<Bitmap, String> {
     Ok(Bitmap { width: width as u32, height: height as u32, pixels })
 }
 
-fn read_other(path: &Path, format: image::ImageFormat) -> Result<Bitmap, String> {
+/// Decodes a PNG, JPEG, BMP, TGA or HDR image, its claimed size checked before decoding.
+fn decode(path: &Path, format: image::ImageFormat) -> Result<image::DynamicImage, String> {
     let shown = path.display();
     let mut reader = image::ImageReader::open(path).map_err(|e| format!("cannot read image \"{shown}\": {e}"))?;
     reader.set_format(format);
@@ -90,8 +145,11 @@ fn read_other(path: &Path, format: image::ImageFormat) -> Result<Bitmap, String>
     if (w as u64) * (h as u64) > MAX_PIXELS {
         return Err(format!("image \"{shown}\" claims {w}x{h} pixels, more than {MAX_PIXELS}"));
     }
-    let decoded =
-        image::DynamicImage::from_decoder(decoder).map_err(|e| format!("cannot decode image \"{shown}\": {e}"))?;
+    image::DynamicImage::from_decoder(decoder).map_err(|e| format!("cannot decode image \"{shown}\": {e}"))
+}
+
+fn read_other(path: &Path, format: image::ImageFormat) -> Result<Bitmap, String> {
+    let decoded = decode(path, format)?;
     let linear = matches!(decoded, image::DynamicImage::ImageRgb32F(_) | image::DynamicImage::ImageRgba32F(_));
     let rgb = decoded.to_rgb32f();
     let pixels = rgb

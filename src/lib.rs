@@ -29,3 +29,4 @@ pub mod sampling;
 pub mod scene;
 pub mod skip;
 pub mod special;
+pub mod texture;

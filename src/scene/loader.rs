@@ -85,6 +85,23 @@ pub fn load_scene_str(xml: &str, virtual_path: &Path, defines: &[(String, String
     load(xml.to_string(), virtual_path, defines)
 }
 
+/// The top-level `<texture>`s of a scene document (its id, if any, with each), read as a scene reads
+/// them, without building the rest of the scene: for tools and tests of textures, which no plugin
+/// evaluates yet.
+pub fn load_textures_str(
+    xml: &str,
+    virtual_path: &Path,
+    defines: &[(String, String)],
+) -> Result<Vec<(Option<String>, Arc<dyn crate::texture::Texture>)>> {
+    let arenas = Arenas::new();
+    let (ctx, root) = Ctx::read(&arenas, xml.to_string(), virtual_path, defines)?;
+    let mut out = Vec::new();
+    for c in ctx.children(root).into_iter().filter(|c| c.has_tag_name("texture")) {
+        out.push((ctx.attr(c, "id")?, super::texture::build_texture(&ctx, Obj { node: c, at: c })?));
+    }
+    Ok(out)
+}
+
 fn load(text: String, path: &Path, defines: &[(String, String)]) -> Result<SceneDesc> {
     let arenas = Arenas::new();
     let (ctx, root) = Ctx::read(&arenas, text, path, defines)?;
@@ -121,6 +138,10 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
             "bsdf" => {
                 b.bsdf_index(obj)?;
             }
+            // Built (and checked) now, and by every reference through the same element.
+            "texture" => {
+                super::texture::build_texture(ctx, obj)?;
+            }
             "emitter" if ctx.attr(c, "type")?.as_deref() == Some("area") => area_declarations.push(c),
             "emitter" => {
                 let e = emitter(ctx, obj)?;
@@ -136,7 +157,7 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
             other => {
                 return Err(ctx.err(
                     c,
-                    format!("unsupported tag <{other}> in <scene>; expected default, shape, bsdf, emitter, sensor or integrator"),
+                    format!("unsupported tag <{other}> in <scene>; expected default, shape, bsdf, texture, emitter, sensor or integrator"),
                 ))
             }
         }

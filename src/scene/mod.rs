@@ -19,10 +19,11 @@ pub mod render_scene;
 mod sensor;
 mod serialized;
 mod shapes;
+pub(crate) mod texture;
 mod transform;
 mod values;
 pub(crate) mod xml;
 
 pub(crate) use error::Result;
 pub use error::SceneError;
-pub use loader::{load_scene, load_scene_str};
+pub use loader::{load_scene, load_scene_str, load_textures_str};

@@ -2,13 +2,16 @@
 
 use super::desc::Rgb;
 use super::error::Result;
+use super::texture::build_texture;
 use super::transform::parse_transform;
 use super::values::{parse_bool, parse_f32, parse_int, parse_list};
 use super::xml::Ctx;
 use crate::color::{spectrum_to_srgb, SpectrumKind};
+use crate::texture::{Texture, Textured};
 use glam::{DMat4, Vec3};
 use roxmltree::Node;
 use std::cell::Cell;
+use std::sync::Arc;
 
 const PROPERTY_TAGS: &[&str] =
     &["float", "integer", "boolean", "string", "rgb", "spectrum", "point", "vector", "transform"];
@@ -200,6 +203,74 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
             return Err(self.ctx.attr_err(n, "value", format!("`{name}` must be {range} in every channel, found {c}")));
         }
         Ok(c)
+    }
+
+    /// A colour that may be a texture (Mitsuba's `props.texture`): a nested `<texture name=...>` or a
+    /// `<ref name=... id=...>` to one, else a constant read as [`Props::color`] reads it.
+    pub fn texture_color(
+        &self,
+        name: &str,
+        default: Rgb,
+        ok: impl Fn(f32) -> bool,
+        range: &str,
+    ) -> Result<Textured<Rgb>> {
+        match self.texture(name)? {
+            Some(t) => Ok(Textured::Texture(t)),
+            None => Ok(Textured::Constant(self.color(name, default, ok, range)?)),
+        }
+    }
+
+    /// A float that may be a texture: as [`Props::texture_color`], the constant read as
+    /// [`Props::float_in`] reads it; a texture with no float value is refused.
+    // For the BSDFs' float parameters (roughness, weights), none of which takes a texture yet.
+    #[allow(dead_code)]
+    pub fn texture_float(
+        &self,
+        name: &str,
+        default: f32,
+        ok: impl Fn(f32) -> bool,
+        range: &str,
+    ) -> Result<Textured<f32>> {
+        match self.texture(name)? {
+            Some(t) => Ok(Textured::Texture(t)),
+            None => Ok(Textured::Constant(self.float_in(name, default, ok, range)?)),
+        }
+        .and_then(|t| match &t {
+            Textured::Texture(tex) => match tex.float_refusal() {
+                Some(why) => Err(self.ctx.err(self.texture_at(name).unwrap_or(self.node), format!("`{name}`: {why}"))),
+                None => Ok(t),
+            },
+            Textured::Constant(_) => Ok(t),
+        })
+    }
+
+    /// The texture object called `name` (a nested `<texture>` or a `<ref>` to one), built, if any.
+    fn texture(&self, name: &str) -> Result<Option<Arc<dyn Texture>>> {
+        let mut found = None;
+        for (o, used) in &self.objects {
+            if o.node.tag_name().name() != "texture" || self.ctx.attr(o.at, "name")?.as_deref() != Some(name) {
+                continue;
+            }
+            if found.is_some() {
+                return Err(self.ctx.err(o.at, format!("`{name}` is given twice")));
+            }
+            used.set(true);
+            found = Some(*o);
+        }
+        let Some(o) = found else { return Ok(None) };
+        if let Some((_, n, _)) = self.props.iter().find(|(n, _, _)| n == name) {
+            return Err(self.ctx.attr_err(*n, "name", format!("`{name}` is given twice: as a value and as a texture")));
+        }
+        build_texture(self.ctx, o).map(Some)
+    }
+
+    /// Where the texture called `name` is given.
+    #[allow(dead_code)]
+    fn texture_at(&self, name: &str) -> Option<Node<'a, 'i>> {
+        self.objects
+            .iter()
+            .find(|(o, _)| o.node.has_tag_name("texture") && o.at.attribute("name") == Some(name))
+            .map(|(o, _)| o.at)
     }
 
     /// A `<spectrum>` as Mitsuba 3 reads it in RGB mode: one value (grey), `wavelength:value` pairs, or the

@@ -71,6 +71,8 @@ pub(crate) struct Ctx<'a, 'i> {
     /// Children of every element, with `<include>`s expanded.
     children: HashMap<Key, Vec<Node<'a, 'i>>>,
     stack: RefCell<Vec<Key>>,
+    /// The scene's textures and decoded images, each built once.
+    pub textures: super::texture::TextureCache,
 }
 
 /// Pops the nesting stack when an object has been built.
@@ -117,6 +119,7 @@ impl<'a> Ctx<'a, 'a> {
             ids: HashMap::new(),
             children: HashMap::new(),
             stack: RefCell::new(Vec::new()),
+            textures: Default::default(),
         };
         let root = ctx.parse(text, path)?;
         if root.tag_name().name() != "scene" {
