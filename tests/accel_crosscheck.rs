@@ -160,8 +160,9 @@ fn dragon() {
     run("dragon", &common::mesh_geometry("dragon.obj"), DRAGON_BRUTE, DRAGON_EMBREE, 3000);
 }
 
-/// Mitsuba `cylinder`s as the loader tessellates them (open tubes, tilted, thin and wide) beside a sphere;
-/// brute force is O(n) per ray on their 300k triangles, so it sees a subset.
+/// Mitsuba `cylinder`s as the loader tessellates them (open tubes, tilted, thin and wide) beside spheres, a
+/// disk, a cube and a mirrored rectangle, each with Mitsuba's parameterisation (texture coordinates and
+/// `dp_du` are compared too); brute force is O(n) per ray on their 300k triangles, so it sees a subset.
 #[test]
 fn cylinders() {
     let xml = r#"<scene version="3.0.0"><sensor type="perspective"/>
@@ -171,9 +172,32 @@ fn cylinders() {
         <shape type="cylinder"><transform name="to_world"><scale x="2" y="0.5"/><rotate x="1" angle="40"/></transform></shape>
         <shape type="sphere"><point name="center" value="0, 0, 0.5"/><float name="radius" value="0.4"/></shape>
     </scene>"#;
-    let desc = caustic::scene::load_scene_str(xml, std::path::Path::new("cylinders.xml"), &[]).expect("scene loads");
-    let g = Geometry::new(desc.shapes.into_iter().map(|s| s.shape).collect());
-    run("cylinders", &g, 1_000, 60_000, 4000);
+    run("cylinders", &with_uv_maps(xml), 1_000, 60_000, 4000);
+}
+
+/// The shapes of a scene file with each one's Mitsuba parameterisation, so that the backends are compared
+/// on texture coordinates and `dp_du` too.
+fn with_uv_maps(xml: &str) -> Geometry {
+    let desc = caustic::scene::load_scene_str(xml, std::path::Path::new("shapes.xml"), &[]).expect("scene loads");
+    let uv_maps = desc.shapes.iter().map(|s| s.uv).collect();
+    Geometry { uv_maps, ..Geometry::new(desc.shapes.into_iter().map(|s| s.shape).collect()) }
+}
+
+/// Every parameterisation: rotated and mirrored spheres, a disk (a fan here), a cube (four vertices a
+/// face), a short cylinder, a mirrored rectangle and a mesh file with texture coordinates.
+#[test]
+fn parameterised_shapes() {
+    let xml = r#"<scene version="3.0.0"><sensor type="perspective"/>
+        <shape type="sphere"><transform name="to_world"><scale value="0.6"/><rotate x="1" y="2" angle="50"/><translate x="-1.5" y="1"/></transform></shape>
+        <shape type="sphere"><transform name="to_world"><scale x="-0.5" y="0.5" z="0.5"/><translate x="0.2" y="-0.3" z="0.4"/></transform></shape>
+        <shape type="disk"><transform name="to_world"><rotate y="1" angle="70"/><translate x="1.5" y="-1"/></transform></shape>
+        <shape type="cube"><transform name="to_world"><scale x="0.3" y="0.2" z="0.4"/><rotate z="1" angle="20"/><translate x="-1.5" y="-1.2"/></transform></shape>
+        <shape type="cylinder"><point name="p0" value="1, 1, -0.5"/><point name="p1" value="1.5, 1.5, 0.5"/><float name="radius" value="0.4"/></shape>
+        <shape type="rectangle"><transform name="to_world"><scale x="-0.5" y="0.8"/><rotate x="1" angle="30"/><translate y="1.6"/></transform></shape>
+        <shape type="ply"><string name="filename" value="tests/scenes/include/meshes/icosphere_ascii.ply"/><transform name="to_world"><scale value="0.4"/><translate x="0.3" y="-1.5"/></transform></shape>
+    </scene>"#;
+    let xml = xml.replace("tests/", &format!("{}/tests/", env!("CARGO_MANIFEST_DIR")));
+    run("parameterised shapes", &with_uv_maps(&xml), 40_000, 60_000, 5000);
 }
 
 #[test]
@@ -193,7 +217,8 @@ fn as_flat(placed: &[caustic::geometry::PlacedShape], h: Hit) -> Hit {
 /// On every backend, the instanced scene and its flattened twin (the same shapes mapped into world space
 /// one by one) give the same closest hits (t, primitive, surface coordinates), occlusion and surface points
 /// (position, and normals parallel; for a mirroring instance the instanced normal is the inverse
-/// transpose's, which keeps outward normals outward, where the flattened mesh's winding turns them in).
+/// transpose's, which keeps outward normals outward, where the flattened mesh's winding turns them in;
+/// texture coordinates, and `dp_du` on spheres and quads).
 #[test]
 fn instances_match_their_flattened_twin() {
     let g = instanced(4100, true);
@@ -226,7 +251,15 @@ fn instances_match_their_flattened_twin() {
                     let is_sphere = matches!(g.shapes[x.shape as usize], caustic::geometry::Shape::Sphere(_));
                     // Winding normals flip under a mirror; the instance's inverse transpose does not.
                     let ok_orient = is_sphere || (sa.ng.dot(sb.ng) < 0.0) == mirror;
-                    if !(ok_p && ok_n && ok_side && ok_orient) {
+                    // Texture coordinates come from the group's space; so does dp_du, mapped to the world,
+                    // except on meshes without texture coordinates (coordinate_system of the group-space
+                    // normal there, of the world normal on the copy).
+                    let map = flat.uv_maps.get(y.shape as usize).copied().unwrap_or_default();
+                    let ok_uv = (common::uv_place(map, sa.uv) - common::uv_place(map, sb.uv)).length() <= 1e-3;
+                    let is_mesh = matches!(g.shapes[x.shape as usize], caustic::geometry::Shape::Mesh(_));
+                    let tol = 1e-3 * (sa.dpdu.length() + sb.dpdu.length()) + 1e-6 * scale;
+                    let ok_dpdu = is_mesh || (sa.dpdu - sb.dpdu).length() <= tol;
+                    if !(ok_p && ok_n && ok_side && ok_orient && ok_uv && ok_dpdu) {
                         bad += 1;
                         println!("{backend} surface {ray:?}: {sa:?} vs {sb:?}");
                     }

@@ -16,7 +16,10 @@ use std::path::Path;
 /// A scene of `shapes` (XML) with a camera that is never used.
 fn scene(shapes: &str, dir: &Path) -> caustic::scene::desc::SceneDesc {
     let xml = format!(r#"<scene version="3.0.0"><sensor type="perspective"/>{shapes}</scene>"#);
-    load_scene_str(&xml, &dir.join("uv.xml"), &[]).unwrap_or_else(|e| panic!("{e}"))
+    let mut desc = load_scene_str(&xml, &dir.join("uv.xml"), &[]).unwrap_or_else(|e| panic!("{e}"));
+    // As when a plugin reads a texture: surface points then carry texture coordinates.
+    desc.textured = true;
+    desc
 }
 
 /// Casts `(origin, direction, expected uv, expected direction of dp_du or zero)` on every backend.

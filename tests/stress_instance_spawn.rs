@@ -38,7 +38,7 @@ fn placed(shape: Shape, r: &mut Pcg64) -> Geometry {
         shapes: vec![shape],
         groups: vec![Group { shapes: vec![0] }],
         instances: vec![instance],
-        uv_maps: Vec::new(),
+        ..Geometry::new(Vec::new())
     }
 }
 

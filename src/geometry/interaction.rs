@@ -166,6 +166,7 @@ impl Geometry {
                     .filter(|n| *n != Vec3::ZERO)
                     .unwrap_or(ng);
                 let t = match map {
+                    _ if !self.with_uv => UvHit::NONE,
                     UvMap::Disk(o) => disk_uv(&o, p),
                     UvMap::Cylinder(o) => cylinder_uv(&o, p),
                     UvMap::Swapped => {
@@ -189,6 +190,7 @@ impl Geometry {
                 // Re-projection error (pbrt-v4 equation 6.24) plus the rounding of the centre offset.
                 let p_err = gamma(5) * (s.radius * n).abs() + gamma(1) * p.abs();
                 let t = match map {
+                    _ if !self.with_uv => UvHit::NONE,
                     UvMap::Sphere(o) => sphere_uv(&o, n),
                     // A sphere placed without a map: its object space is its own frame.
                     _ => sphere_uv(
@@ -208,6 +210,7 @@ impl Geometry {
                     gamma(4) * (q.origin.abs() + (u * q.edge_u).abs() + (v * q.edge_v).abs()) + Vec3::splat(test_err);
                 let ng = q.normal().normalize_or_zero();
                 let t = match map {
+                    _ if !self.with_uv => UvHit::NONE,
                     UvMap::Swapped => UvHit { uv: Vec2::new(v, u), dpdu: q.edge_v },
                     _ => UvHit { uv: Vec2::new(u, v), dpdu: q.edge_u },
                 };

@@ -167,12 +167,16 @@ pub struct Geometry {
     /// Per shape, how its texture coordinates are found (indexed like `shapes`; a shape past the end of
     /// the list, as in geometry made without a scene, uses [`UvMap::Primitive`]).
     pub uv_maps: Vec<UvMap>,
+    /// Whether surface points get texture coordinates and `dp_du` (else both are zero): they cost about 2%
+    /// of a render's instructions, so a scene that reads no texture goes without (see
+    /// `SceneDesc::textured`).
+    pub with_uv: bool,
 }
 
 impl Geometry {
     /// World-space shapes without groups or instances, with their primitives' own texture coordinates.
     pub fn new(shapes: Vec<Shape>) -> Self {
-        Self { shapes, groups: Vec::new(), instances: Vec::new(), uv_maps: Vec::new() }
+        Self { shapes, groups: Vec::new(), instances: Vec::new(), uv_maps: Vec::new(), with_uv: true }
     }
 
     /// Indices of the shapes outside every group, in order.

@@ -73,6 +73,11 @@ pub struct UvHit {
     pub dpdu: Vec3,
 }
 
+impl UvHit {
+    /// Zero coordinates and tangent, for geometry that goes without them.
+    pub const NONE: UvHit = UvHit { uv: Vec2::ZERO, dpdu: Vec3::ZERO };
+}
+
 /// Azimuth of `(x, y)` in `[0, 2 pi)`.
 #[inline]
 fn azimuth(x: f32, y: f32) -> f32 {

@@ -83,6 +83,7 @@ pub fn cornell_box(width: u32, height: u32, spp: u32) -> SceneDesc {
         emitters: Vec::new(),
         camera: camera(Vec3::new(0.0, 0.0, 3.9), Vec3::ZERO, 39.3, width, height, spp),
         integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+        textured: false,
     }
 }
 
@@ -99,6 +100,7 @@ pub fn furnace(albedo: f32, emission: f32, width: u32, height: u32) -> SceneDesc
         emitters: Vec::new(),
         camera: camera(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0), 90.0, width, height, 16),
         integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+        textured: false,
     }
 }
 
@@ -125,6 +127,7 @@ pub fn glass_sphere_caustic(width: u32, height: u32, spp: u32) -> SceneDesc {
         emitters: Vec::new(),
         camera: camera(Vec3::new(0.4, 2.6, 2.4), Vec3::new(0.4, 0.0, 0.0), 32.0, width, height, spp),
         integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+        textured: false,
     }
 }
 
@@ -144,5 +147,6 @@ pub fn point_over_plane(h: f32, intensity: Rgb, size: f32) -> SceneDesc {
         emitters: vec![EmitterDesc::new(PointLight { position: Vec3::new(0.0, 0.0, h), intensity })],
         camera: camera(Vec3::new(0.0, -2.0, 2.0), Vec3::ZERO, 60.0, 8, 8, 1),
         integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+        textured: false,
     }
 }

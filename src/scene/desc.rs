@@ -283,4 +283,7 @@ pub struct SceneDesc {
     pub camera: CameraDesc,
     /// The integrator.
     pub integrator: IntegratorDesc,
+    /// Some plugin parameter is a texture: surface points then carry texture coordinates (see
+    /// [`crate::geometry::Geometry::with_uv`]).
+    pub textured: bool,
 }

@@ -85,6 +85,9 @@ pub fn load_scene_str(xml: &str, virtual_path: &Path, defines: &[(String, String
     load(xml.to_string(), virtual_path, defines)
 }
 
+/// A top-level texture and its id, if it has one.
+pub type NamedTexture = (Option<String>, Arc<dyn crate::texture::Texture>);
+
 /// The top-level `<texture>`s of a scene document (its id, if any, with each), read as a scene reads
 /// them, without building the rest of the scene: for tools and tests of textures, which no plugin
 /// evaluates yet.
@@ -92,7 +95,7 @@ pub fn load_textures_str(
     xml: &str,
     virtual_path: &Path,
     defines: &[(String, String)],
-) -> Result<Vec<(Option<String>, Arc<dyn crate::texture::Texture>)>> {
+) -> Result<Vec<NamedTexture>> {
     let arenas = Arenas::new();
     let (ctx, root) = Ctx::read(&arenas, xml.to_string(), virtual_path, defines)?;
     let mut out = Vec::new();
@@ -180,6 +183,7 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
         emitters,
         camera,
         integrator,
+        textured: ctx.textures.read_by_a_parameter(),
     })
 }
 

@@ -261,6 +261,7 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
         if let Some((_, n, _)) = self.props.iter().find(|(n, _, _)| n == name) {
             return Err(self.ctx.attr_err(*n, "name", format!("`{name}` is given twice: as a value and as a texture")));
         }
+        self.ctx.textures.mark_read();
         build_texture(self.ctx, o).map(Some)
     }
 

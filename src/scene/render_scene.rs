@@ -77,6 +77,7 @@ impl RenderScene {
                 .collect(),
             instances: desc.instances.iter().map(|i| i.instance).collect(),
             uv_maps: desc.shapes.iter().map(|s| s.uv).collect(),
+            with_uv: desc.textured,
         };
         let mut hints = *hints;
         if no_skip.contains(SkipKind::BvhQuality) {

@@ -18,9 +18,21 @@ pub(crate) struct TextureCache {
     images: RefCell<HashMap<(PathBuf, bool), Arc<Texels>>>,
     /// Built textures, by element.
     built: RefCell<HashMap<Key, Arc<dyn Texture>>>,
+    /// A plugin parameter is a texture.
+    read: std::cell::Cell<bool>,
 }
 
 impl TextureCache {
+    /// Records that a plugin parameter is a texture.
+    pub fn mark_read(&self) {
+        self.read.set(true);
+    }
+
+    /// Whether a plugin parameter is a texture.
+    pub fn read_by_a_parameter(&self) -> bool {
+        self.read.get()
+    }
+
     /// The texels of the image at `path` (decoded from sRGB unless `raw`), read on first use; an image
     /// with a texel that is not finite is refused with that texel's position.
     pub fn image(&self, path: &Path, raw: bool) -> std::result::Result<Arc<Texels>, String> {

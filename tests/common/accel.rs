@@ -6,7 +6,8 @@
 //! A closest-hit query ([`compare_closest`]) agrees when both miss, or both hit the same primitive (of the
 //! same instance) at the same `t` ([`t_agrees`]: relative [`T_TOL`], or a few ulps of the hit point's
 //! coordinates, in the group's space for an instanced hit: [`t_agrees_on`]) with the same surface coordinates (`u` and `v` within [`UV_TOL`]: barycentrics on meshes, parallelogram coordinates on
-//! quads, 0 on spheres), or hit coincident primitives at the same `t` (a tie: either is the closest hit).
+//! quads, 0 on spheres) and the same texture coordinates and `dp_du` at the surface points they rebuild
+//! ([`texture_coords_agree`]), or hit coincident primitives at the same `t` (a tie: either is the closest hit).
 //! An occlusion query ([`compare_occluded`]) agrees when both give the same answer.
 //!
 //! Any other difference is excused, not counted as a disagreement, when a hit responsible for it lies where
@@ -18,7 +19,7 @@
 use super::rng;
 use caustic::accel::Accel;
 use caustic::geometry::intersect::{ray_quad, ray_sphere, ray_triangle, relative_edge_distance};
-use caustic::geometry::{Aabb, Frame, Geometry, Hit, Quad, Ray, Shape, Sphere, TriangleMesh};
+use caustic::geometry::{Aabb, Frame, Geometry, Hit, Quad, Ray, Shape, Sphere, TriangleMesh, UvMap};
 use caustic::sampling::square_to_uniform_sphere;
 use glam::{Vec2, Vec3};
 use rand::Rng;
@@ -285,7 +286,7 @@ pub fn compare_closest(g: &Geometry, ray: &Ray, t_max: f32, a: Option<Hit>, b: O
                 && x.instance == y.instance
                 && t_agrees_on(g, ray, &x, x.t, y.t) =>
         {
-            if uv_agrees(&x, &y) {
+            if uv_agrees(&x, &y) && texture_coords_agree(g, ray, &x, &y) {
                 Verdict::Agree
             } else {
                 Verdict::Disagree
@@ -295,6 +296,31 @@ pub fn compare_closest(g: &Geometry, ray: &Ray, t_max: f32, a: Option<Hit>, b: O
         _ if a.iter().chain(b.iter()).any(|h| excused_by(g, ray, t_max, h, one_misses)) => Verdict::Excused,
         _ => Verdict::Disagree,
     }
+}
+
+/// Where texture coordinates `uv` put a point on the parameter domain of `map`, continuously (so hits a
+/// rounding apart agree across a seam, at a sphere's poles and at a disk's centre, where `uv` jumps).
+pub fn uv_place(map: UvMap, uv: Vec2) -> Vec3 {
+    let tau = std::f32::consts::TAU;
+    match map {
+        UvMap::Sphere(_) => {
+            let (theta, phi) = (std::f32::consts::PI * uv.y, tau * uv.x);
+            Vec3::new(theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos())
+        }
+        UvMap::Disk(_) => Vec3::new(uv.x * (tau * uv.y).cos(), uv.x * (tau * uv.y).sin(), 0.0),
+        UvMap::Cylinder(_) => Vec3::new((tau * uv.x).cos(), (tau * uv.x).sin(), uv.y),
+        _ => uv.extend(0.0),
+    }
+}
+
+/// The surface points two backends' hits `a` and `b` of the same primitive rebuild have the same texture
+/// coordinates (placed by [`uv_place`], within 1e-3) and the same `dp_du` (within 1e-3 of its length).
+pub fn texture_coords_agree(g: &Geometry, ray: &Ray, a: &Hit, b: &Hit) -> bool {
+    let (sa, sb) = (g.surface_point(ray, a), g.surface_point(ray, b));
+    let map = g.uv_maps.get(a.shape as usize).copied().unwrap_or_default();
+    let near = (uv_place(map, sa.uv) - uv_place(map, sb.uv)).length() <= 1e-3;
+    let tol = 1e-3 * (sa.dpdu.length() + sb.dpdu.length()) + 1e-6 * (1.0 + sa.p.abs().max_element());
+    near && (sa.dpdu - sb.dpdu).length() <= tol
 }
 
 /// Compares the occlusion answers `oa` of `a` and `ob` of `b` up to `t_max`; a mismatch is excused when

@@ -3,8 +3,8 @@
 
 use super::accel::{load_mesh, point_in, random_dir};
 use super::rng;
-use caustic::geometry::{Geometry, Group, Instance, PlacedShape, Quad, Shape, Sphere, TriangleMesh};
-use glam::{DMat4, DVec3, Vec3};
+use caustic::geometry::{Geometry, Group, Instance, ObjectMap, PlacedShape, Quad, Shape, Sphere, TriangleMesh, UvMap};
+use glam::{DMat4, DVec3, Mat4, Vec3};
 use rand::Rng;
 use rand_pcg::Pcg64;
 
@@ -51,14 +51,29 @@ pub fn instanced(seed: u64, similar_spheres: bool) -> Geometry {
         let m = random_map(&mut r, similar_spheres, false);
         instances.push(Instance::new(1, &m).expect("invertible"));
     }
-    Geometry { shapes, groups, instances, uv_maps: Vec::new() }
+    Geometry { shapes, groups, instances, ..Geometry::new(Vec::new()) }
 }
 
 /// The world-space copy of every placed shape of `g`, in the order of [`Geometry::placed`] (so shape `k`
-/// of the copy is placed shape `k`). Panics on a sphere whose instance does not map it to a sphere.
+/// of the copy is placed shape `k`). Panics on a sphere whose instance does not map it to a sphere. An
+/// instanced sphere's texture coordinates come from its group's space, so its copy gets the object space
+/// of the instance's map (the instances of `g` carry no other parameterisation).
 pub fn flattened(g: &Geometry) -> Geometry {
-    let shapes = g.placed().into_iter().map(|p| flatten(g, p)).collect();
-    Geometry::new(shapes)
+    let placed = g.placed();
+    let shapes = placed.iter().map(|&p| flatten(g, p)).collect();
+    let uv_maps = placed
+        .iter()
+        .map(|p| match (&g.shapes[p.shape as usize], g.instances.get(p.instance as usize)) {
+            (Shape::Sphere(s), Some(inst)) => {
+                let to_world = Mat4::from(inst.to_world).as_dmat4()
+                    * DMat4::from_translation(s.center.as_dvec3())
+                    * DMat4::from_scale(DVec3::splat(s.radius as f64));
+                UvMap::Sphere(ObjectMap::new(&to_world))
+            }
+            _ => g.uv_maps.get(p.shape as usize).copied().unwrap_or_default(),
+        })
+        .collect();
+    Geometry { uv_maps, ..Geometry::new(shapes) }
 }
 
 fn flatten(g: &Geometry, p: PlacedShape) -> Shape {
