@@ -208,6 +208,19 @@ fn mesh_files_carry_their_texture_coordinates() {
     );
     let bare_flipped = r#"<shape type="obj"><string name="filename" value="bare.obj"/><boolean name="flip_normals" value="true"/></shape>"#;
     check_in(bare_flipped, &dir, &[(q, DOWN, Vec2::new(0.4, 0.2), Vec3::ZERO)]);
+    // Texture coordinates on some face vertices only, and a `vt` line with one number: refused.
+    let partial = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\nf 1 3 4\n";
+    std::fs::write(dir.join("partial.obj"), partial).expect("write obj");
+    std::fs::write(dir.join("short_vt.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0.5\nf 1 2 3\n").expect("write obj");
+    for (file, want) in
+        [("partial.obj", "some face vertices but not for others"), ("short_vt.obj", "`vt` needs two numbers")]
+    {
+        let xml = format!(
+            r#"<scene version="3.0.0"><sensor type="perspective"/><shape type="obj"><string name="filename" value="{file}"/></shape></scene>"#
+        );
+        let e = load_scene_str(&xml, &dir.join("uv.xml"), &[]).expect_err("refused").to_string();
+        assert!(e.contains(want), "{file}: {e}");
+    }
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -128,17 +128,20 @@ impl Geometry {
     /// the normals by the inverse transpose (as Mitsuba's `instance` does, so a mirroring instance keeps
     /// outward normals outward).
     pub fn surface_point_with(&self, ray: &Ray, hit: &Hit, test_err: f32) -> SurfacePoint {
-        let (l, UvHit { uv, dpdu }) = match self.instances.get(hit.instance as usize) {
-            None => self.local_surface(ray, hit, test_err),
+        let (p, p_err, ng, ns, uv, dpdu) = match self.instances.get(hit.instance as usize) {
+            None => {
+                let (p, p_err, ng, ns) = self.local_surface(ray, hit, test_err);
+                let t = if self.with_uv { self.local_uv(hit, p, ng) } else { UvHit::NONE };
+                (p, p_err, ng, ns, t.uv, t.dpdu)
+            }
             Some(inst) => {
-                let (l, t) = self.local_surface(&inst.ray_to_local(ray), hit, test_err);
-                let (p, p_err) = inst.point_to_world(l.p, l.p_err);
-                let ng = inst.normal_to_world(l.ng).normalize_or_zero();
-                let ns = inst.normal_to_world(l.ns).normalize_or_zero();
-                (Local { p, p_err, ng, ns }, UvHit { uv: t.uv, dpdu: inst.vector_to_world(t.dpdu) })
+                let (p, p_err, ng, ns) = self.local_surface(&inst.ray_to_local(ray), hit, test_err);
+                let t = if self.with_uv { self.local_uv(hit, p, ng) } else { UvHit::NONE };
+                let (p, p_err) = inst.point_to_world(p, p_err);
+                let ng = inst.normal_to_world(ng).normalize_or_zero();
+                (p, p_err, ng, inst.normal_to_world(ns).normalize_or_zero(), t.uv, inst.vector_to_world(t.dpdu))
             }
         };
-        let Local { p, p_err, ng, ns } = l;
         let ng = if ng == Vec3::ZERO { -ray.d.normalize_or_zero() } else { ng };
         let ns = if ns == Vec3::ZERO { ng } else { ns };
         let ns = if ns.dot(ng) < 0.0 { -ns } else { ns };
@@ -146,9 +149,8 @@ impl Geometry {
     }
 
     /// Position, error bound, geometric and shading normals of `hit` in its shape's own space (`ray` is
-    /// in that space too), with its texture coordinates and `u` tangent there.
-    fn local_surface(&self, ray: &Ray, hit: &Hit, test_err: f32) -> (Local, UvHit) {
-        let map = self.uv_maps.get(hit.shape as usize).copied().unwrap_or_default();
+    /// in that space too).
+    fn local_surface(&self, ray: &Ray, hit: &Hit, test_err: f32) -> (Vec3, Vec3, Vec3, Vec3) {
         match &self.shapes[hit.shape as usize] {
             Shape::Mesh(m) => {
                 let [a, b, c] = m.triangle(hit.prim);
@@ -158,28 +160,16 @@ impl Geometry {
                 // pbrt-v4 equation 6.23, and the error of Embree's own test (see `foreign_test_error`).
                 let p_err = gamma(7) * ((b0 * a).abs() + (b1 * b).abs() + (b2 * c).abs()) + Vec3::splat(test_err);
                 let ng = (b - a).cross(c - a).normalize_or_zero();
-                let [ia, ib, ic] = m.indices[hit.prim as usize];
                 let ns = m
                     .normals
                     .as_ref()
-                    .map(|n| (b0 * n[ia as usize] + b1 * n[ib as usize] + b2 * n[ic as usize]).normalize_or_zero())
+                    .map(|n| {
+                        let [ia, ib, ic] = m.indices[hit.prim as usize];
+                        (b0 * n[ia as usize] + b1 * n[ib as usize] + b2 * n[ic as usize]).normalize_or_zero()
+                    })
                     .filter(|n| *n != Vec3::ZERO)
                     .unwrap_or(ng);
-                let t = match map {
-                    _ if !self.with_uv => UvHit::NONE,
-                    UvMap::Disk(o) => disk_uv(&o, p),
-                    UvMap::Cylinder(o) => cylinder_uv(&o, p),
-                    UvMap::Swapped => {
-                        // Mitsuba's triangle is (a, c, b): its barycentrics and face normal are swapped ours.
-                        let tex = m.uvs.as_ref().map(|t| [t[ia as usize], t[ic as usize], t[ib as usize]]);
-                        triangle_uv([a, c, b], tex, b2, b1, -ng)
-                    }
-                    _ => {
-                        let tex = m.uvs.as_ref().map(|t| [t[ia as usize], t[ib as usize], t[ic as usize]]);
-                        triangle_uv([a, b, c], tex, b1, b2, ng)
-                    }
-                };
-                (Local { p, p_err, ng, ns }, t)
+                (p, p_err, ng, ns)
             }
             Shape::Sphere(s) => {
                 let hit_p = ray.at(hit.t);
@@ -189,19 +179,7 @@ impl Geometry {
                 let p = s.center + s.radius * n;
                 // Re-projection error (pbrt-v4 equation 6.24) plus the rounding of the centre offset.
                 let p_err = gamma(5) * (s.radius * n).abs() + gamma(1) * p.abs();
-                let t = match map {
-                    _ if !self.with_uv => UvHit::NONE,
-                    UvMap::Sphere(o) => sphere_uv(&o, n),
-                    // A sphere placed without a map: its object space is its own frame.
-                    _ => sphere_uv(
-                        &ObjectMap {
-                            to_object: Affine3A::IDENTITY,
-                            to_shape: Mat3::from_diagonal(Vec3::splat(s.radius)),
-                        },
-                        n,
-                    ),
-                };
-                (Local { p, p_err, ng: n, ns: n }, t)
+                (p, p_err, n, n)
             }
             Shape::Quad(q) => {
                 let (u, v) = (hit.u, hit.v);
@@ -209,23 +187,49 @@ impl Geometry {
                 let p_err =
                     gamma(4) * (q.origin.abs() + (u * q.edge_u).abs() + (v * q.edge_v).abs()) + Vec3::splat(test_err);
                 let ng = q.normal().normalize_or_zero();
-                let t = match map {
-                    _ if !self.with_uv => UvHit::NONE,
-                    UvMap::Swapped => UvHit { uv: Vec2::new(v, u), dpdu: q.edge_v },
-                    _ => UvHit { uv: Vec2::new(u, v), dpdu: q.edge_u },
-                };
-                (Local { p, p_err, ng, ns: ng }, t)
+                (p, p_err, ng, ng)
             }
         }
     }
-}
 
-/// A surface point in its shape's space, before the instance's map.
-struct Local {
-    p: Vec3,
-    p_err: Vec3,
-    ng: Vec3,
-    ns: Vec3,
+    /// Texture coordinates and `u` tangent of `hit` in its shape's own space, `p` and `ng` being the
+    /// point and geometric normal [`Geometry::local_surface`] rebuilt (outwards for a sphere).
+    fn local_uv(&self, hit: &Hit, p: Vec3, ng: Vec3) -> UvHit {
+        let map = self.uv_maps.get(hit.shape as usize).copied().unwrap_or_default();
+        match &self.shapes[hit.shape as usize] {
+            Shape::Mesh(m) => match map {
+                UvMap::Disk(o) => disk_uv(&o, p),
+                UvMap::Cylinder(o) => cylinder_uv(&o, p),
+                _ => {
+                    let [a, b, c] = m.triangle(hit.prim);
+                    let [ia, ib, ic] = m.indices[hit.prim as usize].map(|i| i as usize);
+                    if map == UvMap::Swapped {
+                        // Mitsuba's triangle is (a, c, b): its barycentrics and face normal are ours swapped.
+                        let tex = m.uvs.as_ref().map(|t| [t[ia], t[ic], t[ib]]);
+                        triangle_uv([a, c, b], tex, hit.v, hit.u, -ng)
+                    } else {
+                        let tex = m.uvs.as_ref().map(|t| [t[ia], t[ib], t[ic]]);
+                        triangle_uv([a, b, c], tex, hit.u, hit.v, ng)
+                    }
+                }
+            },
+            Shape::Sphere(s) => match map {
+                UvMap::Sphere(o) => sphere_uv(&o, ng),
+                // A sphere placed without a map: its object space is its own frame.
+                _ => {
+                    let own = ObjectMap {
+                        to_object: Affine3A::IDENTITY,
+                        to_shape: Mat3::from_diagonal(Vec3::splat(s.radius)),
+                    };
+                    sphere_uv(&own, ng)
+                }
+            },
+            Shape::Quad(q) => match map {
+                UvMap::Swapped => UvHit { uv: Vec2::new(hit.v, hit.u), dpdu: q.edge_v },
+                _ => UvHit { uv: Vec2::new(hit.u, hit.v), dpdu: q.edge_u },
+            },
+        }
+    }
 }
 
 #[cfg(test)]

@@ -91,11 +91,7 @@ pub type NamedTexture = (Option<String>, Arc<dyn crate::texture::Texture>);
 /// The top-level `<texture>`s of a scene document (its id, if any, with each), read as a scene reads
 /// them, without building the rest of the scene: for tools and tests of textures, which no plugin
 /// evaluates yet.
-pub fn load_textures_str(
-    xml: &str,
-    virtual_path: &Path,
-    defines: &[(String, String)],
-) -> Result<Vec<NamedTexture>> {
+pub fn load_textures_str(xml: &str, virtual_path: &Path, defines: &[(String, String)]) -> Result<Vec<NamedTexture>> {
     let arenas = Arenas::new();
     let (ctx, root) = Ctx::read(&arenas, xml.to_string(), virtual_path, defines)?;
     let mut out = Vec::new();

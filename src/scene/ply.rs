@@ -272,6 +272,19 @@ mod tests {
     const QUAD: &str = "ply\nformat ascii 1.0\ncomment a unit square\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nproperty float nx\nproperty float ny\nproperty float nz\nproperty float u\nproperty float v\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0 0 0 1 0 0\n1 0 0 0 0 1 1 0\n1 1 0 0 0 1 1 1\n0 1 0 0 0 1 0 1\n4 0 1 2 3\n";
 
     #[test]
+    fn texture_coordinates_come_from_u_and_v() {
+        let m = parse(QUAD.as_bytes()).unwrap();
+        let want = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)].map(|(u, v)| glam::Vec2::new(u, v));
+        assert_eq!(m.uvs.unwrap(), want.to_vec());
+        let st = QUAD
+            .replace("property float u\n", "property float s\n")
+            .replace("property float v\n", "property float t\n");
+        assert_eq!(parse(st.as_bytes()).unwrap().uvs.unwrap(), want.to_vec());
+        let none = QUAD.replace("property float v\n", "property float w\n");
+        assert!(parse(none.as_bytes()).unwrap().uvs.is_none(), "u without v is no texture coordinate");
+    }
+
+    #[test]
     fn ascii_polygons_become_triangle_fans() {
         let m = parse(QUAD.as_bytes()).unwrap();
         assert_eq!(m.positions.len(), 4);

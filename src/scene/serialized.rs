@@ -159,6 +159,11 @@ pub(crate) mod tests {
 
     /// A version-4 file of `shapes`, single precision.
     pub(crate) fn write(shapes: &[Shape]) -> Vec<u8> {
+        write_with_uvs(shapes, None)
+    }
+
+    /// [`write`], every shape with the texture coordinates `uvs` when given.
+    fn write_with_uvs(shapes: &[Shape], uvs: Option<&[Vec2]>) -> Vec<u8> {
         let mut out = Vec::new();
         let mut offsets = Vec::new();
         for (p, n, t) in shapes {
@@ -166,7 +171,8 @@ pub(crate) mod tests {
             out.extend(FORMAT.to_le_bytes());
             out.extend(4u16.to_le_bytes());
             let mut raw = Vec::new();
-            let flags = SINGLE | if n.is_some() { HAS_NORMALS } else { 0 };
+            let flags =
+                SINGLE | if n.is_some() { HAS_NORMALS } else { 0 } | if uvs.is_some() { HAS_TEXCOORDS } else { 0 };
             raw.extend(flags.to_le_bytes());
             raw.extend(b"shape\0");
             raw.extend((p.len() as u64).to_le_bytes());
@@ -175,6 +181,9 @@ pub(crate) mod tests {
                 for c in v.to_array() {
                     raw.extend(c.to_le_bytes());
                 }
+            }
+            for c in uvs.iter().flat_map(|t| t.iter()).flat_map(|t| t.to_array()) {
+                raw.extend(c.to_le_bytes());
             }
             for i in t.iter().flatten() {
                 raw.extend(i.to_le_bytes());
@@ -202,6 +211,15 @@ pub(crate) mod tests {
         assert_eq!(m.indices, vec![[0, 1, 2]]);
         assert_eq!(m.normals.unwrap(), vec![Vec3::Z; 3]);
         assert!(parse(&file, 2).unwrap_err().contains("out of range"));
+    }
+
+    #[test]
+    fn texture_coordinates_are_stored_as_written() {
+        let uvs = [Vec2::new(0.0, 0.25), Vec2::new(1.0, 0.5), Vec2::new(0.5, 1.0)];
+        let m = parse(&write_with_uvs(&[triangle(0.0)], Some(&uvs)), 0).unwrap();
+        assert_eq!(m.uvs.unwrap(), uvs.to_vec());
+        assert_eq!(m.normals.unwrap(), vec![Vec3::Z; 3]);
+        assert!(parse(&write(&[triangle(0.0)]), 0).unwrap().uvs.is_none());
     }
 
     #[test]
