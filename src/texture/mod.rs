@@ -1,5 +1,5 @@
 //! Textures: values that vary over a surface with its texture coordinates (Mitsuba 3's `Texture`), one
-//! file per Mitsuba plugin, registered in [`PLUGINS`].
+//! file per Mitsuba plugin, registered in `PLUGINS`.
 //!
 //! A texture is evaluated at a hit's `uv` ([`crate::geometry::SurfacePoint::uv`]) as RGB
 //! ([`Texture::eval`]) or as one float ([`Texture::eval_1`]), and reports its mean (Mitsuba uses it for
