@@ -4,10 +4,12 @@
 //! re-projection onto spheres) instead of `o + t d`, and carry a conservative bound on their rounding
 //! error. New rays leave along the geometric normal by that bound and are rounded away from the surface
 //! (pbrt-v4, section 6.8.6), so no fixed epsilon is needed at any scene scale. Every backend uses this code.
+//! Texture coordinates and the `u` tangent follow each shape's Mitsuba parameterisation (see [`super::uv`]).
 
 use super::aabb::gamma;
+use super::uv::{cylinder_uv, disk_uv, sphere_uv, triangle_uv, ObjectMap, UvHit, UvMap};
 use super::{Frame, Geometry, Hit, Ray, Shape};
-use glam::Vec3;
+use glam::{Affine3A, Mat3, Vec2, Vec3};
 
 /// A point on a surface.
 #[derive(Clone, Copy, Debug)]
@@ -20,6 +22,11 @@ pub struct SurfacePoint {
     pub ng: Vec3,
     /// Unit shading normal, on the same side as `ng`.
     pub ns: Vec3,
+    /// Texture coordinates (Mitsuba's `si.uv`, by the shape's parameterisation: [`super::UvMap`]).
+    pub uv: Vec2,
+    /// Derivative of the position along `u`, not normalised (Mitsuba's `si.dp_du`, from which its shading
+    /// frame takes its first tangent: `ns`-orthogonalised, `coordinate_system(ns)` where it is zero).
+    pub dpdu: Vec3,
     /// Shape index.
     pub shape: u32,
     /// Primitive index.
@@ -121,19 +128,24 @@ impl Geometry {
     /// the normals by the inverse transpose (as Mitsuba's `instance` does, so a mirroring instance keeps
     /// outward normals outward).
     pub fn surface_point_with(&self, ray: &Ray, hit: &Hit, test_err: f32) -> SurfacePoint {
-        let (p, p_err, ng, ns) = match self.instances.get(hit.instance as usize) {
-            None => self.local_surface(ray, hit, test_err),
+        let (p, p_err, ng, ns, uv, dpdu) = match self.instances.get(hit.instance as usize) {
+            None => {
+                let (p, p_err, ng, ns) = self.local_surface(ray, hit, test_err);
+                let t = if self.with_uv { self.local_uv(hit, p, ng) } else { UvHit::NONE };
+                (p, p_err, ng, ns, t.uv, t.dpdu)
+            }
             Some(inst) => {
                 let (p, p_err, ng, ns) = self.local_surface(&inst.ray_to_local(ray), hit, test_err);
+                let t = if self.with_uv { self.local_uv(hit, p, ng) } else { UvHit::NONE };
                 let (p, p_err) = inst.point_to_world(p, p_err);
                 let ng = inst.normal_to_world(ng).normalize_or_zero();
-                (p, p_err, ng, inst.normal_to_world(ns).normalize_or_zero())
+                (p, p_err, ng, inst.normal_to_world(ns).normalize_or_zero(), t.uv, inst.vector_to_world(t.dpdu))
             }
         };
         let ng = if ng == Vec3::ZERO { -ray.d.normalize_or_zero() } else { ng };
         let ns = if ns == Vec3::ZERO { ng } else { ns };
         let ns = if ns.dot(ng) < 0.0 { -ns } else { ns };
-        SurfacePoint { p, p_err, ng, ns, shape: hit.shape, prim: hit.prim, instance: hit.instance }
+        SurfacePoint { p, p_err, ng, ns, uv, dpdu, shape: hit.shape, prim: hit.prim, instance: hit.instance }
     }
 
     /// Position, error bound, geometric and shading normals of `hit` in its shape's own space (`ray` is
@@ -177,6 +189,45 @@ impl Geometry {
                 let ng = q.normal().normalize_or_zero();
                 (p, p_err, ng, ng)
             }
+        }
+    }
+
+    /// Texture coordinates and `u` tangent of `hit` in its shape's own space, `p` and `ng` being the
+    /// point and geometric normal [`Geometry::local_surface`] rebuilt (outwards for a sphere).
+    fn local_uv(&self, hit: &Hit, p: Vec3, ng: Vec3) -> UvHit {
+        let map = self.uv_maps.get(hit.shape as usize).copied().unwrap_or_default();
+        match &self.shapes[hit.shape as usize] {
+            Shape::Mesh(m) => match map {
+                UvMap::Disk(o) => disk_uv(&o, p),
+                UvMap::Cylinder(o) => cylinder_uv(&o, p),
+                _ => {
+                    let [a, b, c] = m.triangle(hit.prim);
+                    let [ia, ib, ic] = m.indices[hit.prim as usize].map(|i| i as usize);
+                    if map == UvMap::Swapped {
+                        // Mitsuba's triangle is (a, c, b): its barycentrics and face normal are ours swapped.
+                        let tex = m.uvs.as_ref().map(|t| [t[ia], t[ic], t[ib]]);
+                        triangle_uv([a, c, b], tex, hit.v, hit.u, -ng)
+                    } else {
+                        let tex = m.uvs.as_ref().map(|t| [t[ia], t[ib], t[ic]]);
+                        triangle_uv([a, b, c], tex, hit.u, hit.v, ng)
+                    }
+                }
+            },
+            Shape::Sphere(s) => match map {
+                UvMap::Sphere(o) => sphere_uv(&o, ng),
+                // A sphere placed without a map: its object space is its own frame.
+                _ => {
+                    let own = ObjectMap {
+                        to_object: Affine3A::IDENTITY,
+                        to_shape: Mat3::from_diagonal(Vec3::splat(s.radius)),
+                    };
+                    sphere_uv(&own, ng)
+                }
+            },
+            Shape::Quad(q) => match map {
+                UvMap::Swapped => UvHit { uv: Vec2::new(hit.v, hit.u), dpdu: q.edge_v },
+                _ => UvHit { uv: Vec2::new(hit.u, hit.v), dpdu: q.edge_u },
+            },
         }
     }
 }

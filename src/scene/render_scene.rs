@@ -76,6 +76,8 @@ impl RenderScene {
                 .map(|g| Group { shapes: g.shapes.iter().map(|&s| s as u32).collect() })
                 .collect(),
             instances: desc.instances.iter().map(|i| i.instance).collect(),
+            uv_maps: desc.shapes.iter().map(|s| s.uv).collect(),
+            with_uv: desc.textured,
         };
         let mut hints = *hints;
         if no_skip.contains(SkipKind::BvhQuality) {

@@ -1,11 +1,11 @@
 //! Mitsuba's `serialized` meshes: a file of zlib-compressed shapes with a table of their offsets at its end
 //! (the format of Mitsuba 0.6's documentation, versions 3 and 4). Positions, optional vertex normals and
-//! texture coordinates (read, unused until textures are) and vertex colours (skipped), in single or double
-//! precision, with 32- or 64-bit indices.
+//! texture coordinates (stored as they are: Mitsuba 3's `serialized.cpp` has no `flip_tex_coords`) and
+//! vertex colours (skipped), in single or double precision, with 32- or 64-bit indices.
 
 use crate::geometry::TriangleMesh;
 use flate2::read::ZlibDecoder;
-use glam::Vec3;
+use glam::{Vec2, Vec3};
 use std::io::Read;
 use std::path::Path;
 
@@ -96,9 +96,8 @@ fn parse(bytes: &[u8], index: u32) -> Result<TriangleMesh, String> {
         mesh.normals = Some((0..vertices).map(|_| vec3(&mut s)).collect::<Result<_, _>>()?);
     }
     if flags & HAS_TEXCOORDS != 0 {
-        for _ in 0..2 * vertices {
-            real(&mut s)?;
-        }
+        let uv = |s: &mut Stream| -> Result<Vec2, String> { Ok(Vec2::new(real(s)?, real(s)?)) };
+        mesh.uvs = Some((0..vertices).map(|_| uv(&mut s)).collect::<Result<_, _>>()?);
     }
     if flags & HAS_COLORS != 0 {
         for _ in 0..3 * vertices {
@@ -160,6 +159,11 @@ pub(crate) mod tests {
 
     /// A version-4 file of `shapes`, single precision.
     pub(crate) fn write(shapes: &[Shape]) -> Vec<u8> {
+        write_with_uvs(shapes, None)
+    }
+
+    /// [`write`], every shape with the texture coordinates `uvs` when given.
+    fn write_with_uvs(shapes: &[Shape], uvs: Option<&[Vec2]>) -> Vec<u8> {
         let mut out = Vec::new();
         let mut offsets = Vec::new();
         for (p, n, t) in shapes {
@@ -167,7 +171,8 @@ pub(crate) mod tests {
             out.extend(FORMAT.to_le_bytes());
             out.extend(4u16.to_le_bytes());
             let mut raw = Vec::new();
-            let flags = SINGLE | if n.is_some() { HAS_NORMALS } else { 0 };
+            let flags =
+                SINGLE | if n.is_some() { HAS_NORMALS } else { 0 } | if uvs.is_some() { HAS_TEXCOORDS } else { 0 };
             raw.extend(flags.to_le_bytes());
             raw.extend(b"shape\0");
             raw.extend((p.len() as u64).to_le_bytes());
@@ -176,6 +181,9 @@ pub(crate) mod tests {
                 for c in v.to_array() {
                     raw.extend(c.to_le_bytes());
                 }
+            }
+            for c in uvs.iter().flat_map(|t| t.iter()).flat_map(|t| t.to_array()) {
+                raw.extend(c.to_le_bytes());
             }
             for i in t.iter().flatten() {
                 raw.extend(i.to_le_bytes());
@@ -203,6 +211,15 @@ pub(crate) mod tests {
         assert_eq!(m.indices, vec![[0, 1, 2]]);
         assert_eq!(m.normals.unwrap(), vec![Vec3::Z; 3]);
         assert!(parse(&file, 2).unwrap_err().contains("out of range"));
+    }
+
+    #[test]
+    fn texture_coordinates_are_stored_as_written() {
+        let uvs = [Vec2::new(0.0, 0.25), Vec2::new(1.0, 0.5), Vec2::new(0.5, 1.0)];
+        let m = parse(&write_with_uvs(&[triangle(0.0)], Some(&uvs)), 0).unwrap();
+        assert_eq!(m.uvs.unwrap(), uvs.to_vec());
+        assert_eq!(m.normals.unwrap(), vec![Vec3::Z; 3]);
+        assert!(parse(&write(&[triangle(0.0)]), 0).unwrap().uvs.is_none());
     }
 
     #[test]
