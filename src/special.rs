@@ -25,3 +25,81 @@ pub fn ln_gamma(x: f64) -> f64 {
     let t = x + 7.5;
     0.5 * (2.0 * PI).ln() + (x + 0.5) * t.ln() - t + a.ln()
 }
+
+/// Complementary error function (Numerical Recipes' `erfcc`, 6.2: Chebyshev fit, relative error below
+/// 1.2e-7 everywhere).
+pub fn erfc(x: f64) -> f64 {
+    const C: [f64; 10] = [
+        -1.265_512_23,
+        1.000_023_68,
+        0.374_091_96,
+        0.096_784_18,
+        -0.186_288_06,
+        0.278_868_07,
+        -1.135_203_98,
+        1.488_515_87,
+        -0.822_152_23,
+        0.170_872_77,
+    ];
+    let z = x.abs();
+    let t = 1.0 / (1.0 + 0.5 * z);
+    let poly = C.iter().rev().fold(0.0, |acc, &c| acc * t + c);
+    let r = t * (-z * z + poly).exp();
+    if x >= 0.0 {
+        r
+    } else {
+        2.0 - r
+    }
+}
+
+/// The error function: its Maclaurin series below 0.5 (so that small arguments keep their relative
+/// precision), `1 - erfc(x)` above.
+pub fn erf(x: f64) -> f64 {
+    if x.abs() >= 0.5 {
+        return 1.0 - erfc(x);
+    }
+    // erf x = 2 / sqrt(pi) sum_n (-1)^n x^(2n+1) / (n! (2n+1)) (Abramowitz and Stegun 7.1.5).
+    let (x2, mut term, mut sum) = (x * x, x, x);
+    for n in 1..16 {
+        term *= -x2 / n as f64;
+        sum += term / (2 * n + 1) as f64;
+    }
+    2.0 / PI.sqrt() * sum
+}
+
+/// Inverse error function on `(-1, 1)` (Giles 2010, "Approximating the erfinv function": the rational fits
+/// of its single-precision version); `+-inf` at `+-1`, NaN outside.
+pub fn erfinv(y: f64) -> f64 {
+    if !(y.abs() < 1.0) {
+        return if y.abs() == 1.0 { f64::INFINITY.copysign(y) } else { f64::NAN };
+    }
+    let w = -((1.0 - y) * (1.0 + y)).ln();
+    let (w, c) = if w < 5.0 { (w - 2.5, &ERFINV_CENTRAL) } else { (w.sqrt() - 3.0, &ERFINV_TAIL) };
+    y * c.iter().fold(0.0, |acc, &c| acc * w + c)
+}
+
+/// Giles' coefficients for `w < 5`, highest power first.
+const ERFINV_CENTRAL: [f64; 9] = [
+    2.810_226_36e-08,
+    3.432_739_39e-07,
+    -3.523_387_7e-06,
+    -4.391_506_54e-06,
+    2.185_808_7e-04,
+    -1.253_725_03e-03,
+    -4.177_681_64e-03,
+    2.466_407_27e-01,
+    1.501_409_41,
+];
+
+/// Giles' coefficients for `w >= 5`, highest power first.
+const ERFINV_TAIL: [f64; 9] = [
+    -2.002_142_57e-04,
+    1.009_505_58e-04,
+    1.349_343_22e-03,
+    -3.673_428_44e-03,
+    5.739_507_73e-03,
+    -7.622_461_3e-03,
+    9.438_870_47e-03,
+    1.001_674_06,
+    2.832_976_82,
+];

@@ -59,30 +59,8 @@ pub fn render_desc(desc: &SceneDesc, backend: Backend, spp: u32, seed: u64) -> F
     render_range(desc, backend, 0, spp, seed, rayon::current_num_threads())
 }
 
-/// Complementary error function (Numerical Recipes' erfcc, relative error < 1.2e-7).
-pub fn erfc(x: f64) -> f64 {
-    const C: [f64; 10] = [
-        -1.26551223,
-        1.00002368,
-        0.37409196,
-        0.09678418,
-        -0.18628806,
-        0.27886807,
-        -1.13520398,
-        1.48851587,
-        -0.82215223,
-        0.17087277,
-    ];
-    let z = x.abs();
-    let t = 1.0 / (1.0 + 0.5 * z);
-    let poly = C.iter().rev().fold(0.0, |acc, &c| acc * t + c);
-    let r = t * (-z * z + poly).exp();
-    if x >= 0.0 {
-        r
-    } else {
-        2.0 - r
-    }
-}
+/// The library's complementary error function, which [`z_test`] uses.
+pub use caustic::special::erfc;
 
 /// Result of a per-pixel Z-test between two independent renders.
 #[derive(Debug)]
