@@ -21,6 +21,7 @@ mod blend;
 mod dielectric;
 pub mod fresnel;
 mod lambertian;
+pub mod microfacet;
 mod mirror;
 mod oren_nayar;
 mod twosided;
@@ -28,6 +29,7 @@ mod twosided;
 pub use blend::Blend;
 pub use dielectric::{refract, Dielectric};
 pub use lambertian::Lambertian;
+pub use microfacet::{Microfacet, MicrofacetType};
 pub use mirror::{reflect, Mirror};
 pub use oren_nayar::OrenNayar;
 pub use twosided::TwoSided;
@@ -39,7 +41,7 @@ pub struct Lobes(pub u8);
 impl Lobes {
     /// No lobe.
     pub const NONE: Lobes = Lobes(0);
-    /// Non-delta diffuse reflection (Lambertian, Oren-Nayar).
+    /// Diffuse reflection (Lambertian, Oren-Nayar).
     pub const DIFFUSE: Lobes = Lobes(1);
     /// Perfect specular reflection.
     pub const SPECULAR_REFLECTION: Lobes = Lobes(2);
@@ -47,8 +49,17 @@ impl Lobes {
     pub const SPECULAR_TRANSMISSION: Lobes = Lobes(4);
     /// Both Dirac lobes.
     pub const SPECULAR: Lobes = Lobes(6);
+    /// Glossy (non-delta, directional) reflection: microfacet models (`roughconductor`).
+    pub const GLOSSY_REFLECTION: Lobes = Lobes(8);
+    /// Glossy transmission (a rough dielectric's refraction).
+    pub const GLOSSY_TRANSMISSION: Lobes = Lobes(16);
+    /// Both glossy lobes.
+    pub const GLOSSY: Lobes = Lobes(24);
+    /// Every lobe with a density (diffuse and glossy): what light sampling, indirect sampling and the photon
+    /// gather reach; the rest ([`Lobes::SPECULAR`]) are Dirac lobes.
+    pub const NON_DELTA: Lobes = Lobes(25);
     /// Every lobe.
-    pub const ALL: Lobes = Lobes(7);
+    pub const ALL: Lobes = Lobes(31);
 
     /// True when the two sets share a lobe.
     pub fn intersects(self, o: Lobes) -> bool {
@@ -112,9 +123,9 @@ pub trait Bsdf: std::any::Any + Send + Sync + std::fmt::Debug {
     fn pdf(&self, wo: Vec3, wi: Vec3, mask: Lobes) -> f32;
     /// Samples `wi` from the lobes in `mask`; `u_lobe` picks a lobe, `u` the direction.
     fn sample(&self, wo: Vec3, u_lobe: f32, u: Vec2, mask: Lobes, mode: Transport) -> Option<BsdfSample>;
-    /// The diffuse lobes' `f(wo, wi)` when it is one value for every `wi` on `wo`'s side of the surface and
-    /// zero on the other (Lambertian), so that sums over many `wi` (a photon gather) evaluate it once;
-    /// `None` when it varies with `wi`.
+    /// The non-delta lobes' `f(wo, wi)` when it is one value for every `wi` on `wo`'s side of the surface
+    /// and zero on the other (Lambertian), so that sums over many `wi` (a photon gather) evaluate it once;
+    /// `None` when it varies with `wi` (glossy lobes always do).
     fn diffuse_constant(&self, _wo: Vec3) -> Option<Rgb> {
         None
     }
