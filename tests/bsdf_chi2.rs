@@ -2,13 +2,17 @@
 
 mod common;
 
-use caustic::bsdf::{Blend, Bsdf, Dielectric, Lambertian, Lobes, Mirror, OrenNayar, Transport, TwoSided};
+use caustic::bsdf::{
+    Blend, Bsdf, Dielectric, Lambertian, Lobes, Microfacet, MicrofacetType, Mirror, OrenNayar, RoughConductor,
+    Transport, TwoSided,
+};
 use common::chi2::{self, chi2_sf, ln_gamma, run, sidak, Chi2Config};
-use glam::{Vec2, Vec3};
+use glam::{Mat3, Vec2, Vec3};
 use std::sync::Arc;
 
-/// Number of BSDF chi-square tests in this file, for the Sidak correction.
-const N_TESTS: usize = 34;
+/// Number of BSDF chi-square tests in this file, for the Sidak correction: 34 diffuse and blend cases and
+/// 48 rough conductor cases.
+const N_TESTS: usize = 82;
 /// Family-wise significance level.
 const ALPHA: f64 = 0.01;
 
@@ -21,20 +25,36 @@ fn wo_at(deg: f32, below: bool) -> Vec3 {
     Vec3::new(t.sin() * p.cos(), t.sin() * p.sin(), if below { -z } else { z })
 }
 
+/// Runs one case with the default binning (see [`check_with`]).
+fn check(name: &str, bsdf: &dyn Bsdf, wo: Vec3, mask: Lobes, keep_delta: bool) -> f64 {
+    check_with(name, bsdf, wo, mask, keep_delta, Chi2Config::default(), None)
+}
+
 /// Runs one case, prints its p-value and asserts it passes; `keep_delta == false` drops Dirac samples from the
 /// histogram, which then must match the pdf of the non-delta part alone.
-fn check(name: &str, bsdf: &dyn Bsdf, wo: Vec3, mask: Lobes, keep_delta: bool) -> f64 {
+/// histogram and pdf are taken in the coordinates `rotate` (an orthonormal map, which keeps solid angle)
+/// gives, so that a narrow lobe can be moved from the pole, where the bins are thin wedges, to the equator.
+fn check_with(
+    name: &str,
+    bsdf: &dyn Bsdf,
+    wo: Vec3,
+    mask: Lobes,
+    keep_delta: bool,
+    cfg: Chi2Config,
+    rotate: Option<Mat3>,
+) -> f64 {
     // An independent stream per case (FNV-1a of the name and of wo's bits).
     let seed = name
         .bytes()
         .chain(wo.to_array().iter().flat_map(|c| c.to_bits().to_le_bytes()))
         .fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3));
-    let cfg = Chi2Config { seed, ..Chi2Config::default() };
+    let cfg = Chi2Config { seed, ..cfg };
+    let rot = rotate.unwrap_or(Mat3::IDENTITY);
     let mut sample = |u_lobe: f32, u: Vec2| {
         let s = bsdf.sample(wo, u_lobe, u, mask, Transport::Radiance)?;
-        (keep_delta || !s.lobe.intersects(Lobes::SPECULAR)).then_some(s.wi)
+        (keep_delta || !s.lobe.intersects(Lobes::SPECULAR)).then_some(rot * s.wi)
     };
-    let pdf = |wi: Vec3| bsdf.pdf(wo, wi, mask);
+    let pdf = |wi: Vec3| bsdf.pdf(wo, rot.transpose() * wi, mask);
     let r = match run(&cfg, &mut sample, &pdf) {
         Ok(r) => r,
         Err(e) => panic!("{name} wo={wo}: rejected before the statistic: {e:?}"),
@@ -109,6 +129,36 @@ fn twosided_from_below() {
     for a in [20.0, 70.0] {
         check("twosided oren-nayar, back face", &b, wo_at(a, true), Lobes::ALL, true);
     }
+}
+
+/// Rough conductors (Fresnel of a real metal, so the weights vary too): Beckmann and GGX, isotropic narrow
+/// and wide and anisotropic, sampling visible normals or the whole distribution, from normal to grazing
+/// view. Binned finely, with the mirror direction of `wo` turned to the equator.
+#[test]
+fn roughconductor() {
+    let cfg = Chi2Config { z_bins: 80, phi_bins: 160, ..Chi2Config::default() };
+    let (eta, k) = (Vec3::new(0.2, 0.9, 1.1), Vec3::new(3.9, 2.4, 2.2));
+    for kind in [MicrofacetType::Beckmann, MicrofacetType::Ggx] {
+        for (au, av) in [(0.1, 0.1), (0.5, 0.5), (0.08, 0.35)] {
+            for visible in [true, false] {
+                let b = RoughConductor::new(Microfacet::new(kind, au, av, visible), eta, k, Vec3::ONE);
+                let name = format!("rough {kind:?} {au}x{av} visible={visible}");
+                for a in ANGLES {
+                    let wo = wo_at(a, false);
+                    let rot = mirror_to_equator(wo);
+                    check_with(&name, &b, wo, Lobes::ALL, true, cfg, Some(rot));
+                }
+            }
+        }
+    }
+}
+
+/// An orthonormal map taking the mirror direction of `wo` to `+x`, on the equator.
+fn mirror_to_equator(wo: Vec3) -> Mat3 {
+    let r = Vec3::new(-wo.x, -wo.y, wo.z);
+    let a = r.any_orthonormal_vector();
+    let b = r.cross(a);
+    Mat3::from_cols(r, a, b).transpose()
 }
 
 /// The harness must reject a sampler whose distribution is slightly off its pdf: cosine samples against a pdf

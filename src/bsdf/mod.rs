@@ -24,6 +24,7 @@ mod lambertian;
 pub mod microfacet;
 mod mirror;
 mod oren_nayar;
+mod roughconductor;
 mod twosided;
 
 pub use blend::Blend;
@@ -32,6 +33,7 @@ pub use lambertian::Lambertian;
 pub use microfacet::{Microfacet, MicrofacetType};
 pub use mirror::{reflect, Mirror};
 pub use oren_nayar::OrenNayar;
+pub use roughconductor::RoughConductor;
 pub use twosided::TwoSided;
 
 /// A set of lobes.
@@ -143,6 +145,7 @@ pub(crate) const PLUGINS: &[(&str, BuildFn)] = &[
     ("diffuse", lambertian::build),
     ("roughdiffuse", oren_nayar::build),
     ("conductor", mirror::build),
+    ("roughconductor", roughconductor::build),
     ("dielectric", dielectric::build),
     ("blendbsdf", blend::build),
     ("twosided", twosided::build),

@@ -1,0 +1,194 @@
+//! The rough conductor: per-sample consistency, reciprocity, one-sidedness, its lobe mask, and a white
+//! furnace whose expected albedo comes from quadrature of the model (not from its sampler).
+
+use caustic::bsdf::{Bsdf, Lobes, Microfacet, MicrofacetType, RoughConductor, Transport};
+use glam::{Vec2, Vec3};
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64;
+use std::f64::consts::{PI, TAU};
+
+const KINDS: [MicrofacetType; 2] = [MicrofacetType::Beckmann, MicrofacetType::Ggx];
+
+/// Roughness pairs: narrow, medium, very rough, and two anisotropic ones.
+const ALPHAS: [(f32, f32); 5] = [(0.05, 0.05), (0.3, 0.3), (1.0, 1.0), (0.08, 0.4), (0.6, 0.15)];
+
+fn wo_at(deg: f32, phi: f32) -> Vec3 {
+    let t = deg.to_radians();
+    Vec3::new(t.sin() * phi.cos(), t.sin() * phi.sin(), t.cos())
+}
+
+/// A white conductor: `material="none"` (eta 0, k 1: Fresnel 1) and no tint.
+fn white(kind: MicrofacetType, (au, av): (f32, f32), visible: bool) -> RoughConductor {
+    RoughConductor::new(Microfacet::new(kind, au, av, visible), Vec3::ZERO, Vec3::ONE, Vec3::ONE)
+}
+
+/// Gold-like `eta` and `k`, so the Fresnel term varies by channel and angle.
+fn metal(kind: MicrofacetType, alpha: (f32, f32), visible: bool) -> RoughConductor {
+    let d = Microfacet::new(kind, alpha.0, alpha.1, visible);
+    RoughConductor::new(d, Vec3::new(0.18, 0.42, 1.37), Vec3::new(3.42, 2.35, 1.77), Vec3::new(1.0, 0.9, 0.8))
+}
+
+fn random_hemisphere(rng: &mut Pcg64) -> Vec3 {
+    let z: f32 = rng.random::<f32>().max(1e-3);
+    let phi = std::f32::consts::TAU * rng.random::<f32>();
+    let r = (1.0 - z * z).max(0.0).sqrt();
+    Vec3::new(r * phi.cos(), r * phi.sin(), z)
+}
+
+#[test]
+fn weight_is_f_cos_over_pdf() {
+    let mut rng = Pcg64::seed_from_u64(11);
+    let mut checked = 0;
+    for kind in KINDS {
+        for alpha in ALPHAS {
+            for visible in [true, false] {
+                let b = metal(kind, alpha, visible);
+                for deg in [0.0, 30.0, 60.0, 80.0, 89.0] {
+                    let wo = wo_at(deg, 0.4);
+                    for _ in 0..5_000 {
+                        let u = Vec2::new(rng.random(), rng.random());
+                        let Some(s) = b.sample(wo, rng.random(), u, Lobes::ALL, Transport::Radiance) else {
+                            continue;
+                        };
+                        assert_eq!(s.lobe, Lobes::GLOSSY_REFLECTION);
+                        assert!(s.wi.z > 0.0 && s.weight.is_finite() && s.weight.min_element() >= 0.0, "{s:?}");
+                        let pdf = b.pdf(wo, s.wi, Lobes::ALL);
+                        assert!((pdf - s.pdf).abs() <= 2e-3 * pdf, "{b:?} wo={wo}: pdf {pdf} vs sampled {}", s.pdf);
+                        let expect = b.eval(wo, s.wi, Lobes::ALL) * s.wi.z / pdf;
+                        let err = (expect - s.weight).abs().max_element();
+                        assert!(
+                            err <= 2e-3 * expect.max_element().max(1e-4),
+                            "{b:?} wo={wo}: {} vs {expect}",
+                            s.weight
+                        );
+                        checked += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert!(checked > 400_000, "only {checked} samples");
+}
+
+#[test]
+fn reciprocal() {
+    let mut rng = Pcg64::seed_from_u64(12);
+    for kind in KINDS {
+        for alpha in ALPHAS {
+            let b = metal(kind, alpha, true);
+            for _ in 0..50_000 {
+                let (wo, wi) = (random_hemisphere(&mut rng), random_hemisphere(&mut rng));
+                let (a, c) = (b.eval(wo, wi, Lobes::ALL), b.eval(wi, wo, Lobes::ALL));
+                assert!(a.is_finite() && a.min_element() >= 0.0, "{a}");
+                assert!((a - c).abs().max_element() <= 1e-4 * a.max_element(), "{kind:?} {alpha:?}: {a} vs {c}");
+            }
+        }
+    }
+}
+
+#[test]
+fn one_sided_and_masked() {
+    let b = metal(MicrofacetType::Ggx, (0.3, 0.3), true);
+    let below = Vec3::new(0.3, 0.1, -0.9).normalize();
+    let above = Vec3::new(-0.2, 0.4, 0.8).normalize();
+    for (wo, wi) in [(below, above), (above, below), (below, below)] {
+        assert_eq!(b.eval(wo, wi, Lobes::ALL), Vec3::ZERO);
+        assert_eq!(b.pdf(wo, wi, Lobes::ALL), 0.0);
+    }
+    assert!(b.sample(below, 0.5, Vec2::splat(0.3), Lobes::ALL, Transport::Radiance).is_none());
+    let wi = Vec3::new(0.2, -0.4, 0.8).normalize();
+    assert!(b.eval(above, wi, Lobes::GLOSSY).x > 0.0 && b.eval(above, wi, Lobes::NON_DELTA).x > 0.0);
+    for mask in [Lobes::DIFFUSE, Lobes::SPECULAR, Lobes::GLOSSY_TRANSMISSION, Lobes::NONE] {
+        assert_eq!(b.eval(above, wi, mask), Vec3::ZERO);
+        assert_eq!(b.pdf(above, wi, mask), 0.0);
+        assert!(b.sample(above, 0.5, Vec2::splat(0.3), mask, Transport::Radiance).is_none());
+    }
+    assert_eq!(b.lobes(), Lobes::GLOSSY_REFLECTION);
+    assert!(Lobes::ALL.contains(Lobes::GLOSSY) && Lobes::NON_DELTA.contains(Lobes::GLOSSY | Lobes::DIFFUSE));
+    assert!(!Lobes::NON_DELTA.intersects(Lobes::SPECULAR));
+}
+
+/// Directional albedo `integral f cos dwi` by quadrature over the half vector, where the lobe is compact:
+/// `dwi = 4 (wo.h) dh` (Walter et al. 2007, equation 14), midpoint rule in `(theta_h, phi_h)` over the
+/// normals that `wo` sees the front of, with `f` from `eval`.
+fn albedo_quadrature(b: &dyn Bsdf, wo: Vec3) -> f64 {
+    let (nt, np) = (3000, 720);
+    let mut sum = 0.0f64;
+    for i in 0..nt {
+        let theta = (i as f64 + 0.5) / nt as f64 * (PI / 2.0);
+        let (st, ct) = theta.sin_cos();
+        for j in 0..np {
+            let phi = (j as f64 + 0.5) / np as f64 * TAU;
+            let h = Vec3::new((st * phi.cos()) as f32, (st * phi.sin()) as f32, ct as f32);
+            let oh = wo.dot(h);
+            if oh <= 0.0 {
+                continue;
+            }
+            let wi = 2.0 * oh * h - wo;
+            if wi.z <= 0.0 {
+                continue;
+            }
+            sum += (b.eval(wo, wi, Lobes::ALL).x * wi.z * 4.0 * oh) as f64 * st;
+        }
+    }
+    sum * (PI / 2.0 / nt as f64) * (TAU / np as f64)
+}
+
+/// A white rough conductor loses only what a single-scattering microfacet model loses: the sampled mean
+/// weight (both samplers) equals the albedo by quadrature of `eval`, which is at most 1, and close to 1 for
+/// a narrow lobe seen from above. The Beckmann masking is Walter's rational fit (0.35% error), which the
+/// visible-normal sampler, drawing exact visible normals, does not share: hence the 0.5% allowance.
+#[test]
+fn white_furnace() {
+    let mut rng = Pcg64::seed_from_u64(13);
+    let n = 200_000;
+    for kind in KINDS {
+        for alpha in ALPHAS {
+            for deg in [0.0, 45.0, 75.0, 88.0] {
+                let wo = wo_at(deg, 0.9);
+                let q = albedo_quadrature(&white(kind, alpha, true), wo);
+                assert!(q <= 1.0 + 1e-3, "{kind:?} {alpha:?} at {deg}: albedo {q} above 1");
+                if alpha.0.max(alpha.1) <= 0.1 && deg <= 45.0 {
+                    assert!(q > 0.98, "{kind:?} {alpha:?} at {deg}: albedo {q}");
+                }
+                let mut line = format!("furnace {kind:?} alpha {alpha:?} theta_o={deg:>4}: quadrature {q:.5}");
+                for visible in [true, false] {
+                    let b = white(kind, alpha, visible);
+                    let (mut s1, mut s2) = (0.0f64, 0.0f64);
+                    for _ in 0..n {
+                        let u = Vec2::new(rng.random(), rng.random());
+                        let w = b.sample(wo, rng.random(), u, Lobes::ALL, Transport::Radiance).map_or(0.0, |s| {
+                            assert_eq!(s.weight.x, s.weight.z, "white: grey weights");
+                            s.weight.x as f64
+                        });
+                        s1 += w;
+                        s2 += w * w;
+                    }
+                    let mean = s1 / n as f64;
+                    let se = ((s2 / n as f64 - mean * mean).max(0.0) / n as f64).sqrt();
+                    line += &format!(", sampled (visible={visible}) {mean:.5} +- {se:.5}");
+                    assert!(
+                        (mean - q).abs() < 4.0 * se + 5e-3 * q + 1e-4,
+                        "{kind:?} {alpha:?} visible={visible} at {deg}: sampled {mean} +- {se}, quadrature {q}"
+                    );
+                }
+                println!("{line}");
+            }
+        }
+    }
+}
+
+/// `eta = 0, k = 1` (Mitsuba's `material="none"`) reflects everything at every angle.
+#[test]
+fn material_none_has_fresnel_one() {
+    let b = white(MicrofacetType::Beckmann, (0.2, 0.2), true);
+    let mut rng = Pcg64::seed_from_u64(14);
+    for _ in 0..10_000 {
+        let wo = random_hemisphere(&mut rng);
+        let u = Vec2::new(rng.random(), rng.random());
+        if let Some(s) = b.sample(wo, 0.5, u, Lobes::ALL, Transport::Radiance) {
+            let no_fresnel = b.distribution.g1(s.wi, (wo + s.wi).normalize());
+            assert!((s.weight.x - no_fresnel).abs() <= 1e-4, "{} vs {no_fresnel}", s.weight.x);
+        }
+    }
+}
