@@ -27,7 +27,7 @@ pub const PATH_RAYS_PER_SAMPLE: u64 = 6;
 pub enum SkipKind {
     /// The caustic photon pass, when no light reaches a specular surface (or no term reads the map).
     PhotonPass,
-    /// Shadow rays from vertices whose BSDF has no diffuse lobe (their BSDF is zero for every light).
+    /// Shadow rays from vertices whose BSDF has no non-delta lobe (their BSDF is zero for every light).
     SpecularShadowRays,
     /// The search of the power CDF when only one light has power.
     LightSelection,
@@ -172,9 +172,9 @@ pub fn record(
     let specular = scene.purely_specular_shapes();
     if specular > 0 && !no_skip.contains(SkipKind::SpecularShadowRays) {
         let why = if specular == 1 {
-            "1 surface without a diffuse lobe".into()
+            "1 surface without a diffuse or glossy lobe".into()
         } else {
-            format!("{specular} surfaces without a diffuse lobe")
+            format!("{specular} surfaces without a diffuse or glossy lobe")
         };
         out.push(Skipped::new(SkipKind::SpecularShadowRays, why));
     }

@@ -92,7 +92,7 @@ impl Bsdf for Blend {
         let w = self.weights();
         let mut sum = Rgb::ZERO;
         for (w, b) in w.iter().zip(&self.bsdfs).filter(|(w, _)| **w > 0.0) {
-            if b.lobes().intersects(Lobes::DIFFUSE) {
+            if b.lobes().intersects(Lobes::NON_DELTA) {
                 sum += *w * b.diffuse_constant(wo)?;
             }
         }

@@ -1,34 +1,49 @@
-//! The report's five-term split of the rendering equation (its equation 12), one estimator per term:
+//! The report's five-term split of the rendering equation (its equation 12), one estimator per term. With
+//! `E` the camera, `L` a light, `S` a vertex scattering through a Dirac lobe (perfect specular reflection or
+//! refraction) and `N` one scattering through a lobe with a density (diffuse or glossy, [`Lobes::NON_DELTA`]):
 //!
 //! 1. emission seen directly or through chains of specular vertices: paths `E S* L`;
-//! 2. direct diffuse light by shadow rays at the first vertex: `E D L`;
-//! 3. indirect diffuse light by cosine-weighted sampling ended by Russian roulette: `E D (S* D)+ ... L`
-//!    and `E D (S* D)+ S+ L`;
+//! 2. direct light at the first vertex: `E N L`, by shadow rays to the lights, and at vertices with a glossy
+//!    lobe also by the BSDF sample of term 3, the two combined by multiple importance sampling;
+//! 3. indirect light by BSDF sampling ended by Russian roulette: `E N (S* N)+ ... L` and `E N (S* N)+ S+ L`;
 //! 4. indirect specular and transmitted light, everything seen through specular vertices that reaches a
-//!    diffuse one: `E S+ D ... L`;
-//! 5. caustics at the first vertex from the photon map: `E D S+ L`.
+//!    non-delta one: `E S+ N ... L`;
+//! 5. caustics at the first vertex from the photon map: `E N S+ L`.
 //!
-//! The photon map serves the first diffuse vertex of a camera path (term 5, and term 4 for the first diffuse
-//! vertex seen through specular surfaces). Caustic light arriving at deeper diffuse vertices is part of the
-//! indirect light of the vertex before them and is estimated by the specular chain of their diffuse sample
-//! reaching an emitter: a photon lookup per deep vertex would cost more than the rest of the path and the
-//! estimate there is blurred by two diffuse reflections anyway.
+//! The report's diffuse vertices are the `N` vertices here: light sampling, indirect sampling and the photon
+//! map serve every lobe with a density, diffuse or glossy, and the specular chains of terms 1, 4 and 5 follow
+//! Dirac lobes only. Photons are stored on surfaces with a non-delta lobe and gathered through those lobes.
+//!
+//! The photon map serves the first non-delta vertex of a camera path (term 5, and term 4 for the first one
+//! seen through specular surfaces). Caustic light arriving at deeper vertices is part of the indirect light
+//! of the vertex before them and is estimated by the specular chain of their BSDF sample reaching an emitter:
+//! a photon lookup per deep vertex would cost more than the rest of the path and the estimate there is
+//! blurred by two non-delta reflections anyway.
 //!
 //! Each vertex is classified by the lobe that scatters there (a blend of diffuse and specular splits into
-//! both), so every light path is counted by exactly one term and the five sum to the full solution.
-//! Emission found after a diffuse vertex is never added: direct light is counted by the shadow rays,
-//! light through specular chains by the photon map. Each sub-estimator draws from its own random stream,
-//! so a term rendered alone is bit-identical to that term of a full render.
+//! both), so every light path is counted by exactly one term and the five sum to the full solution. Light
+//! reaching a non-delta vertex straight from an emitter (`x N L`, the direct light of that vertex: term 2 at
+//! the first vertex, part of term 3 or 4 deeper) is counted by its shadow rays alone when the vertex is
+//! purely diffuse, where light sampling is the better technique for every light the scenes have. At a
+//! vertex with a glossy lobe, whose narrow lobe meets a small light rarely by a shadow ray, the BSDF sample
+//! that starts the next level also counts the emitter it finds first (before any specular vertex), and the
+//! two estimates are weighted by the power heuristic over `n` light samples and one BSDF sample (Veach's
+//! thesis, section 9.2.4), so each such path still counts once, in the group of the vertex's direct light.
+//! That BSDF sample is drawn whether or not the roulette or the bounce limit lets its level go on; when it
+//! may not (or term 3 is not computed), it makes one segment for the emitter alone. Light through specular
+//! chains is counted by the photon map at the first vertex and by the traced chains deeper. Each
+//! sub-estimator draws from its own random stream, so a term rendered alone is bit-identical to that term of
+//! a full render.
 //!
 //! As stages: a primary walker follows the camera ray through specular vertices (terms 1 and 4 read its
-//! chain) and, at a diffuse vertex, asks for the shadow rays of term 2 (or 4), looks up term 5 and starts an
-//! indirect walker for term 3 (or 4). An indirect walker is one level of the recursion of term 3: a
-//! cosine-sampled direction and the specular chain behind it; at the diffuse vertex that ends the chain it
-//! asks for that vertex's shadow rays and becomes the next level. A vertex with both diffuse and specular
+//! chain) and, at a non-delta vertex, asks for the shadow rays of term 2 (or 4), looks up term 5 and starts
+//! an indirect walker for term 3 (or 4). An indirect walker is one level of the recursion of term 3: a
+//! BSDF-sampled direction and the specular chain behind it; at the non-delta vertex that ends the chain it
+//! asks for that vertex's shadow rays and becomes the next level. A vertex with both non-delta and specular
 //! lobes (a blend) continues both ways: the specular branch goes on as a new walker on a child stream.
 //!
 //! Work the scene cannot use is skipped (see [`crate::skip`]): the estimators of terms not asked for, with
-//! the rays only they trace, and shadow rays from vertices without a diffuse lobe. `no_skip` forces both.
+//! the rays only they trace, and shadow rays from vertices without a non-delta lobe. `no_skip` forces both.
 
 use super::nee::{found_emission, sample_light, FORCED_SHADOW};
 use super::{Integrator, Shading, Walker, ROLE_MAIN};
@@ -36,6 +51,7 @@ use crate::accel::RayQuery;
 use crate::bsdf::{Bsdf, Lobes, Transport};
 use crate::geometry::{Frame, Ray};
 use crate::sampler::SampleStream;
+use crate::sampling::power_heuristic;
 use crate::scene::desc::{FiveTermDesc, Rgb};
 use crate::scene::render_scene::Intersection;
 use crate::skip::{SkipKind, SkipSet};
@@ -45,8 +61,8 @@ use std::sync::Arc;
 /// Specular vertices after which Russian roulette may end a specular chain.
 const SPECULAR_RR_DEPTH: u32 = 8;
 
-/// Diffuse vertices after which throughput-based Russian roulette may end a path.
-const DIFFUSE_RR_DEPTH: u32 = 3;
+/// Non-delta vertices after which throughput-based Russian roulette may end a path.
+const NON_DELTA_RR_DEPTH: u32 = 3;
 
 /// Random-stream tag of the specular branch of an indirect walker at a vertex with both kinds of lobe.
 const SPECULAR_BRANCH: u64 = 0x5bec_b4a2;
@@ -62,7 +78,7 @@ fn role(group: usize) -> u8 {
 
 /// Caustic radiance at a diffuse point (term 5), from a photon map.
 pub trait CausticLookup: Send + Sync {
-    /// Outgoing caustic radiance towards `wo` (local) at `its`, through the diffuse lobes of `bsdf`.
+    /// Outgoing caustic radiance towards `wo` (local) at `its`, through the non-delta lobes of `bsdf`.
     fn radiance(&self, its: &Intersection, frame: &Frame, wo: Vec3, bsdf: &dyn Bsdf) -> Rgb;
 }
 
@@ -84,8 +100,26 @@ enum Stage {
     /// The camera ray and its specular chain; `vertex` counts the vertices reached.
     Primary { vertex: u64 },
     /// One level of term 3's recursion (term 4's below a specular chain), adding to output `group`;
-    /// `depth` counts the diffuse vertices from the camera to where the level started.
+    /// `depth` counts the non-delta vertices from the camera to where the level started.
     Indirect { depth: u32, caustic_only: bool, group: u8 },
+    /// The BSDF sample of a glossy vertex whose level does not go on: one segment, for the emitter it may
+    /// find (see [`MisEmission`]).
+    Hop,
+}
+
+/// The BSDF-sampling half of the direct light at a vertex with a glossy lobe: what an emitter found at the
+/// end of the walker's first segment adds, weighted against the vertex's shadow rays.
+#[derive(Clone, Copy, Debug)]
+struct MisEmission {
+    /// Output group of the vertex's direct light.
+    group: u8,
+    /// Throughput to the vertex times the sample's `f cos / pdf` (no roulette factor: the sample is always
+    /// drawn).
+    weight: Rgb,
+    /// Solid-angle pdf of the sample.
+    pdf: f32,
+    /// The vertex.
+    from: Vec3,
 }
 
 /// A five-term walker between two vertices.
@@ -100,6 +134,8 @@ pub struct FiveTermState {
     throughput: Rgb,
     /// Specular vertices on the level's chain so far.
     specular: u32,
+    /// Set on the first segment of a level started at a glossy vertex.
+    mis: Option<MisEmission>,
 }
 
 /// A scattering point: the intersection with its shading frame, outgoing direction and BSDF.
@@ -119,6 +155,11 @@ impl<'a> Vertex<'a> {
 
     fn has(&self, lobes: Lobes) -> bool {
         self.bsdf.lobes().intersects(lobes)
+    }
+
+    /// True when the vertex's direct light is estimated by light and BSDF sampling together.
+    fn mis(&self) -> bool {
+        self.has(Lobes::GLOSSY)
     }
 }
 
@@ -144,7 +185,7 @@ impl FiveTerm {
         }
     }
 
-    /// With [`SkipKind::SpecularShadowRays`] off, the shadow rays of a vertex without a diffuse lobe: their
+    /// With [`SkipKind::SpecularShadowRays`] off, the shadow rays of a vertex without a non-delta lobe: their
     /// light meets the zero BSDF. They draw from a stream of their own, so the image is unchanged.
     fn forced_shadow_rays(&self, v: &Vertex, rng: &SampleStream, out: &mut Shading<FiveTermState>) {
         if self.no_skip.contains(SkipKind::SpecularShadowRays) {
@@ -152,10 +193,11 @@ impl FiveTerm {
         }
     }
 
-    /// Term 2 at one vertex: `shadow_rays` light samples through the diffuse lobes, each adding
+    /// Term 2 at one vertex: `shadow_rays` light samples through the non-delta lobes, each adding
     /// `weight f L / (pdf n)` to `group` if its shadow ray arrives (nothing, if the term is computed only
-    /// because its skip is off). With `group` `None` the rays are forced ones towards directions the
-    /// diffuse lobes do not reflect, and add nothing.
+    /// because its skip is off), times the power heuristic's weight against the BSDF sample at a vertex with
+    /// a glossy lobe. With `group` `None` the rays are forced ones towards directions the non-delta lobes do
+    /// not reflect, and add nothing.
     fn direct(
         &self,
         v: &Vertex,
@@ -168,16 +210,21 @@ impl FiveTerm {
         for _ in 0..n {
             let f = |wi: Vec3| {
                 let wi = v.frame.to_local(wi);
-                v.bsdf.eval(v.wo, wi, Lobes::DIFFUSE) * wi.z.abs()
+                v.bsdf.eval(v.wo, wi, Lobes::NON_DELTA) * wi.z.abs()
             };
             if let Some((ls, f, shadow)) = sample_light(out.scene, &v.its, rng, f, group.is_none()) {
                 match group {
                     Some(g) if self.asked(g as u8 + 1) => {
-                        out.shadow(shadow, role(g), g, weight * (f * ls.weight / n as f32))
+                        let mut li = f * ls.weight / n as f32;
+                        if v.mis() && !ls.delta {
+                            let pdf = v.bsdf.pdf(v.wo, v.frame.to_local(ls.wi), Lobes::NON_DELTA);
+                            li *= power_heuristic(n as f32 * ls.pdf, pdf);
+                        }
+                        out.shadow(shadow, role(g), g, weight * li)
                     }
                     Some(g) => out.shadow(shadow, role(g), g, Rgb::ZERO),
                     None => {
-                        debug_assert!(!(f.max_element() > 0.0), "a vertex without a diffuse lobe reflected light");
+                        debug_assert!(!(f.max_element() > 0.0), "a vertex without a non-delta lobe reflected light");
                         out.shadow(shadow, ROLE_FORCED, 0, Rgb::ZERO);
                     }
                 }
@@ -189,9 +236,14 @@ impl FiveTerm {
         self.caustics.as_ref().map_or(Rgb::ZERO, |c| c.radiance(&v.its, &v.frame, v.wo, v.bsdf))
     }
 
-    /// The first query of one level of term 3 at vertex `v` (light diffusely reflected at least once more):
-    /// a cosine-weighted direction, the diffuse BSDF's own sampling. `depth` counts the diffuse vertices of
-    /// the path so far, `beta` is the throughput from the camera to `v`; `None` when the path ends here.
+    /// The first query of one level of term 3 at vertex `v` (light reflected at least once more through a
+    /// non-delta lobe): a direction from the BSDF's own sampling of those lobes. `depth` counts the
+    /// non-delta vertices of the path so far, `beta` is the throughput from the camera to `v`; `None` when
+    /// the path ends here.
+    ///
+    /// With `mis_group`, `v` has a glossy lobe and its direct light, in that group, is weighted against this
+    /// sample: the sample is then drawn even where the level ends (or, without `level`, is not computed at
+    /// all), and the walker makes at least the one segment that may find an emitter.
     fn indirect(
         &self,
         v: &Vertex,
@@ -199,18 +251,22 @@ impl FiveTerm {
         depth: u32,
         beta: Rgb,
         group: usize,
+        mis_group: Option<usize>,
+        level: bool,
     ) -> Option<Walker<FiveTermState>> {
-        // Termination: a fixed number of diffuse bounces, the report's fixed-probability roulette before
-        // sampling, or roulette on the throughput after it. At the last allowed diffuse vertex only its
-        // caustic light is still traced (no further diffuse vertex), as the photon map supplies it at the
+        // Termination: a fixed number of non-delta bounces, the report's fixed-probability roulette before
+        // sampling, or roulette on the throughput after it. At the last allowed non-delta vertex only its
+        // caustic light is still traced (no further non-delta vertex), as the photon map supplies it at the
         // first one.
         let mut scale = 1.0;
         let mut caustic_only = false;
+        let mut goes_on = level;
         let throughput_roulette = match (self.params.max_bounces, self.params.rr_termination) {
             (Some(n), _) => {
                 if depth >= n {
                     if depth < 2 {
-                        return None;
+                        mis_group?;
+                        goes_on = false;
                     }
                     caustic_only = true;
                 }
@@ -218,29 +274,28 @@ impl FiveTerm {
             }
             (None, Some(p)) => {
                 if rng.next_1d() < p {
-                    return None;
+                    mis_group?;
+                    goes_on = false;
                 }
                 scale = 1.0 / (1.0 - p);
                 false
             }
-            (None, None) => depth >= DIFFUSE_RR_DEPTH,
+            (None, None) => depth >= NON_DELTA_RR_DEPTH,
         };
-        let bs = v.bsdf.sample(v.wo, rng.next_1d(), rng.next_2d(), Lobes::DIFFUSE, Transport::Radiance)?;
+        let bs = v.bsdf.sample(v.wo, rng.next_1d(), rng.next_2d(), Lobes::NON_DELTA, Transport::Radiance)?;
         if throughput_roulette {
             // Continue with the probability of the throughput the path would carry on (pbrt-v4, 14.1.4).
             let q = (beta * bs.weight).max_element().min(0.95);
             if !(rng.next_1d() < q) {
-                return None;
+                mis_group?;
+                goes_on = false;
             }
             scale = 1.0 / q;
         }
-        let state = FiveTermState {
-            stage: Stage::Indirect { depth, caustic_only, group: group as u8 },
-            rng,
-            weight: beta,
-            throughput: bs.weight * scale,
-            specular: 0,
-        };
+        let mis =
+            mis_group.map(|g| MisEmission { group: g as u8, weight: beta * bs.weight, pdf: bs.pdf, from: v.its.sp.p });
+        let stage = if goes_on { Stage::Indirect { depth, caustic_only, group: group as u8 } } else { Stage::Hop };
+        let state = FiveTermState { stage, rng, weight: beta, throughput: bs.weight * scale, specular: 0, mis };
         let ray = v.its.sp.spawn(v.frame.to_world(bs.wi));
         Some(Walker { query: RayQuery::new(ray, f32::INFINITY), role: role(group), state })
     }
@@ -269,7 +324,7 @@ impl FiveTerm {
         let s = &mut w.state;
         let beta = s.throughput;
         let vr = s.rng.child(vertex);
-        if v.has(Lobes::DIFFUSE) {
+        if v.has(Lobes::NON_DELTA) {
             if s.specular == 0 {
                 if self.on(2) {
                     self.direct(&v, &mut vr.child(2), beta, Some(1), out);
@@ -277,17 +332,19 @@ impl FiveTerm {
                 if self.on(5) {
                     self.add(out, 4, beta * self.caustic(&v));
                 }
-                if self.on(3) {
-                    if let Some(next) = self.indirect(&v, vr.child(3), 1, beta, 2) {
+                // Term 3's sample, which also carries term 2's BSDF half at a glossy vertex.
+                let mis = (self.on(2) && v.mis()).then_some(1);
+                if self.on(3) || mis.is_some() {
+                    if let Some(next) = self.indirect(&v, vr.child(3), 1, beta, 2, mis, self.on(3)) {
                         out.spawn(next);
                     }
                 }
             } else if self.on(4) {
-                // Everything the diffuse vertex reflects: direct, caustic and indirect light.
+                // Everything the non-delta vertex reflects: direct, caustic and indirect light.
                 let mut r4 = vr.child(4);
                 self.direct(&v, &mut r4, beta, Some(3), out);
                 self.add(out, 3, beta * self.caustic(&v));
-                if let Some(next) = self.indirect(&v, r4, 1, beta, 3) {
+                if let Some(next) = self.indirect(&v, r4, 1, beta, 3, v.mis().then_some(3), true) {
                     out.spawn(next);
                 }
             }
@@ -313,14 +370,14 @@ impl FiveTerm {
         let group = group as usize;
         let s = &mut w.state;
         let beta = s.weight * s.throughput;
-        if v.has(Lobes::DIFFUSE) && !caustic_only {
-            // The diffuse vertex reflects its direct light and the next level's; its caustic light came
-            // through the specular chain of that level's sample (see the module docs).
+        if v.has(Lobes::NON_DELTA) && !caustic_only {
+            // The vertex reflects its direct light and the next level's; its caustic light came through the
+            // specular chain of that level's sample (see the module docs).
             self.direct(&v, &mut s.rng, beta, Some(group), out);
             let branch = v.has(Lobes::SPECULAR).then(|| s.rng.child(SPECULAR_BRANCH));
-            let next = self.indirect(&v, s.rng.clone(), depth + 1, beta, group);
+            let next = self.indirect(&v, s.rng.clone(), depth + 1, beta, group, v.mis().then_some(group), true);
             let Some(rng) = branch else {
-                // Pure diffuse: this level ends and the walker becomes the next one.
+                // No Dirac lobe: this level ends and the walker becomes the next one.
                 return match next {
                     Some(next) => {
                         *w = next;
@@ -333,7 +390,7 @@ impl FiveTerm {
                 out.spawn(next);
             }
             s.rng = rng;
-        } else if !v.has(Lobes::DIFFUSE) {
+        } else if !v.has(Lobes::NON_DELTA) {
             self.forced_shadow_rays(&v, &s.rng, out);
         }
         match self.specular_step(&v, &mut s.rng, &mut s.throughput, &mut s.specular) {
@@ -360,6 +417,7 @@ impl Integrator for FiveTerm {
             weight: Rgb::ONE,
             throughput: Rgb::ONE,
             specular: 0,
+            mis: None,
         };
         Walker { query: camera, role: ROLE_MAIN, state }
     }
@@ -370,8 +428,14 @@ impl Integrator for FiveTerm {
         its: Option<Intersection>,
         out: &mut Shading<FiveTermState>,
     ) -> bool {
-        // Emission the walker finds, on a surface or (the environment's) at infinity.
-        let (emitted, _) = found_emission(out.scene, its.as_ref(), w.query.ray.d, None);
+        // Emission the walker finds, on a surface or (the environment's) at infinity; at the end of a glossy
+        // vertex's BSDF sample, its share of that vertex's direct light.
+        let mis = w.state.mis.take();
+        let (emitted, light_pdf) = found_emission(out.scene, its.as_ref(), w.query.ray.d, mis.map(|m| m.from));
+        if let Some(m) = mis.filter(|_| emitted != Rgb::ZERO) {
+            let n = self.params.shadow_rays.max(1) as f32;
+            self.add(out, m.group as usize, m.weight * emitted * power_heuristic(m.pdf, n * light_pdf));
+        }
         match w.state.stage {
             Stage::Primary { .. } if self.on(1) => self.add(out, 0, w.state.throughput * emitted),
             // Caustics of deeper vertices (`x S+ L`) are traced, not looked up: see the module docs.
@@ -385,6 +449,7 @@ impl Integrator for FiveTerm {
         match w.state.stage {
             Stage::Primary { .. } => self.shade_primary(w, v, out),
             Stage::Indirect { .. } => self.shade_indirect(w, v, out),
+            Stage::Hop => false,
         }
     }
 }

@@ -7,7 +7,7 @@ use crate::sampler::SampleStream;
 use crate::scene::render_scene::{Intersection, RenderScene};
 use glam::Vec3;
 
-/// Random-stream tag of the shadow rays forced at vertices without a diffuse lobe
+/// Random-stream tag of the shadow rays forced at vertices without a non-delta lobe
 /// (`--no-skip specular-shadow`).
 pub(super) const FORCED_SHADOW: u64 = 0x5bec_5a0d;
 

@@ -1,6 +1,7 @@
 //! Unbiased path tracing with next-event estimation and multiple importance sampling (Veach's thesis,
 //! chapter 9), with Mitsuba 3's `max_depth` / `rr_depth` meaning: the reference for the five-term split.
-//! Vertices without a diffuse lobe trace no shadow ray (their BSDF is zero for any light direction).
+//! Vertices without a non-delta (diffuse or glossy) lobe trace no shadow ray (their BSDF is zero for any light
+//! direction).
 
 use super::nee::{found_emission, sample_light, FORCED_SHADOW};
 use super::{Integrator, Shading, Walker, ROLE_MAIN};
@@ -90,10 +91,10 @@ impl Integrator for PathTracer {
         let bsdf = scene.bsdf(&its);
         let frame = its.sp.frame();
         let wo = frame.to_local(wo_world);
-        // Next-event estimation; forced at a vertex without a diffuse lobe, it meets the zero BSDF on a
+        // Next-event estimation; forced at a vertex without a non-delta lobe, it meets the zero BSDF on a
         // stream of its own.
         let eval = |wi: Vec3| bsdf.eval(wo, frame.to_local(wi), Lobes::ALL);
-        if bsdf.lobes().intersects(Lobes::DIFFUSE) {
+        if bsdf.lobes().intersects(Lobes::NON_DELTA) {
             if let Some((ls, f, shadow)) = sample_light(scene, &its, &mut s.rng, eval, false) {
                 let wi = frame.to_local(ls.wi);
                 let mis = if ls.delta { 1.0 } else { power_heuristic(ls.pdf, bsdf.pdf(wo, wi, Lobes::ALL)) };
@@ -101,7 +102,7 @@ impl Integrator for PathTracer {
             }
         } else if self.no_skip.contains(SkipKind::SpecularShadowRays) {
             if let Some((_, f, shadow)) = sample_light(scene, &its, &mut s.rng.child(FORCED_SHADOW), eval, true) {
-                debug_assert!(!(f.max_element() > 0.0), "a vertex without a diffuse lobe reflected direct light");
+                debug_assert!(!(f.max_element() > 0.0), "a vertex without a non-delta lobe reflected direct light");
                 out.shadow(shadow, ROLE_FORCED, 0, Rgb::ZERO);
             }
         }

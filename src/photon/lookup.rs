@@ -1,5 +1,5 @@
-//! Term 5 of the five-term integrator from a photon map: the report's equation 16 through the diffuse
-//! lobes of the BSDF at the query point, one progressive pass at a time.
+//! Term 5 of the five-term integrator from a photon map: the report's equation 16 through the non-delta
+//! (diffuse and glossy) lobes of the BSDF at the query point, one progressive pass at a time.
 
 use super::emit::Casters;
 use super::trace::{plan_with, trace_photons_with, CausticPass, Skip, TraceOptions};
@@ -53,7 +53,7 @@ impl CausticLookup for CausticMap {
                     f * self.map.gather(its.sp.p, n, same_side, &self.params, scratch)
                 }
                 None => {
-                    let f_d = |wi: Vec3| bsdf.eval(wo, frame.to_local(wi), Lobes::DIFFUSE);
+                    let f_d = |wi: Vec3| bsdf.eval(wo, frame.to_local(wi), Lobes::NON_DELTA);
                     self.map.estimate(its.sp.p, n, f_d, &self.params, scratch)
                 }
             }

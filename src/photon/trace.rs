@@ -1,9 +1,9 @@
 //! The caustic photon pass: photons leave the lights in proportion to their flux, are kept only when
-//! their first hit is specular, follow specular bounces and are stored at the diffuse vertices after that
-//! (paths `L S+ D`, the report's caustic term; Jensen 1996).
+//! their first hit is specular, follow specular bounces and are stored at the non-delta (diffuse or glossy)
+//! vertices after that (paths `L S+ N`, the report's caustic term; Jensen 1996).
 //!
-//! Storage rule: at every vertex with a diffuse lobe after at least one specular bounce the photon is
-//! stored with its full flux (the lookup's diffuse BSDF then applies a blend's weight), and wherever the
+//! Storage rule: at every vertex with a non-delta lobe after at least one specular bounce the photon is
+//! stored with its full flux (the lookup's BSDF then applies a blend's weight), and wherever the
 //! surface has a specular lobe the photon also continues through it, sampled with the specular mask (the
 //! sample's weight carries a blend's specular weight and the Schlick choice). Both branches count disjoint
 //! light paths, so nothing is counted twice.
@@ -216,7 +216,7 @@ fn trace_one(
     while let Some(its) = scene.intersect(&ray, f32::INFINITY) {
         let bsdf = scene.bsdf(&its);
         let lobes = bsdf.lobes();
-        if lobes.intersects(Lobes::DIFFUSE) && (bounces > 0 || opts.store_direct) {
+        if lobes.intersects(Lobes::NON_DELTA) && (bounces > 0 || opts.store_direct) {
             out.push(Photon::new(its.sp.p, -ray.d, its.sp.ng, flux0 * beta));
         }
         if !lobes.intersects(Lobes::SPECULAR) {

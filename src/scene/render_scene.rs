@@ -154,9 +154,9 @@ impl RenderScene {
         self.placed_lobes().any(|l| l.intersects(Lobes::SPECULAR))
     }
 
-    /// Placed shapes whose BSDF has no diffuse lobe: shadow rays from them could only meet a zero BSDF.
+    /// Placed shapes whose BSDF has no non-delta lobe: shadow rays from them could only meet a zero BSDF.
     pub fn purely_specular_shapes(&self) -> usize {
-        self.placed_lobes().filter(|l| !l.intersects(Lobes::DIFFUSE)).count()
+        self.placed_lobes().filter(|l| !l.intersects(Lobes::NON_DELTA)).count()
     }
 
     /// The brightest emitted radiance or point intensity over the scene's size squared: the film's
