@@ -67,7 +67,7 @@ fn diffuse_plus_mirror_masks() {
 fn three_lobes_of_diffuse_plus_glass_add_up() {
     let glass = Dielectric::new(1.5, 1.0, Vec3::ONE, Vec3::ONE);
     let b = Blend::new(0.6, Arc::new(Lambertian::new(Vec3::splat(0.8))), Arc::new(glass));
-    assert_eq!(b.lobes(), Lobes::ALL);
+    assert_eq!(b.lobes(), Lobes::DIFFUSE | Lobes::SPECULAR);
     let n = 400_000;
     for (k, wo) in [Vec3::Z, Vec3::new(0.6, 0.0, 0.8), Vec3::new(0.0, 0.99, 0.141).normalize()].into_iter().enumerate()
     {

@@ -192,3 +192,31 @@ fn material_none_has_fresnel_one() {
         }
     }
 }
+
+/// The plugin reads Mitsuba's parameters with Mitsuba's defaults.
+#[test]
+fn plugin_parameters_and_defaults() {
+    let xml = r#"<scene version="3.0.0"><sensor type="perspective"/>
+        <shape type="sphere"><bsdf type="roughconductor"/></shape>
+        <shape type="sphere"><bsdf type="roughconductor">
+            <string name="distribution" value="GGX"/><float name="alpha_u" value="0.05"/>
+            <float name="alpha_v" value="0.3"/><boolean name="sample_visible" value="false"/>
+            <rgb name="specular_reflectance" value="0.5, 0.6, 0.7"/>
+            <rgb name="eta" value="0.2, 0.9, 1.1"/><rgb name="k" value="3.9, 2.4, 2.2"/>
+        </bsdf></shape>
+        <shape type="sphere"><bsdf type="roughconductor"><float name="alpha" value="0.4"/>
+            <string name="material" value="none"/></bsdf></shape>
+    </scene>"#;
+    let desc = caustic::scene::load_scene_str(xml, std::path::Path::new("rough.xml"), &[]).expect("scene loads");
+    let get = |i: usize| {
+        let b = desc.bsdfs[desc.shapes[i].bsdf].clone();
+        (b.as_ref() as &dyn std::any::Any).downcast_ref::<RoughConductor>().cloned().expect("a RoughConductor")
+    };
+    let default = Microfacet::new(MicrofacetType::Beckmann, 0.1, 0.1, true);
+    assert_eq!(get(0), RoughConductor::new(default, Vec3::ZERO, Vec3::ONE, Vec3::ONE));
+    let aniso = Microfacet::new(MicrofacetType::Ggx, 0.05, 0.3, false);
+    let tint = Vec3::new(0.5, 0.6, 0.7);
+    assert_eq!(get(1), RoughConductor::new(aniso, Vec3::new(0.2, 0.9, 1.1), Vec3::new(3.9, 2.4, 2.2), tint));
+    assert_eq!(get(2).distribution, Microfacet::new(MicrofacetType::Beckmann, 0.4, 0.4, true));
+    assert_eq!(get(0).lobes(), Lobes::GLOSSY_REFLECTION);
+}

@@ -252,7 +252,7 @@ fn plugins_build_what_their_parameters_describe() {
     let desc = caustic::scene::load_scene_str(xml, std::path::Path::new("plugins.xml"), &[]).expect("scene loads");
     let b = |i: usize| desc.bsdfs[desc.shapes[i].bsdf].clone();
     let (wo, wi) = (Vec3::Z, Vec3::new(0.0, 0.6, 0.8));
-    assert_eq!(b(0).lobes(), Lobes::ALL);
+    assert_eq!(b(0).lobes(), Lobes::DIFFUSE | Lobes::SPECULAR);
     assert!((b(0).eval(wo, wi, Lobes::ALL) - Vec3::splat(0.8 * 0.5 / PI)).abs().max_element() < 1e-7);
     assert_eq!(b(1).eval(wo, wi, Lobes::ALL), b(4).eval(wo, wi, Lobes::ALL));
     assert!(b(2).eval(-wo, -wi, Lobes::ALL).x > 0.0 && b(4).eval(-wo, -wi, Lobes::ALL) == Vec3::ZERO);
