@@ -237,35 +237,35 @@ impl FiveTerm {
     }
 
     /// The first query of one level of term 3 at vertex `v` (light reflected at least once more through a
-    /// non-delta lobe): a direction from the BSDF's own sampling of those lobes. `depth` counts the
-    /// non-delta vertices of the path so far, `beta` is the throughput from the camera to `v`; `None` when
-    /// the path ends here.
+    /// non-delta lobe), adding to output group `level`: a direction from the BSDF's own sampling of those
+    /// lobes. `depth` counts the non-delta vertices of the path so far, `beta` is the throughput from the
+    /// camera to `v`; `None` when the path ends here.
     ///
-    /// With `mis_group`, `v` has a glossy lobe and its direct light, in that group, is weighted against this
-    /// sample: the sample is then drawn even where the level ends (or, without `level`, is not computed at
-    /// all), and the walker makes at least the one segment that may find an emitter.
+    /// With `mis`, `v` has a glossy lobe and its direct light, in group `mis`, is weighted against this
+    /// sample: the sample is then drawn even where the level ends (or, with `level` `None`, is not computed
+    /// at all), and the walker makes at least the one segment that may find an emitter.
     fn indirect(
         &self,
         v: &Vertex,
         mut rng: SampleStream,
         depth: u32,
         beta: Rgb,
-        group: usize,
-        mis_group: Option<usize>,
-        level: bool,
+        level: Option<usize>,
+        mis: Option<usize>,
     ) -> Option<Walker<FiveTermState>> {
+        debug_assert!(level.is_some() || mis.is_some());
         // Termination: a fixed number of non-delta bounces, the report's fixed-probability roulette before
         // sampling, or roulette on the throughput after it. At the last allowed non-delta vertex only its
         // caustic light is still traced (no further non-delta vertex), as the photon map supplies it at the
         // first one.
         let mut scale = 1.0;
         let mut caustic_only = false;
-        let mut goes_on = level;
+        let mut goes_on = level.is_some();
         let throughput_roulette = match (self.params.max_bounces, self.params.rr_termination) {
             (Some(n), _) => {
                 if depth >= n {
                     if depth < 2 {
-                        mis_group?;
+                        mis?;
                         goes_on = false;
                     }
                     caustic_only = true;
@@ -274,7 +274,7 @@ impl FiveTerm {
             }
             (None, Some(p)) => {
                 if rng.next_1d() < p {
-                    mis_group?;
+                    mis?;
                     goes_on = false;
                 }
                 scale = 1.0 / (1.0 - p);
@@ -287,16 +287,19 @@ impl FiveTerm {
             // Continue with the probability of the throughput the path would carry on (pbrt-v4, 14.1.4).
             let q = (beta * bs.weight).max_element().min(0.95);
             if !(rng.next_1d() < q) {
-                mis_group?;
+                mis?;
                 goes_on = false;
             }
             scale = 1.0 / q;
         }
-        let mis =
-            mis_group.map(|g| MisEmission { group: g as u8, weight: beta * bs.weight, pdf: bs.pdf, from: v.its.sp.p });
-        let stage = if goes_on { Stage::Indirect { depth, caustic_only, group: group as u8 } } else { Stage::Hop };
+        let stage = match level {
+            Some(group) if goes_on => Stage::Indirect { depth, caustic_only, group: group as u8 },
+            _ => Stage::Hop,
+        };
+        let mis = mis.map(|g| MisEmission { group: g as u8, weight: beta * bs.weight, pdf: bs.pdf, from: v.its.sp.p });
         let state = FiveTermState { stage, rng, weight: beta, throughput: bs.weight * scale, specular: 0, mis };
         let ray = v.its.sp.spawn(v.frame.to_world(bs.wi));
+        let group = level.or(mis.map(|m| m.group as usize)).unwrap_or(0);
         Some(Walker { query: RayQuery::new(ray, f32::INFINITY), role: role(group), state })
     }
 
@@ -335,7 +338,7 @@ impl FiveTerm {
                 // Term 3's sample, which also carries term 2's BSDF half at a glossy vertex.
                 let mis = (self.on(2) && v.mis()).then_some(1);
                 if self.on(3) || mis.is_some() {
-                    if let Some(next) = self.indirect(&v, vr.child(3), 1, beta, 2, mis, self.on(3)) {
+                    if let Some(next) = self.indirect(&v, vr.child(3), 1, beta, self.on(3).then_some(2), mis) {
                         out.spawn(next);
                     }
                 }
@@ -344,7 +347,7 @@ impl FiveTerm {
                 let mut r4 = vr.child(4);
                 self.direct(&v, &mut r4, beta, Some(3), out);
                 self.add(out, 3, beta * self.caustic(&v));
-                if let Some(next) = self.indirect(&v, r4, 1, beta, 3, v.mis().then_some(3), true) {
+                if let Some(next) = self.indirect(&v, r4, 1, beta, Some(3), v.mis().then_some(3)) {
                     out.spawn(next);
                 }
             }
@@ -375,7 +378,7 @@ impl FiveTerm {
             // specular chain of that level's sample (see the module docs).
             self.direct(&v, &mut s.rng, beta, Some(group), out);
             let branch = v.has(Lobes::SPECULAR).then(|| s.rng.child(SPECULAR_BRANCH));
-            let next = self.indirect(&v, s.rng.clone(), depth + 1, beta, group, v.mis().then_some(group), true);
+            let next = self.indirect(&v, s.rng.clone(), depth + 1, beta, Some(group), v.mis().then_some(group));
             let Some(rng) = branch else {
                 // No Dirac lobe: this level ends and the walker becomes the next one.
                 return match next {
