@@ -3,16 +3,16 @@
 mod common;
 
 use caustic::bsdf::{
-    Blend, Bsdf, Dielectric, Lambertian, Lobes, Microfacet, MicrofacetType, Mirror, OrenNayar, RoughConductor,
-    Transport, TwoSided,
+    Blend, Bsdf, ComplexIor, Conductor, Dielectric, Lambertian, Lobes, Microfacet, MicrofacetType, OrenNayar, Plastic,
+    RoughConductor, Transport, TwoSided,
 };
 use common::chi2::{self, chi2_sf, ln_gamma, run, sidak, Chi2Config};
 use glam::{Mat3, Vec2, Vec3};
 use std::sync::Arc;
 
-/// Number of BSDF chi-square tests in this file, for the Sidak correction: 34 diffuse and blend cases and
-/// 48 rough conductor cases.
-const N_TESTS: usize = 82;
+/// Number of BSDF chi-square tests in this file, for the Sidak correction: 42 diffuse, blend and plastic
+/// cases and 48 rough conductor cases.
+const N_TESTS: usize = 90;
 /// Family-wise significance level.
 const ALPHA: f64 = 0.01;
 
@@ -98,7 +98,7 @@ fn oren_nayar() {
 
 #[test]
 fn blend_diffuse_mirror_masked_to_diffuse() {
-    let b = Blend::new(0.4, Arc::new(Lambertian::new(Vec3::splat(0.5))), Arc::new(Mirror::new(Vec3::ONE)));
+    let b = Blend::new(0.4, Arc::new(Lambertian::new(Vec3::splat(0.5))), Arc::new(Conductor::mirror(Vec3::ONE)));
     for a in ANGLES {
         check("blend lambertian+mirror, DIFFUSE", &b, wo_at(a, false), Lobes::DIFFUSE, true);
     }
@@ -117,9 +117,20 @@ fn blend_rough_glass_masked_to_diffuse() {
 /// probability of picking the diffuse component.
 #[test]
 fn blend_all_lobes_continuous_part() {
-    let b = Blend::new(0.25, Arc::new(Mirror::new(Vec3::ONE)), Arc::new(Lambertian::new(Vec3::splat(0.6))));
+    let b = Blend::new(0.25, Arc::new(Conductor::mirror(Vec3::ONE)), Arc::new(Lambertian::new(Vec3::splat(0.6))));
     for a in ANGLES {
         check("blend mirror+lambertian, ALL (cont.)", &b, wo_at(a, false), Lobes::ALL, false);
+    }
+}
+
+/// Plastic's diffuse lobe, alone and as the continuous part of the whole (its probability then depends on
+/// `F(wo)`).
+#[test]
+fn plastic() {
+    let b = Plastic::new(1.49, Vec3::new(0.7, 0.4, 0.2), Vec3::ONE, false, false);
+    for a in ANGLES {
+        check("plastic, diffuse", &b, wo_at(a, false), Lobes::DIFFUSE, true);
+        check("plastic, ALL (cont.)", &b, wo_at(a, false), Lobes::ALL, false);
     }
 }
 
@@ -137,11 +148,11 @@ fn twosided_from_below() {
 #[test]
 fn roughconductor() {
     let cfg = Chi2Config { z_bins: 80, phi_bins: 160, ..Chi2Config::default() };
-    let (eta, k) = (Vec3::new(0.2, 0.9, 1.1), Vec3::new(3.9, 2.4, 2.2));
+    let ior = ComplexIor { eta: Vec3::new(0.2, 0.9, 1.1), k: Vec3::new(3.9, 2.4, 2.2) };
     for kind in [MicrofacetType::Beckmann, MicrofacetType::Ggx] {
         for (au, av) in [(0.1, 0.1), (0.5, 0.5), (0.08, 0.35)] {
             for visible in [true, false] {
-                let b = RoughConductor::new(Microfacet::new(kind, au, av, visible), eta, k, Vec3::ONE);
+                let b = RoughConductor::new(Microfacet::new(kind, au, av, visible), Some(ior), Vec3::ONE);
                 let name = format!("rough {kind:?} {au}x{av} visible={visible}");
                 for a in ANGLES {
                     let wo = wo_at(a, false);

@@ -1,7 +1,7 @@
 //! The rough conductor: per-sample consistency, reciprocity, one-sidedness, its lobe mask, and a white
 //! furnace whose expected albedo comes from quadrature of the model (not from its sampler).
 
-use caustic::bsdf::{Bsdf, Lobes, Microfacet, MicrofacetType, RoughConductor, Transport};
+use caustic::bsdf::{Bsdf, ComplexIor, Lobes, Microfacet, MicrofacetType, RoughConductor, Transport};
 use glam::{Vec2, Vec3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
@@ -19,13 +19,14 @@ fn wo_at(deg: f32, phi: f32) -> Vec3 {
 
 /// A white conductor: `material="none"` (eta 0, k 1: Fresnel 1) and no tint.
 fn white(kind: MicrofacetType, (au, av): (f32, f32), visible: bool) -> RoughConductor {
-    RoughConductor::new(Microfacet::new(kind, au, av, visible), Vec3::ZERO, Vec3::ONE, Vec3::ONE)
+    RoughConductor::new(Microfacet::new(kind, au, av, visible), None, Vec3::ONE)
 }
 
 /// Gold-like `eta` and `k`, so the Fresnel term varies by channel and angle.
 fn metal(kind: MicrofacetType, alpha: (f32, f32), visible: bool) -> RoughConductor {
     let d = Microfacet::new(kind, alpha.0, alpha.1, visible);
-    RoughConductor::new(d, Vec3::new(0.18, 0.42, 1.37), Vec3::new(3.42, 2.35, 1.77), Vec3::new(1.0, 0.9, 0.8))
+    let gold = ComplexIor { eta: Vec3::new(0.18, 0.42, 1.37), k: Vec3::new(3.42, 2.35, 1.77) };
+    RoughConductor::new(d, Some(gold), Vec3::new(1.0, 0.9, 0.8))
 }
 
 fn random_hemisphere(rng: &mut Pcg64) -> Vec3 {
@@ -178,7 +179,7 @@ fn white_furnace() {
     }
 }
 
-/// `eta = 0, k = 1` (Mitsuba's `material="none"`) reflects everything at every angle.
+/// Mitsuba's `material="none"` reflects everything at every angle.
 #[test]
 fn material_none_has_fresnel_one() {
     let b = white(MicrofacetType::Beckmann, (0.2, 0.2), true);
@@ -206,6 +207,7 @@ fn plugin_parameters_and_defaults() {
         </bsdf></shape>
         <shape type="sphere"><bsdf type="roughconductor"><float name="alpha" value="0.4"/>
             <string name="material" value="none"/></bsdf></shape>
+        <shape type="sphere"><bsdf type="roughconductor"><string name="material" value="Au"/></bsdf></shape>
     </scene>"#;
     let desc = caustic::scene::load_scene_str(xml, std::path::Path::new("rough.xml"), &[]).expect("scene loads");
     let get = |i: usize| {
@@ -213,10 +215,15 @@ fn plugin_parameters_and_defaults() {
         (b.as_ref() as &dyn std::any::Any).downcast_ref::<RoughConductor>().cloned().expect("a RoughConductor")
     };
     let default = Microfacet::new(MicrofacetType::Beckmann, 0.1, 0.1, true);
-    assert_eq!(get(0), RoughConductor::new(default, Vec3::ZERO, Vec3::ONE, Vec3::ONE));
+    assert_eq!(get(0), RoughConductor::new(default, None, Vec3::ONE));
     let aniso = Microfacet::new(MicrofacetType::Ggx, 0.05, 0.3, false);
     let tint = Vec3::new(0.5, 0.6, 0.7);
-    assert_eq!(get(1), RoughConductor::new(aniso, Vec3::new(0.2, 0.9, 1.1), Vec3::new(3.9, 2.4, 2.2), tint));
+    let ior = ComplexIor { eta: Vec3::new(0.2, 0.9, 1.1), k: Vec3::new(3.9, 2.4, 2.2) };
+    assert_eq!(get(1), RoughConductor::new(aniso, Some(ior), tint));
     assert_eq!(get(2).distribution, Microfacet::new(MicrofacetType::Beckmann, 0.4, 0.4, true));
+    assert_eq!(get(2).ior, None);
+    // Named materials come from the conductor's table.
+    let gold = get(3).ior.expect("gold's index");
+    assert!(gold.eta.x < gold.eta.z && gold.k.x > gold.k.z, "{gold:?}");
     assert_eq!(get(0).lobes(), Lobes::GLOSSY_REFLECTION);
 }

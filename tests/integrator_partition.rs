@@ -5,7 +5,7 @@
 
 mod common;
 use caustic::accel::Backend;
-use caustic::bsdf::{Blend, Lambertian, Microfacet, MicrofacetType, Mirror, RoughConductor};
+use caustic::bsdf::{Blend, ComplexIor, Conductor, Lambertian, Microfacet, MicrofacetType, RoughConductor};
 use caustic::geometry::{Quad, Shape, Sphere};
 use caustic::scene::builtin::{self, cornell_box};
 use caustic::scene::desc::{AreaEmitterDesc, FiveTermDesc, IntegratorDesc, SceneDesc, ShapeDesc, SourceLoc};
@@ -20,14 +20,15 @@ fn glossy_box(width: u32, height: u32) -> SceneDesc {
     let mut d = cornell_box(width, height, 0);
     let gold = |kind, au, av| {
         let m = Microfacet::new(kind, au, av, true);
-        RoughConductor::new(m, Vec3::new(0.18, 0.42, 1.37), Vec3::new(3.42, 2.35, 1.77), Vec3::ONE)
+        let ior = ComplexIor { eta: Vec3::new(0.18, 0.42, 1.37), k: Vec3::new(3.42, 2.35, 1.77) };
+        RoughConductor::new(m, Some(ior), Vec3::ONE)
     };
     let n = d.bsdfs.len();
     d.bsdfs.push(Arc::new(gold(MicrofacetType::Ggx, 0.08, 0.08)));
     let aniso = gold(MicrofacetType::Beckmann, 0.1, 0.4);
     d.bsdfs.push(Arc::new(Blend::new(0.6, Arc::new(Lambertian::new(Vec3::splat(0.5))), Arc::new(aniso))));
     let floor = Microfacet::new(MicrofacetType::Beckmann, 0.3, 0.3, false);
-    d.bsdfs.push(Arc::new(RoughConductor::new(floor, Vec3::ZERO, Vec3::ONE, Vec3::splat(0.7))));
+    d.bsdfs.push(Arc::new(RoughConductor::new(floor, None, Vec3::splat(0.7))));
     d.shapes[6].bsdf = n;
     d.shapes[7].bsdf = n + 1;
     d.shapes[0].bsdf = n + 2;
@@ -61,7 +62,7 @@ fn glossy_highlight(width: u32, height: u32) -> SceneDesc {
             ),
         ],
         bsdfs: vec![
-            Arc::new(RoughConductor::new(floor, Vec3::ZERO, Vec3::ONE, Vec3::splat(0.9))),
+            Arc::new(RoughConductor::new(floor, None, Vec3::splat(0.9))),
             builtin::diffuse(Vec3::splat(0.6)),
             builtin::diffuse(Vec3::ZERO),
         ],
@@ -177,7 +178,7 @@ fn terms_are_disjoint_and_sum_to_the_whole_lambertian() {
 #[test]
 fn terms_are_disjoint_and_sum_to_the_whole_glossy() {
     let mut d = glossy_box(16, 16);
-    d.bsdfs.push(Arc::new(Mirror::new(Vec3::ONE)));
+    d.bsdfs.push(Arc::new(Conductor::mirror(Vec3::ONE)));
     let mut mirror = d.shapes[6].clone();
     mirror.shape = Shape::Sphere(Sphere { center: Vec3::new(0.3, 0.3, -0.4), radius: 0.25 });
     mirror.bsdf = d.bsdfs.len() - 1;

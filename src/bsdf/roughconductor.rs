@@ -5,6 +5,7 @@
 //! `alpha_u` and `alpha_v`, `sample_visible` (default true), `specular_reflectance` (default 1), and `material`
 //! (default `none`, Fresnel 1) or `eta` and `k`.
 
+use super::conductor::{self, ComplexIor};
 use super::microfacet::{Microfacet, MicrofacetType};
 use super::{Bsdf, BsdfSample, Lobes, Transport};
 use crate::scene::desc::Rgb;
@@ -18,45 +19,22 @@ use std::sync::Arc;
 pub struct RoughConductor {
     /// The microfacet distribution.
     pub distribution: Microfacet,
-    /// Real part of the conductor's relative index of refraction, per channel.
-    pub eta: Rgb,
-    /// Imaginary part (extinction), per channel.
-    pub k: Rgb,
+    /// The complex index of refraction; `None` for `material="none"`, whose Fresnel term is 1.
+    pub ior: Option<ComplexIor>,
     /// Tint (1 for physical realism).
     pub specular_reflectance: Rgb,
 }
 
 impl RoughConductor {
-    /// A rough conductor; `eta = 0, k = 1` is Mitsuba's `material="none"`, a Fresnel term of 1.
-    pub fn new(distribution: Microfacet, eta: Rgb, k: Rgb, specular_reflectance: Rgb) -> Self {
-        Self { distribution, eta, k, specular_reflectance }
+    /// A rough conductor of index `ior` (`None`: reflecting everything), tinted.
+    pub fn new(distribution: Microfacet, ior: Option<ComplexIor>, specular_reflectance: Rgb) -> Self {
+        Self { distribution, ior, specular_reflectance }
     }
 
     /// Fresnel reflectance times the tint, at cosine `cos_i` between the viewer and the microfacet normal.
     fn fresnel(&self, cos_i: f32) -> Rgb {
-        conductor_fresnel(cos_i, self.eta, self.k) * self.specular_reflectance
+        self.ior.map_or(Rgb::ONE, |ior| ior.reflectance(cos_i)) * self.specular_reflectance
     }
-}
-
-/// Placeholder for `crate::bsdf::fresnel::conductor`, which is being written on main: the unpolarised
-/// Fresnel reflectance of a conductor of complex index `eta + i k` per channel (Born and Wolf, 14.4).
-fn conductor_fresnel(cos_i: f32, eta: Rgb, k: Rgb) -> Rgb {
-    let c = cos_i.clamp(0.0, 1.0);
-    let (c2, s2) = (c * c, 1.0 - c * c);
-    let one = |eta: f32, k: f32| {
-        let (e2, k2) = (eta * eta, k * k);
-        let t0 = e2 - k2 - s2;
-        let a2b2 = (t0 * t0 + 4.0 * e2 * k2).max(0.0).sqrt();
-        let a = (0.5 * (a2b2 + t0)).max(0.0).sqrt();
-        let t1 = a2b2 + c2;
-        let t2 = 2.0 * c * a;
-        let rs = (t1 - t2) / (t1 + t2);
-        let t3 = c2 * a2b2 + s2 * s2;
-        let t4 = t2 * s2;
-        let rp = rs * (t3 - t4) / (t3 + t4);
-        0.5 * (rp + rs)
-    };
-    Rgb::new(one(eta.x, k.x), one(eta.y, k.y), one(eta.z, k.z))
 }
 
 impl Bsdf for RoughConductor {
@@ -116,6 +94,7 @@ impl Bsdf for RoughConductor {
             weight,
             pdf,
             lobe: Lobes::GLOSSY_REFLECTION,
+            eta: 1.0,
         })
     }
 }
@@ -130,21 +109,13 @@ pub(crate) fn build(p: &Props, _: &mut super::Nested) -> Result<Arc<dyn Bsdf>> {
     };
     let (alpha_u, alpha_v) = read_alpha(p)?;
     let sample_visible = p.bool_or("sample_visible", true)?;
+    let ior = conductor::read_ior(p)?;
     let specular_reflectance = p.color("specular_reflectance", Vec3::ONE, super::unit, "in [0, 1]")?;
-    let (eta, k) = read_eta_k(p)?;
-    p.finish(&[
-        "distribution",
-        "alpha",
-        "alpha_u",
-        "alpha_v",
-        "sample_visible",
-        "specular_reflectance",
-        "material",
-        "eta",
-        "k",
-    ])?;
+    let mut accepted = vec!["distribution", "alpha", "alpha_u", "alpha_v", "sample_visible"];
+    accepted.extend(conductor::PARAMS);
+    p.finish(&accepted)?;
     let distribution = Microfacet::new(kind, alpha_u, alpha_v, sample_visible);
-    Ok(Arc::new(RoughConductor::new(distribution, eta, k, specular_reflectance)))
+    Ok(Arc::new(RoughConductor::new(distribution, ior, specular_reflectance)))
 }
 
 /// `alpha`, or `alpha_u` and `alpha_v` (both, and not with `alpha`), each positive; default 0.1.
@@ -170,17 +141,4 @@ pub(crate) fn read_alpha(p: &Props) -> Result<(f32, f32)> {
             Err(p.ctx.err(n, "`alpha_u` and `alpha_v` must be given together"))
         }
     }
-}
-
-/// Placeholder for main's conductor parameters: `material="none"` (the default: `eta = 0, k = 1`, Fresnel 1)
-/// or `eta` and `k`; named materials wait for main's table.
-fn read_eta_k(p: &Props) -> Result<(Rgb, Rgb)> {
-    if let Some((m, n)) = p.string("material")? {
-        if m != "none" {
-            return Err(p.ctx.attr_err(n, "value", format!("conductor material \"{m}\" is not supported")));
-        }
-    }
-    let eta = p.color("eta", Vec3::ZERO, |c| c >= 0.0, "at least 0")?;
-    let k = p.color("k", Vec3::ONE, |c| c >= 0.0, "at least 0")?;
-    Ok((eta, k))
 }
