@@ -227,3 +227,32 @@ fn plugin_parameters_and_defaults() {
     assert!(gold.eta.x < gold.eta.z && gold.k.x > gold.k.z, "{gold:?}");
     assert_eq!(get(0).lobes(), Lobes::GLOSSY_REFLECTION);
 }
+
+/// Roughness far outside the useful range, and directions at the horizon and the pole: no NaN, no negative
+/// value, no sample below the surface.
+#[test]
+fn extreme_roughness_stays_finite() {
+    let mut rng = Pcg64::seed_from_u64(15);
+    for kind in KINDS {
+        for alpha in [(1e-30, 1e-30), (1e-6, 3.0), (50.0, 50.0), (1e30, 1e30), (1e30, 1e-30)] {
+            for visible in [true, false] {
+                let b = metal(kind, alpha, visible);
+                let dirs = [Vec3::Z, Vec3::new(1.0, 0.0, 1e-7).normalize(), Vec3::new(0.6, -0.8, 1e-30)];
+                for i in 0..20_000 {
+                    let wo = if i < 3 { dirs[i] } else { random_hemisphere(&mut rng) };
+                    let wi = if i < 3 { dirs[2 - i] } else { random_hemisphere(&mut rng) };
+                    let (f, pdf) = (b.eval(wo, wi, Lobes::ALL), b.pdf(wo, wi, Lobes::ALL));
+                    assert!(
+                        f.is_finite() && f.min_element() >= 0.0 && pdf.is_finite() && pdf >= 0.0,
+                        "{b:?}: {f} {pdf}"
+                    );
+                    let u = Vec2::new(rng.random(), rng.random());
+                    if let Some(s) = b.sample(wo, 0.5, u, Lobes::ALL, Transport::Radiance) {
+                        assert!(s.wi.is_finite() && s.wi.z > 0.0 && s.pdf > 0.0 && s.pdf.is_finite(), "{b:?}: {s:?}");
+                        assert!(s.weight.is_finite() && s.weight.min_element() >= 0.0, "{b:?}: {s:?}");
+                    }
+                }
+            }
+        }
+    }
+}
