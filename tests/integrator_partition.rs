@@ -45,6 +45,7 @@ fn glossy_highlight(width: u32, height: u32) -> SceneDesc {
         bsdf,
         emitter: light.map(|radiance| AreaEmitterDesc { radiance }),
         flip_normals: false,
+        uv: Default::default(),
         loc: SourceLoc::default(),
     };
     let floor = Microfacet::new(MicrofacetType::Ggx, 0.03, 0.03, true);
@@ -68,6 +69,7 @@ fn glossy_highlight(width: u32, height: u32) -> SceneDesc {
         ],
         groups: Vec::new(),
         instances: Vec::new(),
+        textured: false,
         emitters: Vec::new(),
         camera: builtin::camera(Vec3::new(0.0, 1.5, 3.0), Vec3::new(0.0, 0.0, 1.0), 40.0, width, height, 0),
         integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
