@@ -40,6 +40,16 @@ fn check(marked: &str, expected: &str) {
     assert!(shown.starts_with(&format!("{}:{line}:{col}: ", path.display())), "{shown}");
 }
 
+/// Runs [`check`] on every case and reports all the failures together.
+fn check_all(cases: &[(String, &str)]) {
+    let failures: Vec<String> = cases
+        .iter()
+        .filter_map(|(m, e)| std::panic::catch_unwind(|| check(m, e)).err())
+        .map(|p| p.downcast_ref::<String>().cloned().unwrap_or_default())
+        .collect();
+    assert!(failures.is_empty(), "{} of {} cases failed:\n{}", failures.len(), cases.len(), failures.join("\n---\n"));
+}
+
 #[test]
 fn malformed_inputs_give_located_errors() {
     let cases: Vec<(String, &str)> = vec![
@@ -167,12 +177,7 @@ fn malformed_inputs_give_located_errors() {
         (scene("<shape type=\"ply\"><string name=\"filename\" value=\"§empty.obj\"/></shape>"), "not a PLY file"),
     ];
     assert!(cases.len() >= 30);
-    let failures: Vec<String> = cases
-        .iter()
-        .filter_map(|(m, e)| std::panic::catch_unwind(|| check(m, e)).err())
-        .map(|p| p.downcast_ref::<String>().cloned().unwrap_or_default())
-        .collect();
-    assert!(failures.is_empty(), "{} of {} cases failed:\n{}", failures.len(), cases.len(), failures.join("\n---\n"));
+    check_all(&cases);
 }
 
 /// Environment maps that cannot be used: each a located error, before anything renders.
@@ -281,12 +286,7 @@ fn instancing_errors_are_located() {
         (scene("<shape type=\"shapegroup\" id=\"g\"><shape type=\"§torus\"/></shape>"), "unsupported shape type \"torus\""),
         (scene("<shape type=\"instance\">§<shape type=\"shapegroup\"><shape type=\"sphere\"/></shape></shape>"), "a shape group cannot be written inside an instance"),
     ];
-    let failures: Vec<String> = cases
-        .iter()
-        .filter_map(|(m, e)| std::panic::catch_unwind(|| check(m, e)).err())
-        .map(|p| p.downcast_ref::<String>().cloned().unwrap_or_default())
-        .collect();
-    assert!(failures.is_empty(), "{} of {} cases failed:\n{}", failures.len(), cases.len(), failures.join("\n---\n"));
+    check_all(&cases);
 }
 
 /// A group declared after the instances that use it is built once; a group that no instance places
