@@ -52,11 +52,7 @@ const PLUGINS: &[(&str, Build)] = &[
 pub(crate) fn build_filter<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<Arc<dyn Kernel>> {
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
-    let Some((_, build)) = PLUGINS.iter().find(|(name, _)| *name == p.ty) else {
-        let names: Vec<&str> = PLUGINS.iter().map(|(n, _)| *n).collect();
-        let msg = format!("unsupported rfilter \"{}\"; expected one of: {}", p.ty, names.join(", "));
-        return Err(ctx.attr_err(obj.node, "type", msg));
-    };
+    let build = p.plugin(PLUGINS, |ty, names| format!("unsupported rfilter \"{ty}\"; expected one of: {names}"))?;
     build(&p)
 }
 

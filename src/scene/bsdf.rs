@@ -10,10 +10,6 @@ use std::sync::Arc;
 pub(crate) fn build_bsdf<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<Arc<dyn Bsdf>> {
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
-    let Some((_, build)) = PLUGINS.iter().find(|(name, _)| *name == p.ty) else {
-        let names: Vec<&str> = PLUGINS.iter().map(|(n, _)| *n).collect();
-        let msg = format!("unsupported BSDF type \"{}\"; expected {}", p.ty, names.join(", "));
-        return Err(ctx.attr_err(obj.node, "type", msg));
-    };
+    let build = p.plugin(PLUGINS, |ty, names| format!("unsupported BSDF type \"{ty}\"; expected {names}"))?;
     build(&p, &mut |inner| build_bsdf(ctx, inner))
 }

@@ -185,6 +185,18 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
         }
     }
 
+    /// The builder registered under this element's `type` in a plugin table, or a located error on `type`
+    /// whose message `refusal` words from the type and the registered names (comma-separated).
+    pub(crate) fn plugin<F: Copy>(&self, table: &[(&str, F)], refusal: impl FnOnce(&str, &str) -> String) -> Result<F> {
+        match table.iter().find(|(name, _)| *name == self.ty) {
+            Some(&(_, build)) => Ok(build),
+            None => {
+                let names: Vec<&str> = table.iter().map(|(n, _)| *n).collect();
+                Err(self.ctx.attr_err(self.node, "type", refusal(&self.ty, &names.join(", "))))
+            }
+        }
+    }
+
     /// A colour: `<rgb>` (linear, one value or three), `<spectrum>` (see [`Props::spectrum`]) or `<float>`
     /// (grey); each channel checked by `ok`.
     pub fn color(&self, name: &str, default: Rgb, ok: impl Fn(f32) -> bool, range: &str) -> Result<Rgb> {

@@ -57,11 +57,7 @@ pub(crate) fn build_texture<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Resu
     }
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
-    let Some((_, build)) = PLUGINS.iter().find(|(name, _)| *name == p.ty) else {
-        let names: Vec<&str> = PLUGINS.iter().map(|(n, _)| *n).collect();
-        let msg = format!("unsupported texture type \"{}\"; expected {}", p.ty, names.join(", "));
-        return Err(ctx.attr_err(obj.node, "type", msg));
-    };
+    let build = p.plugin(PLUGINS, |ty, names| format!("unsupported texture type \"{ty}\"; expected {names}"))?;
     let t = build(&p)?;
     ctx.textures.built.borrow_mut().insert(key(obj.node), t.clone());
     Ok(t)

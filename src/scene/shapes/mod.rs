@@ -62,11 +62,9 @@ pub(crate) fn build_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>)
     let ctx = b.ctx;
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
-    let Some((_, build)) = PLUGINS.iter().find(|(name, _)| *name == p.ty) else {
-        let names: Vec<&str> = PLUGINS.iter().map(|(n, _)| *n).collect();
-        let msg = format!("unsupported shape type \"{}\"; expected {}, shapegroup or instance", p.ty, names.join(", "));
-        return Err(ctx.attr_err(obj.node, "type", msg));
-    };
+    let build = p.plugin(PLUGINS, |ty, names| {
+        format!("unsupported shape type \"{ty}\"; expected {names}, shapegroup or instance")
+    })?;
     let (m, m_node) = p.transform("to_world")?.unwrap_or((DMat4::IDENTITY, obj.node));
     let det = DMat3::from_mat4(m).determinant();
     if det == 0.0 {
