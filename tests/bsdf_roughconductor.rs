@@ -1,7 +1,9 @@
 //! The rough conductor: per-sample consistency, reciprocity, one-sidedness, its lobe mask, and a white
 //! furnace whose expected albedo comes from quadrature of the model (not from its sampler).
 
-use caustic::bsdf::{Bsdf, ComplexIor, Lobes, Microfacet, MicrofacetType, RoughConductor, ShadingPoint, Transport};
+use caustic::bsdf::{
+    Bsdf, ComplexIor, ConductorIor, Lobes, Microfacet, MicrofacetType, RoughConductor, ShadingPoint, Transport,
+};
 use glam::{Vec2, Vec3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
@@ -229,9 +231,9 @@ fn plugin_parameters_and_defaults() {
     let ior = ComplexIor { eta: Vec3::new(0.2, 0.9, 1.1), k: Vec3::new(3.9, 2.4, 2.2) };
     assert_eq!(get(1), RoughConductor::new(aniso, Some(ior), tint));
     assert_eq!(get(2).distribution, Microfacet::new(MicrofacetType::Beckmann, 0.4, 0.4, true).into());
-    assert_eq!(get(2).ior, None);
+    assert_eq!(get(2).ior, ConductorIor::Mirror);
     // Named materials come from the conductor's table.
-    let gold = get(3).ior.expect("gold's index");
+    let ConductorIor::Constant(gold) = get(3).ior else { panic!("gold's index: {:?}", get(3).ior) };
     assert!(gold.eta.x < gold.eta.z && gold.k.x > gold.k.z, "{gold:?}");
     assert_eq!(get(0).lobes(), Lobes::GLOSSY_REFLECTION);
 }
@@ -265,5 +267,42 @@ fn extreme_roughness_stays_finite() {
                 }
             }
         }
+    }
+}
+
+/// `eta` and `k` as textures (Mitsuba reads both with `props.texture`), on `conductor` and
+/// `roughconductor`: each point reflects with the index its texture gives there, as a conductor of that
+/// constant index does.
+#[test]
+fn textured_indices_are_read_at_the_hit() {
+    let xml = r#"<scene version="3.0.0"><sensor type="perspective"/>
+        <shape type="sphere"><bsdf type="conductor">
+            <texture type="checkerboard" name="eta"><rgb name="color0" value="0.2, 0.9, 1.1"/><rgb name="color1" value="1.5"/></texture>
+            <rgb name="k" value="3.9, 2.4, 2.2"/></bsdf></shape>
+        <shape type="sphere"><bsdf type="roughconductor"><float name="alpha" value="0.2"/>
+            <rgb name="eta" value="0.2, 0.9, 1.1"/>
+            <texture type="checkerboard" name="k"><rgb name="color0" value="3.9, 2.4, 2.2"/><float name="color1" value="0.5"/></texture>
+        </bsdf></shape>
+    </scene>"#;
+    let desc = caustic::scene::load_scene_str(xml, std::path::Path::new("eta.xml"), &[]).expect("scene loads");
+    assert!(desc.with_uv, "a textured index reads texture coordinates");
+    let bsdf = |i: usize| desc.bsdfs[desc.shapes[i].bsdf].clone();
+    let (eta0, k0) = (Vec3::new(0.2, 0.9, 1.1), Vec3::new(3.9, 2.4, 2.2));
+    // uv (0.25, 0.25) is on color0's squares, (0.75, 0.25) on color1's.
+    let (on0, on1) = (ShadingPoint::with_uv(Vec2::splat(0.25)), ShadingPoint::with_uv(Vec2::new(0.75, 0.25)));
+    let wo = Vec3::new(0.3, 0.2, 0.9).normalize();
+    let smooth = bsdf(0);
+    for (at, eta) in [(on0, eta0), (on1, Vec3::splat(1.5))] {
+        let want = caustic::bsdf::Conductor::new(Vec3::ONE, ComplexIor { eta, k: k0 });
+        let got = smooth.sample(&at, wo, 0.5, Vec2::splat(0.5), Lobes::ALL, Transport::Radiance).expect("reflects");
+        let expect = want.sample(&at, wo, 0.5, Vec2::splat(0.5), Lobes::ALL, Transport::Radiance).expect("reflects");
+        assert_eq!(got, expect, "eta {eta}");
+    }
+    let rough = bsdf(1);
+    let m = Microfacet::new(MicrofacetType::Beckmann, 0.2, 0.2, true);
+    let wi = Vec3::new(-0.2, -0.1, 0.95).normalize();
+    for (at, k) in [(on0, k0), (on1, Vec3::splat(0.5))] {
+        let want = RoughConductor::new(m, Some(ComplexIor { eta: eta0, k }), Vec3::ONE);
+        assert_eq!(rough.eval(&at, wo, wi, Lobes::ALL), want.eval(&at, wo, wi, Lobes::ALL), "k {k}");
     }
 }

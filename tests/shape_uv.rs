@@ -242,3 +242,95 @@ fn instanced_shapes_keep_their_group_space_coordinates() {
         ],
     );
 }
+
+/// `dp_du` and `dp_dv` in full (length and direction) at hits Mitsuba 3.9.1 computed (`scalar_rgb`,
+/// `scene.ray_intersect(ray).dp_du, .dp_dv` on the same shapes and rays): what a bump map's slope is
+/// measured against. The disk and cylinder are tessellated here, so their points, and tangents, are
+/// off by up to the tessellation's sagitta.
+#[test]
+fn tangents_match_mitsuba() {
+    let cases: &[(&str, Vec3, Vec3, Vec3, Vec3, f32)] = &[
+        (
+            r#"<shape type="rectangle"><transform name="to_world"><scale x="2" y="0.5"/><translate x="1"/></transform></shape>"#,
+            above(2.0, 0.25),
+            DOWN,
+            Vec3::new(4.0, 0.0, 0.0),
+            Vec3::new(0.0, 1.0, 0.0),
+            1e-5,
+        ),
+        (
+            r#"<shape type="disk"><transform name="to_world"><scale value="2"/></transform></shape>"#,
+            above(0.6, 0.8),
+            DOWN,
+            Vec3::new(1.2, 1.6, 0.0),
+            Vec3::new(-5.026549, 3.769912, 0.0),
+            1e-4,
+        ),
+        (
+            r#"<shape type="disk"><transform name="to_world"><scale value="2"/></transform></shape>"#,
+            above(0.2, 1.4),
+            DOWN,
+            Vec3::new(0.282843, 1.979899, 0.0),
+            Vec3::new(-8.796457, 1.256637, 0.0),
+            1e-4,
+        ),
+        (
+            r#"<shape type="cylinder"><point name="p0" value="0, 0, -1"/><point name="p1" value="0, 0, 1"/><float name="radius" value="0.5"/></shape>"#,
+            Vec3::new(3.0, 0.2, 0.3),
+            -Vec3::X,
+            Vec3::new(-1.256637, 2.879318, 0.0),
+            Vec3::new(0.0, 0.0, 2.0),
+            5e-3,
+        ),
+        (
+            r#"<shape type="sphere"><float name="radius" value="0.5"/></shape>"#,
+            above(0.1, 0.2),
+            DOWN,
+            Vec3::new(-1.256637, 0.628318, 0.0),
+            Vec3::new(0.628318, 1.256637, -0.702481),
+            1e-4,
+        ),
+        (
+            r#"<shape type="sphere"><transform name="to_world"><scale value="0.5"/><rotate x="1" angle="90"/></transform></shape>"#,
+            Vec3::new(3.0, 0.1, -0.2),
+            -Vec3::X,
+            Vec3::new(1.256637, 0.0, 2.809925),
+            Vec3::new(-0.286787, 1.539059, 0.128255),
+            1e-4,
+        ),
+        // A sloped triangle with sheared texture coordinates (solved from the coordinates' differences).
+        (
+            r#"<shape type="obj"><string name="filename" value="tri.obj"/><boolean name="flip_tex_coords" value="false"/></shape>"#,
+            Vec3::new(0.5, 0.3, 3.0),
+            DOWN,
+            Vec3::new(2.285714, -0.571429, -0.285714),
+            Vec3::new(-0.571429, 1.142857, 0.571429),
+            1e-5,
+        ),
+        (
+            r#"<shape type="obj"><string name="filename" value="tri.obj"/></shape>"#,
+            Vec3::new(0.5, 0.3, 3.0),
+            DOWN,
+            Vec3::new(2.285714, -0.571429, -0.285714),
+            Vec3::new(0.571429, -1.142857, -0.571429),
+            1e-5,
+        ),
+    ];
+    let dir = std::env::temp_dir().join(format!("caustic_tangents_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    std::fs::write(dir.join("tri.obj"), "v 0 0 0\nv 2 0 0\nv 0 1 0.5\nvt 0 0\nvt 1 0.5\nvt 0.25 1\nf 1/1 2/2 3/3\n")
+        .expect("write obj");
+    for &(shape, o, d, dpdu, dpdv, tol) in cases {
+        let desc = scene(shape, &dir);
+        for backend in common::backends() {
+            let Ok(s) = RenderScene::build(&desc, backend) else { continue };
+            let its =
+                s.intersect(&Ray::new(o, d), f32::INFINITY).unwrap_or_else(|| panic!("{backend}: {shape} missed"));
+            for (name, got, want) in [("dp_du", its.sp.dpdu, dpdu), ("dp_dv", its.sp.dpdv, dpdv)] {
+                let err = (got - want).length() / want.length();
+                assert!(err <= tol, "{backend}: {shape}: {name} {got}, Mitsuba's {want} (relative error {err:.2e})");
+            }
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -136,6 +136,40 @@ fn to_uv_maps_the_coordinates_before_the_lookup() {
     assert!(close(t.eval(Vec2::new(0.4, 0.0)), grey(200.0)));
 }
 
+/// Mitsuba's `eval_1_grad`, which `bumpmap` reads: inside a bilinear cell the derivative of the
+/// interpolation, by hand and against central differences of `eval_1`, carried through `to_uv` (a
+/// rotation and a non-uniform scale on the non-square image); zero for `nearest`; none for a checkerboard.
+#[test]
+fn gradients_are_those_of_the_interpolation() {
+    let d = dir("gradient");
+    write_grey(&d);
+    let t = one(&d, &filter("bilinear", "repeat"));
+    // uv (0.5, 0.5) is texel coordinate (1.5, 0.5): f00..f11 = 50, 100, 250, 25 (texels 1 and 2 of rows 0
+    // and 1), weights one half each; per pixel d/dx = (50 + (-225)) / 2, d/dy = (200 - 75) / 2, and uv
+    // runs over 4 and 2 pixels.
+    let g = t.eval_1_grad(Vec2::new(0.5, 0.5)).expect("a bitmap has a gradient");
+    let want = Vec2::new(4.0 * (50.0 - 225.0) / 2.0, 2.0 * (200.0 - 75.0) / 2.0) / 255.0;
+    assert!((g - want).abs().max_element() < 1e-4, "{g} vs {want}");
+    let rotated = bitmap(
+        r#"<transform name="to_uv"><scale x="0.7" y="1.3"/><rotate z="1" angle="25"/><translate x="0.1"/></transform>"#,
+    );
+    for tex in [t, one(&d, &rotated)] {
+        for uv in [Vec2::new(0.41, 0.37), Vec2::new(0.13, 0.61), Vec2::new(0.77, 0.2)] {
+            let h = 1e-3;
+            let fd = Vec2::new(
+                tex.eval_1(uv + Vec2::X * h) - tex.eval_1(uv - Vec2::X * h),
+                tex.eval_1(uv + Vec2::Y * h) - tex.eval_1(uv - Vec2::Y * h),
+            ) / (2.0 * h);
+            let g = tex.eval_1_grad(uv).expect("gradient");
+            assert!((g - fd).abs().max_element() < 2e-2 * (1.0 + fd.abs().max_element()), "uv {uv}: {g} vs {fd}");
+        }
+    }
+    let nearest = one(&d, &filter("nearest", "repeat"));
+    assert_eq!(nearest.eval_1_grad(Vec2::new(0.41, 0.37)), Some(Vec2::ZERO));
+    let checks = one(&d, r#"<texture type="checkerboard"/>"#);
+    assert_eq!(checks.eval_1_grad(Vec2::new(0.3, 0.3)), None);
+}
+
 #[test]
 fn srgb_images_are_decoded_unless_raw_and_one_pixel_is_a_constant() {
     let d = dir("srgb");

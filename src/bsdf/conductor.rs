@@ -1,7 +1,7 @@
 //! `conductor`: a smooth metal, a Dirac reflection lobe weighted by the conductor Fresnel term of its complex
 //! index of refraction, and tinted by `specular_reflectance`. Mitsuba 3's parameters: a `material` name (see
-//! [`conductor_data`](super::conductor_data)) or `eta` and `k`; the default `material="none"` is the perfect
-//! mirror, which reflects everything.
+//! [`conductor_data`](super::conductor_data)) or `eta` and `k`, constants or textures; the default
+//! `material="none"` is the perfect mirror, which reflects everything.
 
 use super::fresnel;
 use super::{Bsdf, BsdfSample, Lobes, ShadingPoint, Textured, Transport};
@@ -35,11 +35,46 @@ impl ComplexIor {
 /// The parameters every conductor reads (`conductor`, `roughconductor`).
 pub(crate) const PARAMS: [&str; 4] = ["material", "eta", "k", "specular_reflectance"];
 
+/// A conductor's index of refraction: none (the perfect mirror), one everywhere, or `eta` and `k` read at the
+/// hit where either is a texture (Mitsuba's `props.texture("eta")` and `props.texture("k")`).
+#[derive(Clone, Debug, PartialEq)]
+pub enum ConductorIor {
+    /// `material="none"` (or `eta = 0, k = 1`): Fresnel reflectance 1.
+    Mirror,
+    /// The same index everywhere.
+    Constant(ComplexIor),
+    /// `eta` and `k`, either or both a texture.
+    Textured {
+        /// Real part.
+        eta: Textured<Rgb>,
+        /// Imaginary part.
+        k: Textured<Rgb>,
+    },
+}
+
+impl From<Option<ComplexIor>> for ConductorIor {
+    fn from(ior: Option<ComplexIor>) -> Self {
+        ior.map_or(ConductorIor::Mirror, ConductorIor::Constant)
+    }
+}
+
+impl ConductorIor {
+    /// The Fresnel reflectance at `cos_i > 0` at the shading point `at`.
+    #[inline]
+    pub fn reflectance(&self, at: &ShadingPoint, cos_i: f32) -> Rgb {
+        match self {
+            ConductorIor::Mirror => Rgb::ONE,
+            ConductorIor::Constant(ior) => ior.reflectance(cos_i),
+            ConductorIor::Textured { eta, k } => fresnel::conductor(cos_i, eta.eval(at.uv), k.eval(at.uv)),
+        }
+    }
+}
+
 /// Reads a conductor's `material` or `eta`/`k` (Mitsuba 3's rules: either a material or the two values,
-/// `material="none"` by default). `None` is the perfect mirror: `eta = 0, k = 1`, whose reflectance is 1.
-pub(crate) fn read_ior(p: &Props) -> Result<Option<ComplexIor>> {
+/// `material="none"` by default); `eta = 0, k = 1` is the perfect mirror, whose reflectance is 1.
+pub(crate) fn read_ior(p: &Props) -> Result<ConductorIor> {
     let material = p.string("material")?;
-    let explicit = p.child("eta").or_else(|| p.child("k"));
+    let explicit = p.given("eta").or_else(|| p.given("k"));
     let ior = match (material, explicit) {
         (Some((m, n)), Some(_)) if m != "none" => {
             return Err(p.ctx.attr_err(
@@ -61,12 +96,19 @@ pub(crate) fn read_ior(p: &Props) -> Result<Option<ComplexIor>> {
         },
         _ => {
             let ok = |c: f32| c >= 0.0 && c.is_finite();
-            let eta = p.color("eta", Vec3::ZERO, ok, "finite and >= 0")?;
-            let k = p.color("k", Vec3::ONE, ok, "finite and >= 0")?;
-            ComplexIor { eta, k }
+            let eta = p.texture_color("eta", Vec3::ZERO, ok, "finite and >= 0")?;
+            let k = p.texture_color("k", Vec3::ONE, ok, "finite and >= 0")?;
+            match (eta.constant(), k.constant()) {
+                (Some(eta), Some(k)) => ComplexIor { eta, k },
+                _ => return Ok(ConductorIor::Textured { eta, k }),
+            }
         }
     };
-    Ok((ior != ComplexIor { eta: Vec3::ZERO, k: Vec3::ONE }).then_some(ior))
+    Ok(if ior == (ComplexIor { eta: Vec3::ZERO, k: Vec3::ONE }) {
+        ConductorIor::Mirror
+    } else {
+        ConductorIor::Constant(ior)
+    })
 }
 
 /// A Dirac reflection lobe, one-sided like Mitsuba's `conductor`.
@@ -74,19 +116,19 @@ pub(crate) fn read_ior(p: &Props) -> Result<Option<ComplexIor>> {
 pub struct Conductor {
     /// Reflectance tint.
     pub specular_reflectance: Textured<Rgb>,
-    /// The index of refraction; `None` for the perfect mirror.
-    pub ior: Option<ComplexIor>,
+    /// The index of refraction.
+    pub ior: ConductorIor,
 }
 
 impl Conductor {
     /// The perfect mirror with this tint (`material="none"`).
     pub fn mirror(specular_reflectance: impl Into<Textured<Rgb>>) -> Self {
-        Self { specular_reflectance: specular_reflectance.into(), ior: None }
+        Self { specular_reflectance: specular_reflectance.into(), ior: ConductorIor::Mirror }
     }
 
     /// A metal of complex index `ior`, tinted.
     pub fn new(specular_reflectance: impl Into<Textured<Rgb>>, ior: ComplexIor) -> Self {
-        Self { specular_reflectance: specular_reflectance.into(), ior: Some(ior) }
+        Self { specular_reflectance: specular_reflectance.into(), ior: ConductorIor::Constant(ior) }
     }
 }
 
@@ -115,7 +157,7 @@ impl Bsdf for Conductor {
         if !mask.intersects(Lobes::SPECULAR_REFLECTION) || wo.z <= 0.0 {
             return None;
         }
-        let f = self.ior.map_or(Rgb::ONE, |ior| ior.reflectance(wo.z));
+        let f = self.ior.reflectance(at, wo.z);
         Some(BsdfSample {
             wi: reflect(wo),
             weight: self.specular_reflectance.eval(at.uv) * f,

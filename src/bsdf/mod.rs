@@ -22,6 +22,7 @@ use std::ops::BitOr;
 use std::sync::Arc;
 
 mod blend;
+mod bumpmap;
 mod conductor;
 mod conductor_data;
 mod dielectric;
@@ -29,8 +30,10 @@ pub mod fresnel;
 mod lambertian;
 mod mask;
 pub mod microfacet;
+mod normalmap;
 mod null;
 mod oren_nayar;
+pub mod perturbed;
 mod plastic;
 mod roughconductor;
 mod roughdielectric;
@@ -39,12 +42,15 @@ mod thin_dielectric;
 mod twosided;
 
 pub use blend::Blend;
-pub use conductor::{reflect, ComplexIor, Conductor};
+pub use bumpmap::BumpMap;
+pub use conductor::{reflect, ComplexIor, Conductor, ConductorIor};
 pub use dielectric::{refract, Dielectric, FresnelModel};
 pub use lambertian::Lambertian;
 pub use microfacet::{Microfacet, MicrofacetType, Roughness};
+pub use normalmap::NormalMap;
 pub use null::Null;
 pub use oren_nayar::OrenNayar;
+pub use perturbed::Perturbed;
 pub use plastic::Plastic;
 pub use roughconductor::RoughConductor;
 pub use roughdielectric::RoughDielectric;
@@ -135,22 +141,39 @@ pub struct BsdfSample {
     pub eta: f32,
 }
 
-/// Where on a surface a BSDF is queried: what its textured parameters read besides the two directions
-/// (the part of Mitsuba's `SurfaceInteraction3f` its BSDFs use).
+/// Where on a surface a BSDF is queried: what its textured parameters and the frame-perturbing adapters
+/// (`normalmap`, `bumpmap`) read besides the two directions (the part of Mitsuba's
+/// `SurfaceInteraction3f` its BSDFs use). The vectors are in the local shading frame, like `wo` and `wi`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ShadingPoint {
     /// Texture coordinates ([`crate::geometry::SurfacePoint::uv`]).
     pub uv: Vec2,
+    /// `dp_du`, not normalised; zero where the scene computes no tangents.
+    pub dp_du: Vec3,
+    /// `dp_dv`, not normalised; zero where `dp_du` is.
+    pub dp_dv: Vec3,
+    /// The geometric normal (Mitsuba's `si.n`); zero where `dp_du` is.
+    pub ng: Vec3,
 }
 
 impl ShadingPoint {
     /// Texture coordinates `(0, 0)`: where an untextured BSDF is queried outside a scene (tests, tables).
-    pub const ZERO: Self = Self { uv: Vec2::ZERO };
+    pub const ZERO: Self = Self { uv: Vec2::ZERO, dp_du: Vec3::ZERO, dp_dv: Vec3::ZERO, ng: Vec3::ZERO };
 
-    /// The shading point of a surface hit.
+    /// The shading point of a surface hit whose shading frame is `frame` ([`SurfacePoint::frame`]).
+    ///
+    /// [`SurfacePoint::frame`]: crate::geometry::SurfacePoint::frame
     #[inline]
-    pub fn of(sp: &crate::geometry::SurfacePoint) -> Self {
-        Self { uv: sp.uv }
+    pub fn at(sp: &crate::geometry::SurfacePoint, frame: &crate::geometry::Frame) -> Self {
+        if sp.dpdu == Vec3::ZERO {
+            return Self { uv: sp.uv, ..Self::ZERO };
+        }
+        Self { uv: sp.uv, dp_du: frame.to_local(sp.dpdu), dp_dv: frame.to_local(sp.dpdv), ng: frame.to_local(sp.ng) }
+    }
+
+    /// A point with texture coordinates `uv` and no tangents.
+    pub fn with_uv(uv: Vec2) -> Self {
+        Self { uv, ..Self::ZERO }
     }
 }
 
@@ -202,6 +225,8 @@ pub(crate) const PLUGINS: &[(&str, BuildFn)] = &[
     ("twosided", twosided::build),
     ("mask", mask::build),
     ("null", null::build),
+    ("normalmap", normalmap::build),
+    ("bumpmap", bumpmap::build),
 ];
 
 /// Reflectances and tints lie in `[0, 1]`.

@@ -3,9 +3,9 @@
 //!
 //! Parameters as Mitsuba's: `distribution` (`beckmann`, the default, or `ggx`), `alpha` (default 0.1) or both
 //! `alpha_u` and `alpha_v`, `sample_visible` (default true), `specular_reflectance` (default 1), and `material`
-//! (default `none`, Fresnel 1) or `eta` and `k`.
+//! (default `none`, Fresnel 1) or `eta` and `k` (constants or textures).
 
-use super::conductor::{self, ComplexIor};
+use super::conductor::{self, ConductorIor};
 use super::microfacet::Roughness;
 use super::{Bsdf, BsdfSample, Lobes, ShadingPoint, Textured, Transport};
 use crate::scene::desc::Rgb;
@@ -19,25 +19,25 @@ use std::sync::Arc;
 pub struct RoughConductor {
     /// The microfacet distribution.
     pub distribution: Roughness,
-    /// The complex index of refraction; `None` for `material="none"`, whose Fresnel term is 1.
-    pub ior: Option<ComplexIor>,
+    /// The complex index of refraction.
+    pub ior: ConductorIor,
     /// Tint (1 for physical realism).
     pub specular_reflectance: Textured<Rgb>,
 }
 
 impl RoughConductor {
-    /// A rough conductor of index `ior` (`None`: reflecting everything), tinted.
+    /// A rough conductor of index `ior` (`None`: reflecting everything, or a [`ConductorIor`]), tinted.
     pub fn new(
         distribution: impl Into<Roughness>,
-        ior: Option<ComplexIor>,
+        ior: impl Into<ConductorIor>,
         specular_reflectance: impl Into<Textured<Rgb>>,
     ) -> Self {
-        Self { distribution: distribution.into(), ior, specular_reflectance: specular_reflectance.into() }
+        Self { distribution: distribution.into(), ior: ior.into(), specular_reflectance: specular_reflectance.into() }
     }
 
     /// Fresnel reflectance times the tint, at cosine `cos_i` between the viewer and the microfacet normal.
     fn fresnel(&self, at: &ShadingPoint, cos_i: f32) -> Rgb {
-        self.ior.map_or(Rgb::ONE, |ior| ior.reflectance(cos_i)) * self.specular_reflectance.eval(at.uv)
+        self.ior.reflectance(at, cos_i) * self.specular_reflectance.eval(at.uv)
     }
 }
 

@@ -27,6 +27,8 @@ pub struct SurfacePoint {
     /// Derivative of the position along `u`, not normalised (Mitsuba's `si.dp_du`, from which its shading
     /// frame takes its first tangent: `ns`-orthogonalised, `coordinate_system(ns)` where it is zero).
     pub dpdu: Vec3,
+    /// Derivative of the position along `v`, not normalised (Mitsuba's `si.dp_dv`; zero where `dp_du` is).
+    pub dpdv: Vec3,
     /// Shape index.
     pub shape: u32,
     /// Primitive index.
@@ -138,24 +140,26 @@ impl Geometry {
     /// the normals by the inverse transpose (as Mitsuba's `instance` does, so a mirroring instance keeps
     /// outward normals outward).
     pub fn surface_point_with(&self, ray: &Ray, hit: &Hit, test_err: f32) -> SurfacePoint {
-        let (p, p_err, ng, ns, uv, dpdu) = match self.instances.get(hit.instance as usize) {
+        let (p, p_err, ng, ns, t) = match self.instances.get(hit.instance as usize) {
             None => {
                 let (p, p_err, ng, ns) = self.local_surface(ray, hit, test_err);
                 let t = if self.with_uv { self.local_uv(hit, p, ng) } else { UvHit::NONE };
-                (p, p_err, ng, ns, t.uv, t.dpdu)
+                (p, p_err, ng, ns, t)
             }
             Some(inst) => {
                 let (p, p_err, ng, ns) = self.local_surface(&inst.ray_to_local(ray), hit, test_err);
                 let t = if self.with_uv { self.local_uv(hit, p, ng) } else { UvHit::NONE };
                 let (p, p_err) = inst.point_to_world(p, p_err);
                 let ng = inst.normal_to_world(ng).normalize_or_zero();
-                (p, p_err, ng, inst.normal_to_world(ns).normalize_or_zero(), t.uv, inst.vector_to_world(t.dpdu))
+                let t = UvHit { uv: t.uv, dpdu: inst.vector_to_world(t.dpdu), dpdv: inst.vector_to_world(t.dpdv) };
+                (p, p_err, ng, inst.normal_to_world(ns).normalize_or_zero(), t)
             }
         };
         let ng = if ng == Vec3::ZERO { -ray.d.normalize_or_zero() } else { ng };
         let ns = if ns == Vec3::ZERO { ng } else { ns };
         let ns = if ns.dot(ng) < 0.0 { -ns } else { ns };
-        SurfacePoint { p, p_err, ng, ns, uv, dpdu, shape: hit.shape, prim: hit.prim, instance: hit.instance }
+        let UvHit { uv, dpdu, dpdv } = t;
+        SurfacePoint { p, p_err, ng, ns, uv, dpdu, dpdv, shape: hit.shape, prim: hit.prim, instance: hit.instance }
     }
 
     /// Position, error bound, geometric and shading normals of `hit` in its shape's own space (`ray` is
@@ -235,8 +239,8 @@ impl Geometry {
                 }
             },
             Shape::Quad(q) => match map {
-                UvMap::Swapped => UvHit { uv: Vec2::new(hit.v, hit.u), dpdu: q.edge_v },
-                _ => UvHit { uv: Vec2::new(hit.u, hit.v), dpdu: q.edge_u },
+                UvMap::Swapped => UvHit { uv: Vec2::new(hit.v, hit.u), dpdu: q.edge_v, dpdv: q.edge_u },
+                _ => UvHit { uv: Vec2::new(hit.u, hit.v), dpdu: q.edge_u, dpdv: q.edge_v },
             },
         }
     }

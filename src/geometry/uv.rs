@@ -1,19 +1,20 @@
-//! Texture coordinates and the `u` tangent at a hit: each shape's parameterisation, as Mitsuba 3's
+//! Texture coordinates and the tangents `dp_du`, `dp_dv` at a hit: each shape's parameterisation, as Mitsuba 3's
 //! `compute_surface_interaction` of that shape defines it, whatever the shape is made of here (the disk
 //! and cylinder are tessellated, the rectangle is a parallelogram, the sphere is analytic).
 //!
 //! The parameterisations (Mitsuba 3, `src/shapes/*.cpp` and `src/render/mesh.cpp`):
 //! - meshes: the vertices' texture coordinates interpolated barycentrically, or without them the
-//!   barycentrics `(b1, b2)` themselves; `dp_du` solved from the texture coordinates' differences, or
-//!   without them (or for a degenerate mapping) the first tangent of `coordinate_system(n)` of the face
-//!   normal;
-//! - `rectangle`: `(x + 1, y + 1) / 2` of the object-space point; `dp_du` is the image of `(2, 0, 0)`;
-//! - `disk`: `(r, phi / 2 pi)` of the object-space point (phi in `[0, 2 pi)`); `dp_du` the image of
-//!   `(cos phi, sin phi, 0)`;
-//! - `cylinder`: `(phi / 2 pi, z)` in the unit cylinder of its object space; `dp_du` the image of
-//!   `2 pi (-y, x, 0)`;
-//! - `sphere`: `(phi / 2 pi, theta / pi)` of the object-space direction; `dp_du` the image of
-//!   `2 pi (-y, x, 0)`.
+//!   barycentrics `(b1, b2)` themselves; `dp_du` and `dp_dv` solved from the texture coordinates'
+//!   differences, or without them (or for a degenerate mapping) the two tangents of `coordinate_system(n)`
+//!   of the face normal;
+//! - `rectangle`: `(x + 1, y + 1) / 2` of the object-space point; `dp_du`, `dp_dv` are the images of
+//!   `(2, 0, 0)` and `(0, 2, 0)`;
+//! - `disk`: `(r, phi / 2 pi)` of the object-space point (phi in `[0, 2 pi)`); `dp_du`, `dp_dv` the images
+//!   of `(cos phi, sin phi, 0)` and `2 pi r (-sin phi, cos phi, 0)`;
+//! - `cylinder`: `(phi / 2 pi, z)` in the unit cylinder of its object space; `dp_du`, `dp_dv` the images of
+//!   `2 pi (-y, x, 0)` and `(0, 0, 1)`;
+//! - `sphere`: `(phi / 2 pi, theta / pi)` of the object-space direction; `dp_du`, `dp_dv` the images of
+//!   `2 pi (-y, x, 0)` and `pi (z cos phi, z sin phi, -sin theta)` (`(1, 0, 0)` at the poles).
 
 use super::Frame;
 use glam::{Affine3A, DAffine3, DMat4, DVec3, Mat3, Vec2, Vec3, Vec3A};
@@ -64,18 +65,20 @@ impl ObjectMap {
     }
 }
 
-/// `(u, v)` and `dp_du` of a hit.
+/// `(u, v)`, `dp_du` and `dp_dv` of a hit.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct UvHit {
     /// Texture coordinates.
     pub uv: Vec2,
     /// Derivative of the position along `u` (not normalised).
     pub dpdu: Vec3,
+    /// Derivative of the position along `v` (not normalised).
+    pub dpdv: Vec3,
 }
 
 impl UvHit {
-    /// Zero coordinates and tangent, for geometry that goes without them.
-    pub const NONE: UvHit = UvHit { uv: Vec2::ZERO, dpdu: Vec3::ZERO };
+    /// Zero coordinates and tangents, for geometry that goes without them.
+    pub const NONE: UvHit = UvHit { uv: Vec2::ZERO, dpdu: Vec3::ZERO, dpdv: Vec3::ZERO };
 }
 
 /// Azimuth of `(x, y)` in `[0, 2 pi)`.
@@ -101,45 +104,53 @@ fn unit_angle_z(v: Vec3) -> f32 {
     }
 }
 
-/// `uv` and `dp_du` of Mitsuba's sphere at outward unit direction `n` (shape space).
+/// `uv`, `dp_du` and `dp_dv` of Mitsuba's sphere at outward unit direction `n` (shape space).
 #[inline]
 pub fn sphere_uv(m: &ObjectMap, n: Vec3) -> UvHit {
     let d = m.to_object.transform_vector3(n).normalize_or_zero();
     let uv = Vec2::new(azimuth(d.x, d.y) / TAU, unit_angle_z(d) / PI);
-    UvHit { uv, dpdu: m.to_shape * Vec3::new(-d.y, d.x, 0.0) * TAU }
+    let rd = Vec2::new(d.x, d.y).length();
+    let dv = if rd != 0.0 { Vec3::new(d.z * d.x / rd, d.z * d.y / rd, -rd) } else { Vec3::X };
+    UvHit { uv, dpdu: m.to_shape * Vec3::new(-d.y, d.x, 0.0) * TAU, dpdv: m.to_shape * dv * PI }
 }
 
-/// `uv` and `dp_du` of Mitsuba's disk at shape-space point `p`.
+/// `uv`, `dp_du` and `dp_dv` of Mitsuba's disk at shape-space point `p`.
 #[inline]
 pub fn disk_uv(m: &ObjectMap, p: Vec3) -> UvHit {
     let l = m.to_object.transform_point3(p);
     let r = Vec2::new(l.x, l.y).length();
     let uv = Vec2::new(r, azimuth(l.x, l.y) / TAU);
     let (c, s) = if r != 0.0 { (l.x / r, l.y / r) } else { (1.0, 0.0) };
-    UvHit { uv, dpdu: m.to_shape * Vec3::new(c, s, 0.0) }
+    UvHit { uv, dpdu: m.to_shape * Vec3::new(c, s, 0.0), dpdv: m.to_shape * Vec3::new(-s, c, 0.0) * (TAU * r) }
 }
 
-/// `uv` and `dp_du` of Mitsuba's cylinder at shape-space point `p`.
+/// `uv`, `dp_du` and `dp_dv` of Mitsuba's cylinder at shape-space point `p`.
 #[inline]
 pub fn cylinder_uv(m: &ObjectMap, p: Vec3) -> UvHit {
     let l = m.to_object.transform_point3(p);
     let uv = Vec2::new(azimuth(l.x, l.y) / TAU, l.z);
-    UvHit { uv, dpdu: m.to_shape * Vec3::new(-l.y, l.x, 0.0) * TAU }
+    UvHit { uv, dpdu: m.to_shape * Vec3::new(-l.y, l.x, 0.0) * TAU, dpdv: m.to_shape * Vec3::Z }
 }
 
-/// `uv` and `dp_du` of a triangle `(p0, p1, p2)` at barycentrics `(b1, b2)`, with the vertices' texture
+/// `uv`, `dp_du` and `dp_dv` of a triangle `(p0, p1, p2)` at barycentrics `(b1, b2)`, with the vertices' texture
 /// coordinates `t` when the mesh has them; `n` is the face normal in Mitsuba's winding (whose
-/// `coordinate_system` gives `dp_du` without texture coordinates).
+/// `coordinate_system` gives `dp_du` and `dp_dv` without texture coordinates).
 #[inline]
 pub fn triangle_uv(p: [Vec3; 3], t: Option<[Vec2; 3]>, b1: f32, b2: f32, n: Vec3) -> UvHit {
-    let fallback = || Frame::from_normal(n).s;
-    let Some([t0, t1, t2]) = t else { return UvHit { uv: Vec2::new(b1, b2), dpdu: fallback() } };
+    let fallback = |uv| {
+        let f = Frame::from_normal(n);
+        UvHit { uv, dpdu: f.s, dpdv: f.t }
+    };
+    let Some([t0, t1, t2]) = t else { return fallback(Vec2::new(b1, b2)) };
     let b0 = 1.0 - b1 - b2;
     let uv = t0 * b0 + t1 * b1 + t2 * b2;
     let (d0, d1) = (t1 - t0, t2 - t0);
     let det = d0.x * d1.y - d0.y * d1.x;
-    let dpdu = if det != 0.0 { (d1.y * (p[1] - p[0]) - d0.y * (p[2] - p[0])) / det } else { fallback() };
-    UvHit { uv, dpdu }
+    if det == 0.0 {
+        return fallback(uv);
+    }
+    let (e0, e1) = (p[1] - p[0], p[2] - p[0]);
+    UvHit { uv, dpdu: (d1.y * e0 - d0.y * e1) / det, dpdv: (d0.x * e1 - d1.x * e0) / det }
 }
 
 #[cfg(test)]

@@ -85,7 +85,7 @@ impl Integrator for DirectLighting {
         let bsdf = scene.bsdf(&its);
         let frame = its.sp.frame();
         let wo = frame.to_local(wo_world);
-        let at = &ShadingPoint::of(&its.sp);
+        let at = &ShadingPoint::at(&its.sp, &frame);
         let eval = |wi: Vec3| bsdf.eval(at, wo, frame.to_local(wi), Lobes::ALL);
         for _ in 0..self.emitter_samples {
             if let Some((ls, f, shadow)) = sample_light(scene, &its, rng, eval, false) {

@@ -151,7 +151,7 @@ struct Vertex<'a> {
 impl<'a> Vertex<'a> {
     fn new(scene: &'a crate::scene::render_scene::RenderScene, its: Intersection, ray: &Ray) -> Self {
         let frame = its.sp.frame();
-        Self { its, frame, wo: frame.to_local(-ray.d), at: ShadingPoint::of(&its.sp), bsdf: scene.bsdf(&its) }
+        Self { its, frame, wo: frame.to_local(-ray.d), at: ShadingPoint::at(&its.sp, &frame), bsdf: scene.bsdf(&its) }
     }
 
     fn has(&self, lobes: Lobes) -> bool {

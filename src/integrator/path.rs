@@ -100,7 +100,7 @@ impl Integrator for PathTracer {
         let bsdf = scene.bsdf(&its);
         let frame = its.sp.frame();
         let wo = frame.to_local(wo_world);
-        let at = &ShadingPoint::of(&its.sp);
+        let at = &ShadingPoint::at(&its.sp, &frame);
         // Next-event estimation; forced at a vertex without a non-delta lobe, it meets the zero BSDF on a
         // stream of its own.
         let eval = |wi: Vec3| bsdf.eval(at, wo, frame.to_local(wi), Lobes::ALL);

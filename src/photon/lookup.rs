@@ -41,7 +41,7 @@ impl CausticLookup for CausticMap {
             return Rgb::ZERO;
         }
         let ng = its.sp.ng;
-        let at = &ShadingPoint::of(&its.sp);
+        let at = &ShadingPoint::at(&its.sp, frame);
         let n = if ng.dot(frame.to_world(wo)) < 0.0 { -ng } else { ng };
         SCRATCH.with(|s| {
             let scratch = &mut s.borrow_mut();

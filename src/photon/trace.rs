@@ -225,7 +225,7 @@ fn trace_one(
         let frame = its.sp.frame();
         let wo = frame.to_local(-ray.d);
         let Some(bs) = bsdf.sample(
-            &ShadingPoint::of(&its.sp),
+            &ShadingPoint::at(&its.sp, &frame),
             wo,
             rng.next_1d(),
             rng.next_2d(),

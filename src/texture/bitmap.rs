@@ -125,18 +125,45 @@ fn texel(image: &Texels, i: usize) -> Rgb {
     }
 }
 
+impl BitmapTexture {
+    /// The one-float value of a texel or an interpolated colour: its one channel, or its luminance.
+    #[inline]
+    fn float(&self, c: Rgb) -> f32 {
+        if self.image.channels == 1 {
+            c.x
+        } else {
+            luminance(c)
+        }
+    }
+}
+
 impl Texture for BitmapTexture {
     fn eval(&self, uv: Vec2) -> Rgb {
         self.lookup(uv)
     }
 
     fn eval_1(&self, uv: Vec2) -> f32 {
-        let c = self.lookup(uv);
-        if self.image.channels == 1 {
-            c.x
-        } else {
-            luminance(c)
+        self.float(self.lookup(uv))
+    }
+
+    /// Mitsuba's `eval_1_grad`: zero for `nearest` (piecewise constant), else the derivative of the bilinear
+    /// interpolation of the four texels' floats, in pixels, carried back through `to_uv` by the chain
+    /// rule. (Mitsuba scales the transposed `to_uv` by the resolution afterwards, which is the same for
+    /// square images or axis-aligned `to_uv`.)
+    fn eval_1_grad(&self, uv: Vec2) -> Option<Vec2> {
+        if self.filter == FilterType::Nearest {
+            return Some(Vec2::ZERO);
         }
+        let res = Vec2::new(self.image.width as f32, self.image.height as f32);
+        let p = self.to_uv.apply(uv) * res - Vec2::splat(0.5);
+        let i = p.floor();
+        let (w1, (x, y)) = (p - i, (i.x as i64, i.y as i64));
+        let w0 = Vec2::ONE - w1;
+        let f = |dx, dy| self.float(self.at(x + dx, y + dy));
+        let (f00, f10, f01, f11) = (f(0, 0), f(1, 0), f(0, 1), f(1, 1));
+        let d_pixel = Vec2::new(w0.y * (f10 - f00) + w1.y * (f11 - f01), w0.x * (f01 - f00) + w1.x * (f11 - f10));
+        let m = self.to_uv.0.matrix2;
+        Some(Vec2::new((res * d_pixel).dot(m.x_axis), (res * d_pixel).dot(m.y_axis)))
     }
 
     fn mean(&self) -> f32 {

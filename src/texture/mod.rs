@@ -30,6 +30,11 @@ pub trait Texture: std::any::Any + Send + Sync + Debug {
     fn eval(&self, uv: Vec2) -> Rgb;
     /// The value at `uv` as one float (Mitsuba's `eval_1`).
     fn eval_1(&self, uv: Vec2) -> f32;
+    /// The gradient of [`Texture::eval_1`] in `(u, v)` (Mitsuba's `eval_1_grad`, which `bumpmap` reads);
+    /// `None` for a texture Mitsuba gives no gradient (its `eval_1_grad` throws).
+    fn eval_1_grad(&self, _uv: Vec2) -> Option<Vec2> {
+        None
+    }
     /// The mean over the texture's domain (Mitsuba's `mean`).
     fn mean(&self) -> f32;
     /// The largest value of any channel (Mitsuba's `max`).

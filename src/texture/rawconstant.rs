@@ -31,6 +31,10 @@ impl Texture for RawConstant {
         }
     }
 
+    fn eval_1_grad(&self, _uv: Vec2) -> Option<Vec2> {
+        Some(Vec2::ZERO)
+    }
+
     fn mean(&self) -> f32 {
         (self.value.x + self.value.y + self.value.z) / 3.0
     }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="utf-8"?>
-<!-- Textured BSDF parameters and the tangent frame: a bitmap on a rectangle (sRGB decoding, its orientation) and on plastic, checkerboards as a diffuse reflectance (with to_uv), a blendbsdf weight, a mask opacity and a rough conductor's alpha, and an anisotropic conductor on a sphere, whose alpha_u follows Mitsuba's dp_du. Compared with Mitsuba 3 by scripts/compare-mitsuba (tests/scenes/README.md). -->
+<!-- Textured BSDF parameters and the tangent frame: a bitmap on a rectangle (sRGB decoding, its orientation) and on plastic, checkerboards as a diffuse reflectance (with to_uv), a blendbsdf weight, a mask opacity and a rough conductor's alpha, an anisotropic conductor on a sphere, whose alpha_u follows Mitsuba's dp_du, and a rough conductor whose eta and k are textures. Compared with Mitsuba 3 by scripts/compare-mitsuba (tests/scenes/README.md). -->
 <scene version="3.0.0">
     <default name="spp" value="64"/>
     <default name="res_x" value="64"/>
@@ -128,6 +128,33 @@
             <string name="material" value="Al"/>
             <float name="alpha_u" value="0.03"/>
             <float name="alpha_v" value="0.4"/>
+        </bsdf>
+    </shape>
+
+    <!-- A metal panel on the right wall whose eta and k are checkerboards (Mitsuba's checkerboard holds
+         colours in [0, 1] only, so these are no real metal's). -->
+    <shape type="rectangle">
+        <transform name="to_world">
+            <scale x="0.35" y="0.3"/>
+            <rotate y="1" angle="-90"/>
+            <translate x="0.98" y="0.35" z="-0.2"/>
+        </transform>
+        <bsdf type="roughconductor">
+            <float name="alpha" value="0.2"/>
+            <texture type="checkerboard" name="eta">
+                <rgb name="color0" value="0.143, 0.375, 0.9"/>
+                <rgb name="color1" value="0.5, 0.4, 0.3"/>
+                <transform name="to_uv">
+                    <scale x="3" y="3"/>
+                </transform>
+            </texture>
+            <texture type="checkerboard" name="k">
+                <rgb name="color0" value="1.0, 0.95, 0.9"/>
+                <rgb name="color1" value="0.7, 0.8, 1.0"/>
+                <transform name="to_uv">
+                    <scale x="3" y="3"/>
+                </transform>
+            </texture>
         </bsdf>
     </shape>
 
