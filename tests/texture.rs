@@ -166,6 +166,11 @@ fn gradients_are_those_of_the_interpolation() {
     }
     let nearest = one(&d, &filter("nearest", "repeat"));
     assert_eq!(nearest.eval_1_grad(Vec2::new(0.41, 0.37)), Some(Vec2::ZERO));
+    // Mitsuba's texel formats are read (and the texels kept as f32).
+    for f in ["auto", "variant", "float16", "uint8"] {
+        let t = one(&d, &bitmap(&format!(r#"<string name="format" value="{f}"/>"#)));
+        assert!((t.eval_1(Vec2::new(0.5, 0.25)) - 75.0 / 255.0).abs() < 1e-6, "{f}");
+    }
     let checks = one(&d, r#"<texture type="checkerboard"/>"#);
     assert_eq!(checks.eval_1_grad(Vec2::new(0.3, 0.3)), None);
 }
@@ -291,6 +296,7 @@ fn bad_input_is_refused_with_its_location() {
         (tex("huge.png", ""), "claims 100000x100000 pixels"),
         (tex("nan.exr", ""), "not finite at pixel (1, 0)"),
         (tex("grey.png", r#"<string name="filter_type" value="trilinear"/>"#), "unknown filter_type \"trilinear\""),
+        (tex("grey.png", r#"<string name="format" value="fp32"/>"#), "invalid format \"fp32\""),
         (tex("grey.png", r#"<string name="wrap_mode" value="wrap"/>"#), "unknown wrap_mode \"wrap\""),
         (tex("grey.png", r#"<float name="gamma" value="2"/>"#), "`gamma` is not a parameter"),
         (r#"<texture type="bitmap"/>"#.to_string(), "needs <string name=\"filename\">"),

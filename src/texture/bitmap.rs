@@ -207,8 +207,15 @@ pub(crate) fn build(p: &Props) -> Result<Arc<dyn Texture>> {
     };
     let to_uv = UvTransform::read(p)?;
     let _ = p.bool_or("accel", true)?;
+    // Mitsuba's texel storage; texels are f32 here whatever it says.
+    if let Some((f, n)) = p.string("format")? {
+        if !matches!(f.as_str(), "auto" | "variant" | "float16" | "fp16" | "uint8") {
+            let msg = format!("invalid format \"{f}\"; expected auto, variant, float16 or uint8");
+            return Err(ctx.attr_err(n, "value", msg));
+        }
+    }
     let image = ctx.textures.image(&ctx.resolve(&file), raw).map_err(|m| ctx.attr_err(fnode, "value", m))?;
-    p.finish(&["filename", "raw", "filter_type", "wrap_mode", "to_uv", "accel"])?;
+    p.finish(&["filename", "raw", "filter_type", "wrap_mode", "to_uv", "accel", "format"])?;
     Ok(Arc::new(BitmapTexture::new(image, filter, wrap, to_uv)))
 }
 
