@@ -28,3 +28,12 @@ def metrics(img, ref):
     """RMSE and relative MSE (mean of (img - ref)^2 / (ref^2 + 0.01)) of `img` against `ref`."""
     d2 = (img - ref) ** 2
     return float(np.sqrt(d2.mean())), float((d2 / (ref ** 2 + 1e-2)).mean())
+
+
+def firefly(img, ref, fraction=1e-3):
+    """The firefly metric: the mean of the largest `fraction` (0.1%) of the per-pixel errors of `img` against
+    `ref` (each pixel's RMS over its channels), at least one pixel; a speckle of bright pixels raises it
+    long before it moves the RMSE."""
+    err = np.sqrt(((img - ref) ** 2).mean(axis=-1)).ravel()
+    k = max(1, int(round(fraction * err.size)))
+    return float(np.partition(err, err.size - k)[err.size - k:].mean())

@@ -124,3 +124,22 @@ fn term_4_alone_equals_term_4_of_the_full_render() {
     }
     assert!(caustic_pixels > 0, "term 4 is empty: the comparison would prove nothing");
 }
+
+/// Photons landing on a surface that reflects nothing are not stored (they would only crowd the k nearest
+/// photons of the surfaces around it): with a black floor under the glass sphere the map stays empty and
+/// every photon is counted as wasted; with the grey floor they are stored.
+#[test]
+fn photons_on_black_surfaces_are_not_stored() {
+    let params = FiveTermDesc { caustic_photons: 20_000, ..Default::default() };
+    let grey = glass_sphere_caustic(8, 8, 1);
+    let mut black = grey.clone();
+    black.bsdfs[0] = std::sync::Arc::new(caustic::bsdf::Lambertian::new(Vec3::ZERO));
+    let pass = |desc: &SceneDesc| {
+        let scene = RenderScene::build(desc, Backend::Brute).expect("scene");
+        trace_caustic_photons(&scene, &params, 0, 1)
+    };
+    let (g, b) = (pass(&grey), pass(&black));
+    assert!(g.stored > 1000, "grey floor: {} stored", g.stored);
+    assert_eq!((b.stored, b.map.len()), (0, 0), "black floor");
+    assert_eq!((b.emitted, b.wasted), (g.emitted, g.emitted), "every photon wasted on the black floor");
+}

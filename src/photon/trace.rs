@@ -216,22 +216,20 @@ fn trace_one(
     while let Some(its) = scene.intersect(&ray, f32::INFINITY) {
         let bsdf = scene.bsdf(&its);
         let lobes = bsdf.lobes();
-        if lobes.intersects(Lobes::NON_DELTA) && (bounces > 0 || opts.store_direct) {
+        let frame = its.sp.frame();
+        let (wo, at) = (frame.to_local(-ray.d), ShadingPoint::at(&its.sp, &frame));
+        // A surface whose f is zero for every direction on the photon's side (the Cornell box's black
+        // light) would only crowd the k nearest photons of the surfaces around it: the gather there
+        // multiplies it by that zero.
+        let black = || bsdf.diffuse_constant(&at, wo) == Some(Rgb::ZERO);
+        if lobes.intersects(Lobes::NON_DELTA) && (bounces > 0 || opts.store_direct) && !black() {
             out.push(Photon::new(its.sp.p, -ray.d, its.sp.ng, flux0 * beta));
         }
         if !lobes.intersects(Lobes::SPECULAR) {
             break;
         }
-        let frame = its.sp.frame();
-        let wo = frame.to_local(-ray.d);
-        let Some(bs) = bsdf.sample(
-            &ShadingPoint::at(&its.sp, &frame),
-            wo,
-            rng.next_1d(),
-            rng.next_2d(),
-            Lobes::SPECULAR,
-            Transport::Importance,
-        ) else {
+        let Some(bs) = bsdf.sample(&at, wo, rng.next_1d(), rng.next_2d(), Lobes::SPECULAR, Transport::Importance)
+        else {
             break;
         };
         beta *= bs.weight;
