@@ -3,6 +3,7 @@
 //! lookup turns it into the Lambertian radiance rho E / pi, and nothing leaks to the back side.
 
 use caustic::accel::Backend;
+use caustic::bsdf::ShadingPoint;
 use caustic::geometry::Ray;
 use caustic::integrator::CausticLookup;
 use caustic::photon::{trace_photons_with, Casters, CausticMap, EstimateParams, TraceOptions};
@@ -69,7 +70,7 @@ fn traced_photons_give_the_analytic_irradiance() {
         let its = scene.intersect(&Ray::new(from, p - from), f32::INFINITY).expect("plane hit");
         let (frame, bsdf) = (its.sp.frame(), scene.bsdf(&its));
         let wo = frame.to_local((from - its.sp.p).normalize());
-        let l = lookup.radiance(&its, &frame, wo, bsdf).x as f64;
+        let l = lookup.radiance(&its, &frame, &ShadingPoint::at(&its.sp, &frame), wo, bsdf).x as f64;
         let e_here = lookup.map.irradiance(its.sp.p, Vec3::Z, &params, &mut scratch).x as f64;
         assert!((l - 0.5 * e_here / PI).abs() <= 1e-4 * l, "radiance {l} vs {}", 0.5 * e_here / PI);
         // Seen from below, the one-sided plane shows no caustic.
@@ -77,7 +78,10 @@ fn traced_photons_give_the_analytic_irradiance() {
         let its_b = scene.intersect(&Ray::new(below, p - below), f32::INFINITY).expect("plane hit from below");
         let f_b = its_b.sp.frame();
         let wo_b = f_b.to_local((below - its_b.sp.p).normalize());
-        assert_eq!(lookup.radiance(&its_b, &f_b, wo_b, scene.bsdf(&its_b)), Rgb::ZERO);
+        assert_eq!(
+            lookup.radiance(&its_b, &f_b, &ShadingPoint::at(&its_b.sp, &f_b), wo_b, scene.bsdf(&its_b)),
+            Rgb::ZERO
+        );
     }
     // The k-nearest lookup agrees too, at the light's foot where E is flat.
     lookup.params = EstimateParams::nearest(256, f32::INFINITY, PhotonFilter::Box);

@@ -11,11 +11,7 @@ use std::sync::Arc;
 /// Reads a `<bsdf type="mask">` and its nested BSDF.
 pub(crate) fn build<'a, 'i>(p: &Props<'_, 'a, 'i>, nested: &mut super::Nested<'_, 'a, 'i>) -> Result<Arc<dyn Bsdf>> {
     let opacity = p.texture_float("opacity", 0.5, super::unit, "in [0, 1]")?;
-    let inner = p.objects("bsdf");
-    let [one] = inner.as_slice() else {
-        return Err(p.ctx.err(p.node, format!("mask needs exactly one nested BSDF, found {}", inner.len())));
-    };
-    let b = nested(*one)?;
+    let b = super::one_nested(p, nested)?;
     p.finish(&["opacity"])?;
     Ok(Arc::new(Blend::new(opacity, Arc::new(Null), b)))
 }

@@ -206,6 +206,15 @@ pub trait Bsdf: std::any::Any + Send + Sync + std::fmt::Debug {
 /// Builds a BSDF nested in the one being read (`blendbsdf`, `twosided`).
 pub(crate) type Nested<'n, 'a, 'i> = dyn FnMut(Obj<'a, 'i>) -> Result<Arc<dyn Bsdf>> + 'n;
 
+/// The one nested BSDF of an adapter (`mask`, `normalmap`, `bumpmap`), built through the loader.
+pub(crate) fn one_nested<'a, 'i>(p: &Props<'_, 'a, 'i>, nested: &mut Nested<'_, 'a, 'i>) -> Result<Arc<dyn Bsdf>> {
+    let inner = p.objects("bsdf");
+    let [one] = inner.as_slice() else {
+        return Err(p.ctx.err(p.node, format!("{} needs exactly one nested BSDF, found {}", p.ty, inner.len())));
+    };
+    nested(*one)
+}
+
 /// Reads one `<bsdf>` of a plugin, its nested BSDFs through the loader.
 pub(crate) type BuildFn =
     for<'p, 'c, 'a, 'i, 'n> fn(&'p Props<'c, 'a, 'i>, &mut Nested<'n, 'a, 'i>) -> Result<Arc<dyn Bsdf>>;

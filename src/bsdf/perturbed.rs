@@ -92,6 +92,15 @@ impl<M: FrameMap> Perturbed<M> {
         Frame { s, t: n.cross(s), n }
     }
 
+    /// The frame `wo` sees and `wo`, `wi` in it; `None` where `wi` lies on different sides of the two
+    /// normals (black there).
+    #[inline]
+    fn turn(&self, at: &ShadingPoint, wo: Vec3, wi: Vec3) -> Option<(Frame, Vec3, Vec3)> {
+        let f = self.frame(at, wo);
+        let wi_p = f.to_local(wi);
+        (wi.z * wi_p.z > 0.0).then(|| (f, f.to_local(wo), wi_p))
+    }
+
     #[inline]
     fn shadowing(&self, n: Vec3, w: Vec3) -> f32 {
         if self.use_shadowing_function {
@@ -108,21 +117,12 @@ impl<M: FrameMap> Bsdf for Perturbed<M> {
     }
 
     fn eval(&self, at: &ShadingPoint, wo: Vec3, wi: Vec3, mask: Lobes) -> Rgb {
-        let f = self.frame(at, wo);
-        let wi_p = f.to_local(wi);
-        if wi.z * wi_p.z <= 0.0 {
-            return Rgb::ZERO;
-        }
-        self.nested.eval(at, f.to_local(wo), wi_p, mask) * ((wi_p.z / wi.z).abs() * self.shadowing(f.n, wi))
+        let Some((f, wo_p, wi_p)) = self.turn(at, wo, wi) else { return Rgb::ZERO };
+        self.nested.eval(at, wo_p, wi_p, mask) * ((wi_p.z / wi.z).abs() * self.shadowing(f.n, wi))
     }
 
     fn pdf(&self, at: &ShadingPoint, wo: Vec3, wi: Vec3, mask: Lobes) -> f32 {
-        let f = self.frame(at, wo);
-        let wi_p = f.to_local(wi);
-        if wi.z * wi_p.z <= 0.0 {
-            return 0.0;
-        }
-        self.nested.pdf(at, f.to_local(wo), wi_p, mask)
+        self.turn(at, wo, wi).map_or(0.0, |(_, wo_p, wi_p)| self.nested.pdf(at, wo_p, wi_p, mask))
     }
 
     fn sample(
@@ -165,11 +165,7 @@ pub(crate) fn read<'a, 'i, M: FrameMap>(
     nested: &mut super::Nested<'_, 'a, 'i>,
     map: M,
 ) -> Result<Arc<dyn Bsdf>> {
-    let inner = p.objects("bsdf");
-    let [one] = inner.as_slice() else {
-        return Err(p.ctx.err(p.node, format!("{} needs exactly one nested BSDF, found {}", p.ty, inner.len())));
-    };
-    let nested = nested(*one)?;
+    let nested = super::one_nested(p, nested)?;
     let flip_invalid_normals = p.bool_or("flip_invalid_normals", true)?;
     let use_shadowing_function = p.bool_or("use_shadowing_function", true)?;
     p.ctx.textures.need_uv();

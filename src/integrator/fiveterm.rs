@@ -78,8 +78,9 @@ fn role(group: usize) -> u8 {
 
 /// Caustic radiance at a diffuse point (term 5), from a photon map.
 pub trait CausticLookup: Send + Sync {
-    /// Outgoing caustic radiance towards `wo` (local) at `its`, through the non-delta lobes of `bsdf`.
-    fn radiance(&self, its: &Intersection, frame: &Frame, wo: Vec3, bsdf: &dyn Bsdf) -> Rgb;
+    /// Outgoing caustic radiance towards `wo` (local) at `its` (whose shading point is `at`), through the
+    /// non-delta lobes of `bsdf`.
+    fn radiance(&self, its: &Intersection, frame: &Frame, at: &ShadingPoint, wo: Vec3, bsdf: &dyn Bsdf) -> Rgb;
 }
 
 /// The five-term integrator.
@@ -234,7 +235,7 @@ impl FiveTerm {
     }
 
     fn caustic(&self, v: &Vertex) -> Rgb {
-        self.caustics.as_ref().map_or(Rgb::ZERO, |c| c.radiance(&v.its, &v.frame, v.wo, v.bsdf))
+        self.caustics.as_ref().map_or(Rgb::ZERO, |c| c.radiance(&v.its, &v.frame, &v.at, v.wo, v.bsdf))
     }
 
     /// The first query of one level of term 3 at vertex `v` (light reflected at least once more through a

@@ -36,12 +36,11 @@ pub struct CausticMap {
 impl CausticLookup for CausticMap {
     /// L = sum K f_d(wo, wi_p) dPhi_p / r^2 over the photons near `its` (equation 16), with `wi_p` each
     /// photon's incoming direction and the leak guard on the geometric normal turned to the viewer.
-    fn radiance(&self, its: &Intersection, frame: &Frame, wo: Vec3, bsdf: &dyn Bsdf) -> Rgb {
+    fn radiance(&self, its: &Intersection, frame: &Frame, at: &ShadingPoint, wo: Vec3, bsdf: &dyn Bsdf) -> Rgb {
         if self.map.is_empty() {
             return Rgb::ZERO;
         }
         let ng = its.sp.ng;
-        let at = &ShadingPoint::at(&its.sp, frame);
         let n = if ng.dot(frame.to_world(wo)) < 0.0 { -ng } else { ng };
         SCRATCH.with(|s| {
             let scratch = &mut s.borrow_mut();

@@ -216,16 +216,20 @@ fn trace_one(
     while let Some(its) = scene.intersect(&ray, f32::INFINITY) {
         let bsdf = scene.bsdf(&its);
         let lobes = bsdf.lobes();
+        let store = lobes.intersects(Lobes::NON_DELTA) && (bounces > 0 || opts.store_direct);
+        let specular = lobes.intersects(Lobes::SPECULAR);
+        if !(store || specular) {
+            break;
+        }
         let frame = its.sp.frame();
         let (wo, at) = (frame.to_local(-ray.d), ShadingPoint::at(&its.sp, &frame));
         // A surface whose f is zero for every direction on the photon's side (the Cornell box's black
         // light) would only crowd the k nearest photons of the surfaces around it: the gather there
         // multiplies it by that zero.
-        let black = || bsdf.diffuse_constant(&at, wo) == Some(Rgb::ZERO);
-        if lobes.intersects(Lobes::NON_DELTA) && (bounces > 0 || opts.store_direct) && !black() {
+        if store && bsdf.diffuse_constant(&at, wo) != Some(Rgb::ZERO) {
             out.push(Photon::new(its.sp.p, -ray.d, its.sp.ng, flux0 * beta));
         }
-        if !lobes.intersects(Lobes::SPECULAR) {
+        if !specular {
             break;
         }
         let Some(bs) = bsdf.sample(&at, wo, rng.next_1d(), rng.next_2d(), Lobes::SPECULAR, Transport::Importance)

@@ -103,15 +103,23 @@ impl BitmapTexture {
                 self.at(p.x as i64, p.y as i64)
             }
             FilterType::Bilinear => {
-                let p = uv * res - Vec2::splat(0.5);
-                let i = p.floor();
-                let (w1, (x, y)) = (p - i, (i.x as i64, i.y as i64));
+                let (w1, [c00, c10, c01, c11]) = self.cell(uv * res);
                 let w0 = Vec2::ONE - w1;
-                let v0 = w0.x * self.at(x, y) + w1.x * self.at(x + 1, y);
-                let v1 = w0.x * self.at(x, y + 1) + w1.x * self.at(x + 1, y + 1);
+                let v0 = w0.x * c00 + w1.x * c10;
+                let v1 = w0.x * c01 + w1.x * c11;
                 w0.y * v0 + w1.y * v1
             }
         }
+    }
+
+    /// The bilinear cell around texel coordinates `p` (after `to_uv`, in pixels): the weights of its far
+    /// corner and its four texels, wrapped, `[(x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1)]`.
+    #[inline]
+    fn cell(&self, p: Vec2) -> (Vec2, [Rgb; 4]) {
+        let p = p - Vec2::splat(0.5);
+        let i = p.floor();
+        let (x, y) = (i.x as i64, i.y as i64);
+        (p - i, [self.at(x, y), self.at(x + 1, y), self.at(x, y + 1), self.at(x + 1, y + 1)])
     }
 }
 
@@ -155,12 +163,9 @@ impl Texture for BitmapTexture {
             return Some(Vec2::ZERO);
         }
         let res = Vec2::new(self.image.width as f32, self.image.height as f32);
-        let p = self.to_uv.apply(uv) * res - Vec2::splat(0.5);
-        let i = p.floor();
-        let (w1, (x, y)) = (p - i, (i.x as i64, i.y as i64));
+        let (w1, texels) = self.cell(self.to_uv.apply(uv) * res);
         let w0 = Vec2::ONE - w1;
-        let f = |dx, dy| self.float(self.at(x + dx, y + dy));
-        let (f00, f10, f01, f11) = (f(0, 0), f(1, 0), f(0, 1), f(1, 1));
+        let [f00, f10, f01, f11] = texels.map(|c| self.float(c));
         let d_pixel = Vec2::new(w0.y * (f10 - f00) + w1.y * (f11 - f01), w0.x * (f01 - f00) + w1.x * (f11 - f10));
         let m = self.to_uv.0.matrix2;
         Some(Vec2::new((res * d_pixel).dot(m.x_axis), (res * d_pixel).dot(m.y_axis)))
