@@ -30,7 +30,8 @@ def region_rmse(img, ref, region):
 
 
 def scene_path(name):
-    return os.path.join(ROOT, SCENES[name][0])
+    """The file of a benchmark scene, or of scenes/NAME.xml for one outside the Mitsuba comparison."""
+    return os.path.join(ROOT, SCENES[name][0] if name in SCENES else os.path.join("scenes", f"{name}.xml"))
 
 
 def mitsuba_params(name, spp, sampler):
@@ -66,6 +67,12 @@ def write_exr(path, img):
     """Writes an RGB image as a half-float EXR."""
     bmp = mi.Bitmap(img.astype(np.float32), mi.Bitmap.PixelFormat.RGB)
     bmp.convert(mi.Bitmap.PixelFormat.RGB, mi.Struct.Type.Float16, False).write(path)
+
+
+def write_png(path, img):
+    """Writes an RGB image as an 8-bit sRGB PNG, for looking at."""
+    bmp = mi.Bitmap(img.astype(np.float32), mi.Bitmap.PixelFormat.RGB)
+    bmp.convert(mi.Bitmap.PixelFormat.RGB, mi.Struct.Type.UInt8, True).write(path)
 
 
 def reference(name):

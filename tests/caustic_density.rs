@@ -53,7 +53,7 @@ fn traced_photons_give_the_analytic_irradiance() {
     let flux = 4.0 * PI * I.x as f64 / N as f64;
     let params = EstimateParams::fixed(R as f32, PhotonFilter::Box);
     let mut scratch = Vec::new();
-    let mut lookup = CausticMap { map: pass.map, params };
+    let mut lookup = CausticMap::new(pass.map, params);
     for x in [[0.0, 0.0], [0.5, 0.0], [0.0, -1.0], [-1.2, 1.6]] {
         let p = Vec3::new(x[0] as f32, x[1] as f32, 0.0);
         let est = lookup.map.irradiance(p, Vec3::Z, &params, &mut scratch).x as f64;

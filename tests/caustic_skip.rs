@@ -8,7 +8,7 @@ use caustic::geometry::{Quad, Shape};
 use caustic::photon::{plan, plan_with, trace_caustic_photons, ProgressiveCaustics, Skip};
 use caustic::pipeline::RenderSettings;
 use caustic::scene::builtin::{cornell_box, glass_sphere_caustic};
-use caustic::scene::desc::{FiveTermDesc, IntegratorDesc, SceneDesc, ShapeDesc};
+use caustic::scene::desc::{DeepCaustics, FiveTermDesc, IntegratorDesc, SceneDesc, ShapeDesc};
 use caustic::scene::render_scene::RenderScene;
 use caustic::skip::{SkipKind, SkipSet};
 use glam::Vec3;
@@ -34,7 +34,11 @@ fn scenes_without_caustics_trace_no_photons() {
     assert_eq!(skip_of(&cornell_box(8, 8, 1), &params), Some(Skip::NoSpecular));
     let glass = glass_sphere_caustic(8, 8, 1);
     assert_eq!(skip_of(&glass, &params), None);
-    assert_eq!(skip_of(&glass, &FiveTermDesc { terms: 0b00111, ..params.clone() }), Some(Skip::TermOff));
+    assert_eq!(skip_of(&glass, &FiveTermDesc { terms: 0b00011, ..params.clone() }), Some(Skip::TermOff));
+    // Term 3 looks caustics up at its diffuse vertices, unless they are traced.
+    assert_eq!(skip_of(&glass, &FiveTermDesc { terms: 0b00111, ..params.clone() }), None);
+    let traced = FiveTermDesc { terms: 0b00111, deep_caustics: DeepCaustics::Traced, ..params.clone() };
+    assert_eq!(skip_of(&glass, &traced), Some(Skip::TermOff));
     // Term 4 looks caustics up at diffuse surfaces seen through specular ones.
     assert_eq!(skip_of(&glass, &FiveTermDesc { terms: 0b01000, ..params.clone() }), None);
     assert_eq!(skip_of(&glass, &FiveTermDesc { caustic_photons: 0, ..params.clone() }), Some(Skip::NoPhotons));

@@ -117,3 +117,20 @@ fn instancing_scene_has_its_groups_and_instances() {
     // The room's 10 shapes and the 4 shapes of the groups.
     assert_eq!(s.shapes.len(), 10 + 4);
 }
+
+#[test]
+fn fiveterm_reads_how_deep_caustics_are_estimated() {
+    let xml = |v: &str| {
+        format!(
+            "<scene version=\"3.0.0\"><integrator type=\"fiveterm\">{v}</integrator><sensor type=\"perspective\"/><shape type=\"sphere\"/></scene>"
+        )
+    };
+    let deep = |v: &str| match caustic::scene::load_scene_str(&xml(v), Path::new("s.xml"), &[]).unwrap().integrator {
+        IntegratorDesc::FiveTerm(p) => p.deep_caustics,
+        other => panic!("expected fiveterm, got {other:?}"),
+    };
+    use caustic::scene::desc::DeepCaustics;
+    assert_eq!(deep(""), DeepCaustics::Photons);
+    assert_eq!(deep("<string name=\"deep_caustics\" value=\"traced\"/>"), DeepCaustics::Traced);
+    assert_eq!(deep("<string name=\"deep_caustics\" value=\"photons\"/>"), DeepCaustics::Photons);
+}

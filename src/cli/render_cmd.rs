@@ -9,7 +9,7 @@ use crate::film::write_image;
 use crate::pipeline::{self, RenderSettings};
 use crate::render::{PacketPolicy, RenderOptions, DEFAULT_BATCH};
 use crate::sampler::SamplerKind;
-use crate::scene::desc::{FiveTermDesc, IntegratorDesc, PhotonFilter, SceneDesc};
+use crate::scene::desc::{DeepCaustics, FiveTermDesc, IntegratorDesc, PhotonFilter, SceneDesc};
 use crate::scene::render_scene::RenderScene;
 use crate::skip::SkipSet;
 use clap::Args;
@@ -79,6 +79,10 @@ pub struct RenderArgs {
     /// Photon density kernel.
     #[arg(long, value_parser = ["box", "cone", "epanechnikov"])]
     pub photon_filter: Option<String>,
+    /// Caustic light at the non-delta vertices behind the first: from a coarse photon gather, or traced
+    /// (five-term).
+    #[arg(long, value_parser = ["photons", "traced"])]
+    pub deep_caustics: Option<String>,
     /// Render only samples A..B (A inclusive, B exclusive) of the --spp N render, into --partial.
     #[arg(long, value_name = "A..B", requires = "partial")]
     pub samples: Option<String>,
@@ -163,8 +167,10 @@ fn apply_overrides(desc: &mut SceneDesc, a: &RenderArgs) -> Result<(), CliError>
             if let Some(d) = a.depth {
                 *max_depth = d as i32;
             }
-            if a.terms.is_some() || a.rr.is_some() || a.photons.is_some() {
-                return Err(usage("--terms, --rr and --photons apply to the fiveterm integrator only"));
+            if a.terms.is_some() || a.rr.is_some() || a.photons.is_some() || a.deep_caustics.is_some() {
+                return Err(usage(
+                    "--terms, --rr, --photons and --deep-caustics apply to the fiveterm integrator only",
+                ));
             }
         }
         IntegratorDesc::Direct { .. } => {
@@ -218,6 +224,9 @@ fn apply_overrides(desc: &mut SceneDesc, a: &RenderArgs) -> Result<(), CliError>
                     return Err(usage(format!("--alpha {al}: must lie in (0, 1]")));
                 }
                 p.alpha = al;
+            }
+            if let Some(d) = a.deep_caustics.as_deref() {
+                p.deep_caustics = if d == "traced" { DeepCaustics::Traced } else { DeepCaustics::Photons };
             }
             if let Some(f) = a.photon_filter.as_deref() {
                 p.filter = match f {

@@ -14,11 +14,14 @@
 //! map serve every lobe with a density, diffuse or glossy, and the specular chains of terms 1, 4 and 5 follow
 //! Dirac lobes only. Photons are stored on surfaces with a non-delta lobe and gathered through those lobes.
 //!
-//! The photon map serves the first non-delta vertex of a camera path (term 5, and term 4 for the first one
-//! seen through specular surfaces). Caustic light arriving at deeper vertices is part of the indirect light
-//! of the vertex before them and is estimated by the specular chain of their BSDF sample reaching an emitter:
-//! a photon lookup per deep vertex would cost more than the rest of the path and the estimate there is
-//! blurred by two non-delta reflections anyway.
+//! The photon map serves every non-delta vertex. At the first one of a camera path (term 5, and term 4 for
+//! the first one seen through specular surfaces) it answers with the full gather, the k nearest photons.
+//! Behind it, where a k-nearest gather per vertex would cost more than the rest of the path, it answers
+//! with a coarse one: a fixed radius over a thinned map (see [`crate::photon::CausticMap::with_deep`]),
+//! whose blur the non-delta reflection nearer the camera hides. Tracing that light instead, by the
+//! specular chain of the vertex's BSDF sample reaching an emitter, leaves fireflies wherever the light is
+//! small (a cosine-sampled direction rarely passes through the glass to it); it remains for scenes
+//! without a photon map and with `deep_caustics` set to `traced`.
 //!
 //! Each vertex is classified by the lobe that scatters there (a blend of diffuse and specular splits into
 //! both), so every light path is counted by exactly one term and the five sum to the full solution. Light
@@ -31,7 +34,7 @@
 //! thesis, section 9.2.4), so each such path still counts once, in the group of the vertex's direct light.
 //! That BSDF sample is drawn whether or not the roulette or the bounce limit lets its level go on; when it
 //! may not (or term 3 is not computed), it makes one segment for the emitter alone. Light through specular
-//! chains is counted by the photon map at the first vertex and by the traced chains deeper. Each
+//! chains is counted by the photon map (or, deeper, by the traced chains where it does not serve). Each
 //! sub-estimator draws from its own random stream, so a term rendered alone is bit-identical to that term of
 //! a full render.
 //!
@@ -81,6 +84,17 @@ pub trait CausticLookup: Send + Sync {
     /// Outgoing caustic radiance towards `wo` (local) at `its` (whose shading point is `at`), through the
     /// non-delta lobes of `bsdf`.
     fn radiance(&self, its: &Intersection, frame: &Frame, at: &ShadingPoint, wo: Vec3, bsdf: &dyn Bsdf) -> Rgb;
+
+    /// The same at a non-delta vertex behind the first, by a cheaper and coarser estimate; `None` where
+    /// there is none for this vertex, whose caustic light is then traced.
+    fn deep_radiance(
+        &self,
+        its: &Intersection,
+        frame: &Frame,
+        at: &ShadingPoint,
+        wo: Vec3,
+        bsdf: &dyn Bsdf,
+    ) -> Option<Rgb>;
 }
 
 /// The five-term integrator.
@@ -101,8 +115,10 @@ enum Stage {
     /// The camera ray and its specular chain; `vertex` counts the vertices reached.
     Primary { vertex: u64 },
     /// One level of term 3's recursion (term 4's below a specular chain), adding to output `group`;
-    /// `depth` counts the non-delta vertices from the camera to where the level started.
-    Indirect { depth: u32, caustic_only: bool, group: u8 },
+    /// `depth` counts the non-delta vertices from the camera to where the level started. With
+    /// `traced_caustics`, emission the level's specular chain reaches is that vertex's caustic light
+    /// (otherwise the photon map gave it).
+    Indirect { depth: u32, caustic_only: bool, traced_caustics: bool, group: u8 },
     /// The BSDF sample of a glossy vertex whose level does not go on: one segment, for the emitter it may
     /// find (see [`MisEmission`]).
     Hop,
@@ -121,6 +137,25 @@ struct MisEmission {
     pdf: f32,
     /// The vertex.
     from: Vec3,
+}
+
+/// What the BSDF sample that starts a level of term 3 serves.
+#[derive(Clone, Copy, Debug)]
+struct Serves {
+    /// Output group of the level, if it is computed.
+    level: Option<usize>,
+    /// Output group of the vertex's direct light, when the sample's emitter is weighted against its shadow
+    /// rays (a glossy vertex).
+    mis: Option<usize>,
+    /// Emission the level's specular chain reaches is the vertex's caustic light (no photon map gave it).
+    traced_caustics: bool,
+}
+
+impl Serves {
+    /// At the first non-delta vertex, whose caustic light term 5 (or 4) gathers.
+    fn first(level: Option<usize>, mis: Option<usize>) -> Self {
+        Self { level, mis, traced_caustics: false }
+    }
 }
 
 /// A five-term walker between two vertices.
@@ -239,34 +274,34 @@ impl FiveTerm {
     }
 
     /// The first query of one level of term 3 at vertex `v` (light reflected at least once more through a
-    /// non-delta lobe), adding to output group `level`: a direction from the BSDF's own sampling of those
-    /// lobes. `depth` counts the non-delta vertices of the path so far, `beta` is the throughput from the
-    /// camera to `v`; `None` when the path ends here.
+    /// non-delta lobe), adding to output group `serves.level`: a direction from the BSDF's own sampling of
+    /// those lobes. `depth` counts the non-delta vertices of the path so far, `beta` is the throughput from
+    /// the camera to `v`; `None` when the path ends here.
     ///
-    /// With `mis`, `v` has a glossy lobe and its direct light, in group `mis`, is weighted against this
-    /// sample: the sample is then drawn even where the level ends (or, with `level` `None`, is not computed
-    /// at all), and the walker makes at least the one segment that may find an emitter.
+    /// With `serves.mis`, `v` has a glossy lobe and its direct light, in that group, is weighted against this
+    /// sample: the sample is then drawn even where the level ends (or, with no `level`, is not computed at
+    /// all), and the walker makes at least the one segment that may find an emitter.
     fn indirect(
         &self,
         v: &Vertex,
         mut rng: SampleStream,
         depth: u32,
         beta: Rgb,
-        level: Option<usize>,
-        mis: Option<usize>,
+        serves: Serves,
     ) -> Option<Walker<FiveTermState>> {
+        let Serves { level, mis, traced_caustics } = serves;
         debug_assert!(level.is_some() || mis.is_some());
         // Termination: a fixed number of non-delta bounces, the report's fixed-probability roulette before
         // sampling, or roulette on the throughput after it. At the last allowed non-delta vertex only its
-        // caustic light is still traced (no further non-delta vertex), as the photon map supplies it at the
-        // first one.
+        // caustic light is still traced (no further non-delta vertex), unless the photon map supplied it
+        // (at the first vertex, and behind it with `traced_caustics` false).
         let mut scale = 1.0;
         let mut caustic_only = false;
         let mut goes_on = level.is_some();
         let throughput_roulette = match (self.params.max_bounces, self.params.rr_termination) {
             (Some(n), _) => {
                 if depth >= n {
-                    if depth < 2 {
+                    if !traced_caustics {
                         mis?;
                         goes_on = false;
                     }
@@ -295,7 +330,7 @@ impl FiveTerm {
             scale = 1.0 / q;
         }
         let stage = match level {
-            Some(group) if goes_on => Stage::Indirect { depth, caustic_only, group: group as u8 },
+            Some(group) if goes_on => Stage::Indirect { depth, caustic_only, traced_caustics, group: group as u8 },
             _ => Stage::Hop,
         };
         let mis = mis.map(|g| MisEmission { group: g as u8, weight: beta * bs.weight, pdf: bs.pdf, from: v.its.sp.p });
@@ -340,7 +375,9 @@ impl FiveTerm {
                 // Term 3's sample, which also carries term 2's BSDF half at a glossy vertex.
                 let mis = (self.on(2) && v.mis()).then_some(1);
                 if self.on(3) || mis.is_some() {
-                    if let Some(next) = self.indirect(&v, vr.child(3), 1, beta, self.on(3).then_some(2), mis) {
+                    if let Some(next) =
+                        self.indirect(&v, vr.child(3), 1, beta, Serves::first(self.on(3).then_some(2), mis))
+                    {
                         out.spawn(next);
                     }
                 }
@@ -349,7 +386,7 @@ impl FiveTerm {
                 let mut r4 = vr.child(4);
                 self.direct(&v, &mut r4, beta, Some(3), out);
                 self.add(out, 3, beta * self.caustic(&v));
-                if let Some(next) = self.indirect(&v, r4, 1, beta, Some(3), v.mis().then_some(3)) {
+                if let Some(next) = self.indirect(&v, r4, 1, beta, Serves::first(Some(3), v.mis().then_some(3))) {
                     out.spawn(next);
                 }
             }
@@ -371,16 +408,23 @@ impl FiveTerm {
 
     /// A vertex of one level of term 3's recursion.
     fn shade_indirect(&self, w: &mut Walker<FiveTermState>, v: Vertex, out: &mut Shading<FiveTermState>) -> bool {
-        let Stage::Indirect { depth, caustic_only, group } = w.state.stage else { return false };
+        let Stage::Indirect { depth, caustic_only, group, .. } = w.state.stage else { return false };
         let group = group as usize;
         let s = &mut w.state;
         let beta = s.weight * s.throughput;
         if v.has(Lobes::NON_DELTA) && !caustic_only {
-            // The vertex reflects its direct light and the next level's; its caustic light came through the
-            // specular chain of that level's sample (see the module docs).
+            // The vertex reflects its direct light, its caustic light (from the photons where they serve it,
+            // else through the specular chain of the next level's sample: see the module docs) and the next
+            // level's.
             self.direct(&v, &mut s.rng, beta, Some(group), out);
+            let deep = self.caustics.as_ref().and_then(|c| c.deep_radiance(&v.its, &v.frame, &v.at, v.wo, v.bsdf));
+            if let Some(l) = deep {
+                self.add(out, group, beta * l);
+            }
             let branch = v.has(Lobes::SPECULAR).then(|| s.rng.child(SPECULAR_BRANCH));
-            let next = self.indirect(&v, s.rng.clone(), depth + 1, beta, Some(group), v.mis().then_some(group));
+            let mis = v.mis().then_some(group);
+            let serves = Serves { level: Some(group), mis, traced_caustics: deep.is_none() };
+            let next = self.indirect(&v, s.rng.clone(), depth + 1, beta, serves);
             let Some(rng) = branch else {
                 // No Dirac lobe: this level ends and the walker becomes the next one.
                 return match next {
@@ -443,8 +487,8 @@ impl Integrator for FiveTerm {
         }
         match w.state.stage {
             Stage::Primary { .. } if self.on(1) => self.add(out, 0, w.state.throughput * emitted),
-            // Caustics of deeper vertices (`x S+ L`) are traced, not looked up: see the module docs.
-            Stage::Indirect { depth, group, .. } if depth >= 2 && w.state.specular > 0 => {
+            // Caustics of deeper vertices (`x S+ L`) the photons do not serve are traced: see the module docs.
+            Stage::Indirect { traced_caustics: true, group, .. } if w.state.specular > 0 => {
                 self.add(out, group as usize, w.state.weight * (w.state.throughput * emitted))
             }
             _ => {}

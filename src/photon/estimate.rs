@@ -1,10 +1,14 @@
 //! The photon radiance estimate, the report's equation 16 (Jensen 1996): L = sum f(wi) dPhi / (pi r^2),
 //! with an optional normalised filter kernel and a leak guard.
 
+use super::grid::PhotonGrid;
 use super::{Photon, PhotonMap};
 use crate::scene::desc::{PhotonFilter, Rgb};
 use glam::Vec3;
 use std::f32::consts::FRAC_1_PI;
+
+/// Most photons a gather reads from a [`PhotonGrid`]'s cells; where they hold more, the kd-tree is searched.
+pub const GRID_CANDIDATES: usize = 1024;
 
 /// How the gather radius is chosen.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -45,6 +49,14 @@ impl EstimateParams {
     /// A fixed radius `r`, with the default leak guard.
     pub fn fixed(r: f32, filter: PhotonFilter) -> Self {
         Self { gather: Gather::Fixed(r), filter, normal_cos_min: 0.5, reject_below: true }
+    }
+
+    /// The largest radius a gather may use (infinite for the k nearest without a bound).
+    pub fn max_radius(&self) -> f32 {
+        match self.gather {
+            Gather::Fixed(r) => r,
+            Gather::Nearest { max_radius, .. } => max_radius,
+        }
     }
 }
 
@@ -94,25 +106,63 @@ impl PhotonMap {
         params: &EstimateParams,
         scratch: &mut Vec<(f32, u32)>,
     ) -> Rgb {
+        self.gather_with(None, p, n, weight, params, scratch)
+    }
+
+    /// [`PhotonMap::gather`], searching `grid` (a [`PhotonGrid`] over the same photons) where the radius
+    /// allows and its cells around `p` hold at most [`GRID_CANDIDATES`] photons, else the kd-tree. Both find
+    /// the same photons (up to ties in the k-th distance); the sum runs in the order of the one searched.
+    pub(crate) fn gather_with(
+        &self,
+        grid: Option<&PhotonGrid>,
+        p: Vec3,
+        n: Vec3,
+        weight: impl Fn(Vec3) -> Rgb,
+        params: &EstimateParams,
+        scratch: &mut Vec<(f32, u32)>,
+    ) -> Rgb {
         let mut sum = Rgb::ZERO;
         let r2;
+        let grid = grid.filter(|g| params.max_radius() <= g.max_radius());
         match params.gather {
             Gather::Fixed(r) => {
                 r2 = r * r;
-                self.within_radius(p, r, |ph, d2| sum += contribution(ph, d2 / r2, n, &weight, params));
+                let mut add = |ph: &Photon, d2: f32| sum += contribution(ph, d2 / r2, n, &weight, params);
+                let gridded =
+                    grid.is_some_and(|g| g.within(p, r, GRID_CANDIDATES, |i, d2| add(&g.photons()[i as usize], d2)));
+                if !gridded {
+                    self.within_radius(p, r, add);
+                }
             }
             Gather::Nearest { k, max_radius } => {
-                // A max-heap: the farthest photon is first.
-                self.k_nearest_heap(p, k, max_radius, scratch);
-                let found = if scratch.len() < k && max_radius.is_finite() {
-                    r2 = max_radius * max_radius;
-                    &scratch[..]
+                let mut photons = self.photons();
+                scratch.clear();
+                let gridded = k > 0
+                    && grid.is_some_and(|g| g.within(p, max_radius, GRID_CANDIDATES, |i, d2| scratch.push((d2, i))));
+                let found = if gridded {
+                    // Every photon within the radius: the k nearest by selection, the k-th setting the radius.
+                    photons = grid.map_or(photons, PhotonGrid::photons);
+                    if scratch.len() >= k {
+                        scratch.select_nth_unstable_by(k - 1, |a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+                        r2 = scratch[k - 1].0;
+                        &scratch[..k - 1]
+                    } else {
+                        r2 = max_radius * max_radius;
+                        &scratch[..]
+                    }
                 } else {
-                    r2 = scratch.first().map_or(0.0, |&(d2, _)| d2);
-                    scratch.get(1..).unwrap_or(&[])
+                    // A max-heap: the farthest photon is first.
+                    self.k_nearest_heap(p, k, max_radius, scratch);
+                    if scratch.len() < k && max_radius.is_finite() {
+                        r2 = max_radius * max_radius;
+                        &scratch[..]
+                    } else {
+                        r2 = scratch.first().map_or(0.0, |&(d2, _)| d2);
+                        scratch.get(1..).unwrap_or(&[])
+                    }
                 };
                 for &(d2, i) in found {
-                    sum += contribution(&self.photons()[i as usize], d2 / r2, n, &weight, params);
+                    sum += contribution(&photons[i as usize], d2 / r2, n, &weight, params);
                 }
             }
         }

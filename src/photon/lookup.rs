@@ -3,7 +3,7 @@
 
 use super::emit::Casters;
 use super::trace::{plan_with, trace_photons_with, CausticPass, Skip, TraceOptions};
-use super::{EstimateParams, Gather, PhotonMap, ProgressiveRadius};
+use super::{EstimateParams, Gather, Photon, PhotonGrid, PhotonMap, ProgressiveRadius};
 use crate::bsdf::{Bsdf, Lobes, ShadingPoint};
 use crate::geometry::Frame;
 use crate::integrator::CausticLookup;
@@ -20,6 +20,15 @@ pub const AUTO_RADIUS_CASTERS: f32 = 0.02;
 /// Cap of the automatic initial radius, as a fraction of the scene's bounds diagonal.
 pub const AUTO_RADIUS_SCENE: f32 = 0.01;
 
+/// The coarse map of the deep vertices keeps one photon in this many.
+pub const DEEP_STRIDE: usize = 8;
+
+/// The coarse map's largest gather radius, in radii of the first vertex's gather.
+pub const DEEP_RADIUS: f32 = 2.0;
+
+/// Photons the coarse map's gather takes at most (the nearest).
+pub const DEEP_K: usize = 16;
+
 thread_local! {
     static SCRATCH: RefCell<Vec<(f32, u32)>> = const { RefCell::new(Vec::new()) };
 }
@@ -31,6 +40,63 @@ pub struct CausticMap {
     pub map: PhotonMap,
     /// Radius, kernel and leak guard.
     pub params: EstimateParams,
+    /// The photons again, gridded for gathers within the radius of `params` as built.
+    grid: Option<PhotonGrid>,
+    /// The coarse map for the non-delta vertices behind the first ([`CausticLookup::deep_radiance`]).
+    deep: Option<Box<CausticMap>>,
+}
+
+impl CausticMap {
+    /// The lookup of `map` with `params`, gridded for their radius.
+    pub fn new(map: PhotonMap, params: EstimateParams) -> Self {
+        let grid = PhotonGrid::build(map.photons(), params.max_radius());
+        Self { map, params, grid, deep: None }
+    }
+
+    /// With the coarse map that [`CausticLookup::deep_radiance`] gathers from: every [`DEEP_STRIDE`]-th
+    /// photon with that many times its flux (an unbiased thinning), gathered from the [`DEEP_K`] nearest
+    /// within [`DEEP_RADIUS`] times the radius of `params`. Where photons are sparse, most of the scene, that
+    /// is a fixed-radius gather of a few photons; where they are dense, the k nearest bound its cost.
+    pub fn with_deep(mut self) -> Self {
+        let radius = DEEP_RADIUS * self.params.max_radius();
+        let coarse: Vec<Photon> = self
+            .map
+            .photons()
+            .iter()
+            .step_by(DEEP_STRIDE)
+            .map(|ph| Photon::new(ph.position(), ph.wi(), ph.normal(), ph.flux() * DEEP_STRIDE as f32))
+            .collect();
+        let params = EstimateParams { gather: Gather::Nearest { k: DEEP_K, max_radius: radius }, ..self.params };
+        self.deep = Some(Box::new(CausticMap::new(PhotonMap::build(coarse), params)));
+        self
+    }
+
+    /// The coarse map of [`CausticMap::with_deep`], if built.
+    pub fn deep(&self) -> Option<&CausticMap> {
+        self.deep.as_deref()
+    }
+
+    /// Irradiance at `p` on the side `n` faces, gathered as [`CausticLookup::radiance`] gathers (through the
+    /// grid where it serves).
+    pub fn irradiance(&self, p: Vec3, n: Vec3) -> Rgb {
+        SCRATCH
+            .with(|s| self.map.gather_with(self.grid.as_ref(), p, n, |_| Rgb::ONE, &self.params, &mut s.borrow_mut()))
+    }
+
+    /// Bytes held by the photons, their grid and the coarse map.
+    pub fn bytes(&self) -> usize {
+        self.map.bytes() + self.grid.as_ref().map_or(0, PhotonGrid::bytes) + self.deep.as_ref().map_or(0, |d| d.bytes())
+    }
+
+    /// The normal at `its` on the side of `wo` (local to `frame`), for the leak guard.
+    fn facing(its: &Intersection, frame: &Frame, wo: Vec3) -> Vec3 {
+        let ng = its.sp.ng;
+        if ng.dot(frame.to_world(wo)) < 0.0 {
+            -ng
+        } else {
+            ng
+        }
+    }
 }
 
 impl CausticLookup for CausticMap {
@@ -40,8 +106,8 @@ impl CausticLookup for CausticMap {
         if self.map.is_empty() {
             return Rgb::ZERO;
         }
-        let ng = its.sp.ng;
-        let n = if ng.dot(frame.to_world(wo)) < 0.0 { -ng } else { ng };
+        let n = Self::facing(its, frame, wo);
+        let grid = self.grid.as_ref();
         SCRATCH.with(|s| {
             let scratch = &mut s.borrow_mut();
             match bsdf.diffuse_constant(at, wo) {
@@ -50,14 +116,26 @@ impl CausticLookup for CausticMap {
                 Some(f) => {
                     let side = if wo.z < 0.0 { -frame.n } else { frame.n };
                     let same_side = |wi: Vec3| if wi.dot(side) > 0.0 { Rgb::ONE } else { Rgb::ZERO };
-                    f * self.map.gather(its.sp.p, n, same_side, &self.params, scratch)
+                    f * self.map.gather_with(grid, its.sp.p, n, same_side, &self.params, scratch)
                 }
                 None => {
-                    let f_d = |wi: Vec3| bsdf.eval(at, wo, frame.to_local(wi), Lobes::NON_DELTA);
-                    self.map.estimate(its.sp.p, n, f_d, &self.params, scratch)
+                    let f_d = |wi: Vec3| bsdf.eval(at, wo, frame.to_local(wi.normalize_or(Vec3::Z)), Lobes::NON_DELTA);
+                    self.map.gather_with(grid, its.sp.p, n, f_d, &self.params, scratch)
                 }
             }
         })
+    }
+
+    /// Equation 16 over the coarse map (see [`CausticMap::with_deep`]); `None` without one.
+    fn deep_radiance(
+        &self,
+        its: &Intersection,
+        frame: &Frame,
+        at: &ShadingPoint,
+        wo: Vec3,
+        bsdf: &dyn Bsdf,
+    ) -> Option<Rgb> {
+        Some(self.deep.as_ref()?.radiance(its, frame, at, wo, bsdf))
     }
 }
 
@@ -68,6 +146,8 @@ pub struct ProgressiveCaustics {
     casters: Casters,
     /// Aim the photons at the casters (false for a forced pass without casters).
     aim: bool,
+    /// Build the coarse map for the vertices behind the first (see [`CausticMap::with_deep`]).
+    deep: bool,
     params: FiveTermDesc,
     r0: f32,
     seed: u64,
@@ -95,7 +175,7 @@ impl ProgressiveCaustics {
             let scene_cap = AUTO_RADIUS_SCENE * scene.bounds.extent().length();
             (AUTO_RADIUS_CASTERS * b.extent().length()).min(scene_cap).max(f32::MIN_POSITIVE)
         });
-        Ok(Self { casters, aim, params: params.clone(), r0, seed })
+        Ok(Self { casters, aim, deep: params.deep_lookup(), params: params.clone(), r0, seed })
     }
 
     /// Radius of render pass `pass` (from 0): r_{pass + 1} of the progressive schedule (Knaus and Zwicker
@@ -126,7 +206,10 @@ impl ProgressiveCaustics {
         let n = self.params.caustic_photons as u64;
         let opts = TraceOptions { aim: self.aim, ..TraceOptions::default() };
         let mut traced = trace_photons_with(scene, &self.casters, n, pass, self.seed, opts);
-        let map = CausticMap { map: std::mem::take(&mut traced.map), params: self.gather(pass) };
+        let mut map = CausticMap::new(std::mem::take(&mut traced.map), self.gather(pass));
+        if self.deep {
+            map = map.with_deep();
+        }
         traced.map = PhotonMap::default();
         traced.time = start.elapsed();
         (map, traced)
@@ -159,7 +242,7 @@ impl CausticTotals {
         self.emitted += pass.emitted;
         self.stored += pass.stored;
         self.wasted += pass.wasted;
-        self.max_bytes = self.max_bytes.max(map.map.bytes());
+        self.max_bytes = self.max_bytes.max(map.bytes());
         self.last_radius = radius;
         self.time += pass.time;
     }

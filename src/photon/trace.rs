@@ -52,8 +52,7 @@ pub struct CausticPass {
 /// Why a scene builds no caustic photon map.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Skip {
-    /// Neither term 5 nor term 4 (which looks caustics up where it sees diffuse surfaces through specular
-    /// ones) is rendered.
+    /// No term rendered reads the photons (see [`FiveTermDesc::needs_photons`]).
     TermOff,
     /// The photon count is zero.
     NoPhotons,
@@ -69,7 +68,7 @@ impl Skip {
     /// Why, in a few words.
     pub fn reason(self) -> &'static str {
         match self {
-            Skip::TermOff => "terms 4 and 5 not rendered",
+            Skip::TermOff => "no term rendered reads photons",
             Skip::NoPhotons => "zero caustic photons requested",
             Skip::NoLight => "no light",
             Skip::NoSpecular => "no specular or refractive surface",
@@ -111,7 +110,7 @@ pub fn plan(scene: &RenderScene, params: &FiveTermDesc, seed: u64) -> Result<Cas
 ///
 /// Returns the casters and whether to aim at them (see [`TraceOptions::aim`]).
 pub fn plan_with(scene: &RenderScene, params: &FiveTermDesc, seed: u64, force: bool) -> Result<(Casters, bool), Skip> {
-    if params.terms & 0b11000 == 0 && !force {
+    if !params.needs_photons() && !force {
         return Err(Skip::TermOff);
     }
     if params.caustic_photons == 0 {

@@ -209,6 +209,34 @@ pub struct FiveTermDesc {
     pub alpha: f32,
     /// Density-estimation kernel.
     pub filter: PhotonFilter,
+    /// How caustic light reaches the diffuse vertices behind the first.
+    pub deep_caustics: DeepCaustics,
+}
+
+impl FiveTermDesc {
+    /// True when the terms asked for look caustic light up behind the first vertex (terms 3 and 4 with
+    /// [`DeepCaustics::Photons`]).
+    pub fn deep_lookup(&self) -> bool {
+        self.deep_caustics == DeepCaustics::Photons && self.terms & 0b01100 != 0
+    }
+
+    /// True when the terms asked for read a photon map: term 5, term 4 (at the first vertex it sees through
+    /// specular ones) or, with [`FiveTermDesc::deep_lookup`], term 3.
+    pub fn needs_photons(&self) -> bool {
+        self.terms & 0b11000 != 0 || self.deep_lookup()
+    }
+}
+
+/// How the five-term integrator estimates caustic light (`N S+ L`) at the non-delta vertices behind the
+/// first, where term 5's gather does not serve.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum DeepCaustics {
+    /// From irradiance precomputed at the photons, at vertices whose BSDF reflects a constant (Christensen
+    /// 1999); traced at the others.
+    #[default]
+    Photons,
+    /// By the specular chain of the vertex's BSDF sample reaching an emitter.
+    Traced,
 }
 
 impl Default for FiveTermDesc {
@@ -223,6 +251,7 @@ impl Default for FiveTermDesc {
             k_nearest: 64,
             alpha: 2.0 / 3.0,
             filter: PhotonFilter::Box,
+            deep_caustics: DeepCaustics::Photons,
         }
     }
 }

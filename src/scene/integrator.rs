@@ -2,7 +2,7 @@
 //! moment images are not made), `volpath` and `volpathmis` (which are `path` in a scene without media, and
 //! caustic refuses every `<medium>`), and the project's own `fiveterm`.
 
-use super::desc::{FiveTermDesc, IntegratorDesc, PhotonFilter};
+use super::desc::{DeepCaustics, FiveTermDesc, IntegratorDesc, PhotonFilter};
 use super::error::Result;
 use super::props::{Obj, Props};
 use super::xml::Ctx;
@@ -77,6 +77,17 @@ pub(crate) fn build_integrator<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> R
                     }
                 },
             };
+            let deep_caustics = match p.string("deep_caustics")? {
+                None => d.deep_caustics,
+                Some((s, n)) => match s.as_str() {
+                    "photons" => DeepCaustics::Photons,
+                    "traced" => DeepCaustics::Traced,
+                    _ => {
+                        let msg = format!("unknown deep_caustics \"{s}\"; expected photons or traced");
+                        return Err(ctx.attr_err(n, "value", msg));
+                    }
+                },
+            };
             p.finish(&[
                 "max_bounces",
                 "rr_termination",
@@ -87,6 +98,7 @@ pub(crate) fn build_integrator<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> R
                 "k_nearest",
                 "alpha",
                 "photon_filter",
+                "deep_caustics",
             ])?;
             let max_bounces = u32::try_from(max_bounces).ok();
             Ok(IntegratorDesc::FiveTerm(FiveTermDesc {
@@ -99,6 +111,7 @@ pub(crate) fn build_integrator<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> R
                 k_nearest,
                 alpha,
                 filter,
+                deep_caustics,
             }))
         }
         other => Err(ctx.attr_err(
