@@ -54,9 +54,10 @@ impl CausticMap {
     }
 
     /// With the coarse map that [`CausticLookup::deep_radiance`] gathers from: every [`DEEP_STRIDE`]-th
-    /// photon with that many times its flux (an unbiased thinning), gathered from the [`DEEP_K`] nearest
-    /// within [`DEEP_RADIUS`] times the radius of `params`. Where photons are sparse, most of the scene, that
-    /// is a fixed-radius gather of a few photons; where they are dense, the k nearest bound its cost.
+    /// photon in the tree's order (consecutive photons are neighbours) with that many times its flux, which
+    /// keeps the flux of every region, gathered from the [`DEEP_K`] nearest within [`DEEP_RADIUS`] times the
+    /// radius of `params`. Where photons are sparse, most of the scene, that is a fixed-radius gather of a few
+    /// photons; where they are dense, the k nearest bound its cost.
     pub fn with_deep(mut self) -> Self {
         let radius = DEEP_RADIUS * self.params.max_radius();
         let coarse: Vec<Photon> = self
