@@ -172,6 +172,7 @@ fn malformed_inputs_give_located_errors() {
         (scene("<integrator type=\"fiveterm\"><string name=\"terms\" value=\"§1,6\"/></integrator>"), "expected term numbers 1 to 5"),
         (scene("<integrator type=\"fiveterm\"><float name=\"rr_termination\" value=\"§1\"/></integrator>"), "in (0, 1)"),
         (scene("<integrator type=\"fiveterm\"><string name=\"deep_caustics\" value=\"§gathered\"/></integrator>"), "expected photons or traced"),
+        (scene("<integrator type=\"fiveterm\"><string name=\"photon_filter\" value=\"§gauss\"/></integrator>"), "expected box, cone or epanechnikov"),
         (scene("<integrator type=\"path\"><integer name=\"max_depth\" value=\"§-2\"/></integrator>"), "`max_depth` must be in [-1,"),
         // meshes
         (scene("<shape type=\"obj\"><string name=\"filename\" value=\"§missing.obj\"/></shape>"), "cannot read mesh file"),

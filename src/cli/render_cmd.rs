@@ -77,11 +77,11 @@ pub struct RenderArgs {
     #[arg(long)]
     pub alpha: Option<f32>,
     /// Photon density kernel.
-    #[arg(long, value_parser = ["box", "cone", "epanechnikov"])]
+    #[arg(long, value_parser = PhotonFilter::NAMES)]
     pub photon_filter: Option<String>,
     /// Caustic light at the non-delta vertices behind the first: from a coarse photon gather, or traced
     /// (five-term).
-    #[arg(long, value_parser = ["photons", "traced"])]
+    #[arg(long, value_parser = DeepCaustics::NAMES)]
     pub deep_caustics: Option<String>,
     /// Render only samples A..B (A inclusive, B exclusive) of the --spp N render, into --partial.
     #[arg(long, value_name = "A..B", requires = "partial")]
@@ -225,15 +225,11 @@ fn apply_overrides(desc: &mut SceneDesc, a: &RenderArgs) -> Result<(), CliError>
                 }
                 p.alpha = al;
             }
-            if let Some(d) = a.deep_caustics.as_deref() {
-                p.deep_caustics = if d == "traced" { DeepCaustics::Traced } else { DeepCaustics::Photons };
+            if let Some(d) = a.deep_caustics.as_deref().and_then(DeepCaustics::from_name) {
+                p.deep_caustics = d;
             }
-            if let Some(f) = a.photon_filter.as_deref() {
-                p.filter = match f {
-                    "cone" => PhotonFilter::Cone,
-                    "epanechnikov" => PhotonFilter::Epanechnikov,
-                    _ => PhotonFilter::Box,
-                };
+            if let Some(f) = a.photon_filter.as_deref().and_then(PhotonFilter::from_name) {
+                p.filter = f;
             }
         }
     }

@@ -17,8 +17,8 @@
 //! The photon map serves every non-delta vertex. At the first one of a camera path (term 5, and term 4 for
 //! the first one seen through specular surfaces) it answers with the full gather, the k nearest photons.
 //! Behind it, where a k-nearest gather per vertex would cost more than the rest of the path, it answers
-//! with a coarse one: a fixed radius over a thinned map (see [`crate::photon::CausticMap::with_deep`]),
-//! whose blur the non-delta reflection nearer the camera hides. Tracing that light instead, by the
+//! with a coarse one: few nearest photons within a wider radius over a thinned map (see
+//! [`crate::photon::CausticMap::with_deep`]), whose blur the non-delta reflection nearer the camera hides. Tracing that light instead, by the
 //! specular chain of the vertex's BSDF sample reaching an emitter, leaves fireflies wherever the light is
 //! small (a cosine-sampled direction rarely passes through the glass to it); it remains for scenes
 //! without a photon map and with `deep_caustics` set to `traced`.

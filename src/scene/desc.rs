@@ -186,6 +186,21 @@ pub enum PhotonFilter {
     Epanechnikov,
 }
 
+impl PhotonFilter {
+    /// The names the scene file's `photon_filter` and `--photon-filter` take.
+    pub const NAMES: [&'static str; 3] = ["box", "cone", "epanechnikov"];
+
+    /// The kernel called `name`.
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "box" => Some(Self::Box),
+            "cone" => Some(Self::Cone),
+            "epanechnikov" => Some(Self::Epanechnikov),
+            _ => None,
+        }
+    }
+}
+
 /// Parameters of the five-term integrator (`<integrator type="fiveterm">`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct FiveTermDesc {
@@ -231,12 +246,26 @@ impl FiveTermDesc {
 /// first, where term 5's gather does not serve.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum DeepCaustics {
-    /// From irradiance precomputed at the photons, at vertices whose BSDF reflects a constant (Christensen
-    /// 1999); traced at the others.
+    /// From a coarse gather over a thinned copy of the photon map (see
+    /// [`crate::photon::CausticMap::with_deep`]).
     #[default]
     Photons,
     /// By the specular chain of the vertex's BSDF sample reaching an emitter.
     Traced,
+}
+
+impl DeepCaustics {
+    /// The names the scene file's `deep_caustics` and `--deep-caustics` take.
+    pub const NAMES: [&'static str; 2] = ["photons", "traced"];
+
+    /// The estimator called `name`.
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "photons" => Some(Self::Photons),
+            "traced" => Some(Self::Traced),
+            _ => None,
+        }
+    }
 }
 
 impl Default for FiveTermDesc {

@@ -64,29 +64,15 @@ pub(crate) fn build_integrator<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> R
             let alpha = p.float_in("alpha", d.alpha, |a| a > 0.0 && a <= 1.0, "in (0, 1]")?;
             let filter = match p.string("photon_filter")? {
                 None => d.filter,
-                Some((s, n)) => match s.as_str() {
-                    "box" => PhotonFilter::Box,
-                    "cone" => PhotonFilter::Cone,
-                    "epanechnikov" => PhotonFilter::Epanechnikov,
-                    _ => {
-                        return Err(ctx.attr_err(
-                            n,
-                            "value",
-                            format!("unknown photon_filter \"{s}\"; expected box, cone or epanechnikov"),
-                        ))
-                    }
-                },
+                Some((s, n)) => PhotonFilter::from_name(&s).ok_or_else(|| {
+                    ctx.attr_err(n, "value", format!("unknown photon_filter \"{s}\"; expected box, cone or epanechnikov"))
+                })?,
             };
             let deep_caustics = match p.string("deep_caustics")? {
                 None => d.deep_caustics,
-                Some((s, n)) => match s.as_str() {
-                    "photons" => DeepCaustics::Photons,
-                    "traced" => DeepCaustics::Traced,
-                    _ => {
-                        let msg = format!("unknown deep_caustics \"{s}\"; expected photons or traced");
-                        return Err(ctx.attr_err(n, "value", msg));
-                    }
-                },
+                Some((s, n)) => DeepCaustics::from_name(&s).ok_or_else(|| {
+                    ctx.attr_err(n, "value", format!("unknown deep_caustics \"{s}\"; expected photons or traced"))
+                })?,
             };
             p.finish(&[
                 "max_bounces",
