@@ -21,12 +21,14 @@ SCENES = {
 }
 
 
-def region_rmse(img, ref, region):
-    """RMSE over the pixels `region` = (x0, y0, x1, y1), or None without a region."""
+def region_rmse(img, ref, region, region_ref=None):
+    """RMSE over the pixels `region` = (x0, y0, x1, y1), or None without a region; against `region_ref`
+    (the region alone, see `region_reference`) when given, else against that part of `ref`."""
     if region is None:
         return None
     x0, y0, x1, y1 = region
-    return float(np.sqrt(((img[y0:y1, x0:x1] - ref[y0:y1, x0:x1]) ** 2).mean()))
+    target = ref[y0:y1, x0:x1] if region_ref is None else region_ref
+    return float(np.sqrt(((img[y0:y1, x0:x1] - target) ** 2).mean()))
 
 
 def scene_path(name):
@@ -80,3 +82,10 @@ def reference(name):
     from imgcompare import read_exr
     path = os.path.join(REF_DIR, f"{name}.mitsuba.exr")
     return read_exr(path), os.path.relpath(path, ROOT)
+
+
+def region_reference(name):
+    """The caustic region's own converged reference (`scripts/bench-references --region`), or None."""
+    from imgcompare import read_exr
+    path = os.path.join(REF_DIR, f"{name}.region.mitsuba.exr")
+    return read_exr(path) if os.path.exists(path) else None
