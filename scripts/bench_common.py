@@ -28,6 +28,9 @@ def region_rmse(img, ref, region, region_ref=None):
         return None
     x0, y0, x1, y1 = region
     target = ref[y0:y1, x0:x1] if region_ref is None else region_ref
+    if target.shape != img[y0:y1, x0:x1].shape:
+        raise ValueError(f"the region reference is {target.shape[1]}x{target.shape[0]} pixels, the region "
+                         f"{x1 - x0}x{y1 - y0}: make it again with scripts/bench-references --region")
     return float(np.sqrt(((img[y0:y1, x0:x1] - target) ** 2).mean()))
 
 
@@ -85,7 +88,8 @@ def reference(name):
 
 
 def region_reference(name):
-    """The caustic region's own converged reference (`scripts/bench-references --region`), or None."""
+    """The caustic region's own converged reference (`scripts/bench-references --region`) and its path, or
+    (None, None)."""
     from imgcompare import read_exr
     path = os.path.join(REF_DIR, f"{name}.region.mitsuba.exr")
-    return read_exr(path) if os.path.exists(path) else None
+    return (read_exr(path), os.path.relpath(path, ROOT)) if os.path.exists(path) else (None, None)
