@@ -147,8 +147,6 @@ pub struct ProgressiveCaustics {
     casters: Casters,
     /// Aim the photons at the casters (false for a forced pass without casters).
     aim: bool,
-    /// Build the coarse map for the vertices behind the first (see [`CausticMap::with_deep`]).
-    deep: bool,
     params: FiveTermDesc,
     r0: f32,
     seed: u64,
@@ -176,7 +174,7 @@ impl ProgressiveCaustics {
             let scene_cap = AUTO_RADIUS_SCENE * scene.bounds.extent().length();
             (AUTO_RADIUS_CASTERS * b.extent().length()).min(scene_cap).max(f32::MIN_POSITIVE)
         });
-        Ok(Self { casters, aim, deep: params.deep_lookup(), params: params.clone(), r0, seed })
+        Ok(Self { casters, aim, params: params.clone(), r0, seed })
     }
 
     /// Radius of render pass `pass` (from 0): r_{pass + 1} of the progressive schedule (Knaus and Zwicker
@@ -208,7 +206,7 @@ impl ProgressiveCaustics {
         let opts = TraceOptions { aim: self.aim, ..TraceOptions::default() };
         let mut traced = trace_photons_with(scene, &self.casters, n, pass, self.seed, opts);
         let mut map = CausticMap::new(std::mem::take(&mut traced.map), self.gather(pass));
-        if self.deep {
+        if self.params.deep_lookup() {
             map = map.with_deep();
         }
         traced.map = PhotonMap::default();

@@ -62,18 +62,9 @@ pub(crate) fn build_integrator<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> R
             };
             let k_nearest = p.int_in("k_nearest", d.k_nearest as i64, 1, u32::MAX as i64)? as u32;
             let alpha = p.float_in("alpha", d.alpha, |a| a > 0.0 && a <= 1.0, "in (0, 1]")?;
-            let filter = match p.string("photon_filter")? {
-                None => d.filter,
-                Some((s, n)) => PhotonFilter::from_name(&s).ok_or_else(|| {
-                    ctx.attr_err(n, "value", format!("unknown photon_filter \"{s}\"; expected box, cone or epanechnikov"))
-                })?,
-            };
-            let deep_caustics = match p.string("deep_caustics")? {
-                None => d.deep_caustics,
-                Some((s, n)) => DeepCaustics::from_name(&s).ok_or_else(|| {
-                    ctx.attr_err(n, "value", format!("unknown deep_caustics \"{s}\"; expected photons or traced"))
-                })?,
-            };
+            let filter = named(&p, "photon_filter", &PhotonFilter::NAMES, PhotonFilter::from_name)?.unwrap_or(d.filter);
+            let deep_caustics =
+                named(&p, "deep_caustics", &DeepCaustics::NAMES, DeepCaustics::from_name)?.unwrap_or(d.deep_caustics);
             p.finish(&[
                 "max_bounces",
                 "rr_termination",
@@ -109,6 +100,18 @@ pub(crate) fn build_integrator<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> R
 }
 
 /// `"1,2,5"` to the bit mask of terms 1..=5.
+/// The `<string>` `name` read by `from_name`, one of `names`; `None` when absent.
+fn named<T>(p: &Props, name: &str, names: &[&str], from_name: impl Fn(&str) -> Option<T>) -> Result<Option<T>> {
+    let Some((s, n)) = p.string(name)? else { return Ok(None) };
+    let expected = match names.split_last() {
+        Some((last, [])) => last.to_string(),
+        Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+        None => String::new(),
+    };
+    let unknown = || p.ctx.attr_err(n, "value", format!("unknown {name} \"{s}\"; expected {expected}"));
+    from_name(&s).map(Some).ok_or_else(unknown)
+}
+
 fn parse_terms(s: &str) -> std::result::Result<u8, String> {
     let mut mask = 0u8;
     for t in s.split(|c: char| c == ',' || c.is_whitespace()).filter(|t| !t.is_empty()) {
