@@ -1,5 +1,5 @@
 //! Embree's build quality is chosen from the expected rays per primitive, every quality answers like brute
-//! force and renders the same image (Z-test), and a sphere-less scene gets no user geometry unless one is
+//! force and renders a bit-identical image, and a sphere-less scene gets no user geometry unless one is
 //! forced, which then changes no hit.
 #![cfg(embree)]
 
@@ -11,7 +11,7 @@ use caustic::geometry::{Geometry, Shape};
 use caustic::pipeline::RenderSettings;
 use caustic::scene::render_scene::RenderScene;
 use caustic::skip::{SkipKind, SkipSet};
-use common::{compare, mesh_geometry, mixed_scene, random_rays, render_with, rng, z_test};
+use common::{compare, mesh_geometry, mixed_scene, random_rays, render_with, rng};
 use std::path::Path;
 
 const QUALITIES: [BuildQuality; 3] = [BuildQuality::Low, BuildQuality::Medium, BuildQuality::High];
@@ -55,11 +55,26 @@ fn the_quality_follows_the_expected_rays() {
     assert_eq!(forced.expect("scene").accel.build_quality(), Some(BuildQuality::Medium));
 }
 
+/// Same seed on every build quality: Embree tests a triangle the same way whichever leaf of whichever BVH
+/// holds it (and spheres go through the shared f64 test), so the only way the BVH can change a hit is a tie
+/// between coincident triangles broken the other way (`src/skip.rs`). The scene has no coincident triangles
+/// (checked below), so the three images must be bit-identical, mean and variance of every pixel: measured so
+/// on Embree 3.13 and 4.4. One pixel off is a BVH that changed an answer.
 #[test]
-fn low_and_high_quality_render_the_same_image() {
+fn every_build_quality_renders_the_same_image() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/cornell_suzanne.xml");
     let defines = [("res_x", "16"), ("res_y", "12")].map(|(k, v)| (k.to_string(), v.to_string()));
     let desc = caustic::scene::load_scene(&path, &defines).expect("scene file");
+    let mut triangles = std::collections::HashSet::new();
+    for s in &desc.shapes {
+        if let Shape::Mesh(m) = &s.shape {
+            for i in 0..m.indices.len() as u32 {
+                let mut key = m.triangle(i).map(|p| p.to_array().map(f32::to_bits));
+                key.sort();
+                assert!(triangles.insert(key), "a duplicated triangle: the scene could tie");
+            }
+        }
+    }
     let film = |q: BuildQuality| {
         let mut d = desc.clone();
         d.camera.seed = 3;
@@ -68,13 +83,16 @@ fn low_and_high_quality_render_the_same_image() {
         assert_eq!(r.scene.accel.build_quality(), Some(q));
         r.film
     };
-    let (low, high) = (film(BuildQuality::Low), film(BuildQuality::High));
-    // Same seed: the images differ only where a tie between triangles broke the other way.
-    let differing =
-        (0..12).flat_map(|y| (0..16).map(move |x| (x, y))).filter(|&(x, y)| low.mean(x, y) != high.mean(x, y));
-    println!("pixels differing between low and high quality: {}", differing.count());
-    let z = z_test(&low, &high, 0.01);
-    assert_eq!(z.rejected, 0, "{z:?}");
+    let pixels = |f: &caustic::film::Film| {
+        (0..12).flat_map(|y| (0..16).map(move |x| (x, y))).map(|(x, y)| (f.mean(x, y), f.variance(x, y))).collect()
+    };
+    let medium: Vec<_> = pixels(&film(BuildQuality::Medium));
+    assert!(medium.iter().any(|(m, _)| m.max_element() > 0.0), "a black image proves nothing");
+    for q in [BuildQuality::Low, BuildQuality::High] {
+        let other: Vec<_> = pixels(&film(q));
+        let differing = medium.iter().zip(&other).filter(|(a, b)| a != b).count();
+        assert_eq!(differing, 0, "{q}: {differing} of {} pixels differ from medium's", medium.len());
+    }
 }
 
 #[test]

@@ -30,7 +30,7 @@ fn check(shapes: &str, cases: &[(Vec3, Vec3, Vec2, Vec3)]) {
 fn check_in(shapes: &str, dir: &Path, cases: &[(Vec3, Vec3, Vec2, Vec3)]) {
     let desc = scene(shapes, dir);
     for backend in common::backends() {
-        let Ok(s) = RenderScene::build(&desc, backend) else { continue };
+        let s = RenderScene::build(&desc, backend).unwrap_or_else(|e| panic!("{backend}: {e}"));
         for &(o, d, uv, dpdu) in cases {
             let its =
                 s.intersect(&Ray::new(o, d), f32::INFINITY).unwrap_or_else(|| panic!("{backend}: {o} {d} misses"));
@@ -323,7 +323,7 @@ fn tangents_match_mitsuba() {
     for &(shape, o, d, dpdu, dpdv, tol) in cases {
         let desc = scene(shape, &dir);
         for backend in common::backends() {
-            let Ok(s) = RenderScene::build(&desc, backend) else { continue };
+            let s = RenderScene::build(&desc, backend).unwrap_or_else(|e| panic!("{backend}: {e}"));
             let its =
                 s.intersect(&Ray::new(o, d), f32::INFINITY).unwrap_or_else(|| panic!("{backend}: {shape} missed"));
             for (name, got, want) in [("dp_du", its.sp.dpdu, dpdu), ("dp_dv", its.sp.dpdv, dpdv)] {
