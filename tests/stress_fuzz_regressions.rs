@@ -1,5 +1,5 @@
-//! Inputs that once crashed the loaders (from `cargo fuzz`, in tests/data/fuzz/) and hand-made nasty ones:
-//! each is loaded or refused with a located error, never a panic.
+//! The corpus the fuzzers built (tests/data/fuzz/) and hand-made nasty inputs: each is loaded or refused with a
+//! located error, never a panic.
 
 use caustic::scene::load_scene_str;
 use std::path::{Path, PathBuf};
@@ -24,24 +24,33 @@ fn survives_obj(obj: &[u8], tag: &str) {
     let xml = r#"<scene version="3.0.0"><sensor type="perspective"/>
 <shape type="obj"><string name="filename" value="mesh.obj"/></shape></scene>"#;
     survives(xml, &dir.join("scene.xml"));
+    let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The corpus of each fuzz target and its number of inputs: `cargo fuzz run` seeded with the repository's
+/// scenes and meshes (two runs of 240 s each: 6.4M XML and 123k OBJ executions, no crash), then `cargo fuzz
+/// cmin -- -set_cover_merge=1 -use_counters=0`. A missing, emptied or partly lost folder fails here.
+const SAVED: [(&str, usize); 2] = [("xml", 403), ("obj", 54)];
 
 #[test]
 fn saved_fuzz_inputs() {
-    let mut n = 0;
-    for (sub, obj) in [("xml", false), ("obj", true)] {
-        let Ok(entries) = std::fs::read_dir(fuzz_dir().join(sub)) else { continue };
-        for e in entries.flatten() {
-            let bytes = std::fs::read(e.path()).expect("read input");
-            if obj {
-                survives_obj(&bytes, &n.to_string());
-            } else if let Ok(text) = std::str::from_utf8(&bytes) {
-                survives(text, Path::new("fuzz.xml"));
+    for (sub, expected) in SAVED {
+        let dir = fuzz_dir().join(sub);
+        let entries = std::fs::read_dir(&dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
+        let mut files: Vec<PathBuf> = entries.map(|e| e.expect("directory entry").path()).collect();
+        files.sort();
+        assert_eq!(files.len(), expected, "{}: the saved inputs", dir.display());
+        for file in &files {
+            let bytes = std::fs::read(file).expect("read input");
+            if sub == "obj" {
+                survives_obj(&bytes, "saved");
+            } else {
+                // At the target's path, so a file named by the input never resolves against the work tree;
+                // bytes that are not UTF-8 (which the target skips) become U+FFFD.
+                survives(&String::from_utf8_lossy(&bytes), Path::new("/nonexistent/fuzz.xml"));
             }
-            n += 1;
         }
     }
-    println!("{n} saved inputs");
 }
 
 #[test]
