@@ -28,7 +28,7 @@ fn obj_scene() -> String {
 }
 
 /// Runs `caustic render` on `xml` (with `obj` as mesh.obj beside it) and checks the failure contract.
-fn fails(name: &str, xml: &[u8], obj: Option<&str>, extra: &[&str], expected: &str) {
+fn fails(name: &str, xml: &[u8], obj: Option<&[u8]>, extra: &[&str], expected: &str) {
     let d = dir().join(name);
     std::fs::create_dir_all(&d).expect("case dir");
     let file = d.join("scene.xml");
@@ -70,16 +70,20 @@ fn bad_obj_vertices_and_normals() {
         ("obj_vn_nan", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 NaN\n", "mesh.obj:4: expected a finite number"),
         ("obj_truncated", "v 0 0 0\nv 1 0 0\nv 0 1", "mesh.obj:3: expected a number, found \"1f\""),
     ] {
-        fails(name, obj_scene().as_bytes(), Some(&format!("{v}{tri}")), &[], expected);
+        fails(name, obj_scene().as_bytes(), Some(format!("{v}{tri}").as_bytes()), &[], expected);
     }
     let zero_n = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 0\nf 1//1 2//1 3//1\n";
-    fails("obj_zero_normal", obj_scene().as_bytes(), Some(zero_n), &[], "zero or invalid vertex normal");
+    fails("obj_zero_normal", obj_scene().as_bytes(), Some(zero_n.as_bytes()), &[], "zero or invalid vertex normal");
     // Finite in the file, infinite after to_world.
     let big = "v 0 0 0\nv 3e38 0 0\nv 0 1 0\nf 1 2 3\n";
     let xml = scene("<shape type=\"obj\"><string name=\"filename\" value=\"mesh.obj\"/><transform name=\"to_world\"><scale value=\"10\"/></transform></shape>");
-    fails("obj_overflow", xml.as_bytes(), Some(big), &[], "not finite after `to_world`");
-    fails("obj_empty", obj_scene().as_bytes(), Some(""), &[], "has no faces");
-    fails("obj_binary", obj_scene().as_bytes(), Some("v 0 0 0\n\u{0}\u{1}"), &[], "");
+    fails("obj_overflow", xml.as_bytes(), Some(big.as_bytes()), &[], "not finite after `to_world`");
+    fails("obj_empty", obj_scene().as_bytes(), Some(b""), &[], "has no faces");
+    // Control characters are text: an unknown line, ignored as OBJ readers do; bytes that are not UTF-8 are
+    // refused at the first one (byte 10, after the 8 bytes of `v 0 0 0\n` and the two control characters).
+    fails("obj_control", obj_scene().as_bytes(), Some(b"v 0 0 0\n\x00\x01"), &[], "mesh.obj\" has no faces");
+    let binary = b"v 0 0 0\n\x00\x01\xff\xfe\x89PNG";
+    fails("obj_binary", obj_scene().as_bytes(), Some(binary), &[], "not a text OBJ file (invalid UTF-8 at byte 10)");
 }
 
 #[test]
@@ -144,20 +148,34 @@ fn huge_spp_on_the_command_line_is_bounded_by_time() {
     assert!(!o.status.success() && !d.join("never.exr").exists());
 }
 
+/// The valid rays below that reach the Cornell box (walls at +-1, open at z = 1, the light at y = 0.99 in
+/// |x|, |z| <= 0.25) at a t an f32 holds, as (ray kind, x, shape, t): from the centre along (0, MAX, 1)
+/// to the light (shape 5) at t = 0.99 / MAX; along (x, x, 0) to the edge of the ceiling (shape 1) with the
+/// green wall at t = 1 / x; from (x, x, x) along (x, x, x) to the ceiling's corner at t = (1 - x) / x. The
+/// others miss: kind 0 and kind 1 with x <= MIN_POSITIVE leave through the open front far from its rim, the
+/// x = MAX origins lie 3e38 away and move away, and x = 1e-45 would need t = 1 / x = 7e44 > f32::MAX;
+/// t_max = 1e-45 is shorter than every hit.
+fn expected_hits() -> Vec<(usize, f32, u32, f32)> {
+    let (max, min) = (f32::MAX, f32::MIN_POSITIVE);
+    vec![(1, max, 5, 0.99 / max), (3, max, 1, 1.0 / max), (3, min, 1, 1.0 / min), (2, min, 1, (1.0 - min) / min)]
+}
+
 #[test]
 fn rays_with_nan_or_infinite_components_never_crash_a_backend() {
     let g = Geometry::new(cornell_box(4, 4, 1).shapes.into_iter().map(|s| s.shape).collect());
     let bad = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, f32::MAX, f32::MIN_POSITIVE, 1e-45, 0.0];
+    let expected = expected_hits();
     for backend in backends() {
         let a = accel::build(backend, &g).expect("backend");
-        let mut hits = 0;
+        let mut hits = Vec::new();
         for &x in &bad {
-            for (o, d) in [
+            let rays = [
                 (Vec3::new(x, 0.0, 0.0), Vec3::Z),
                 (Vec3::ZERO, Vec3::new(0.0, x, 1.0)),
                 (Vec3::splat(x), Vec3::splat(x)),
                 (Vec3::ZERO, Vec3::new(x, x, 0.0)),
-            ] {
+            ];
+            for (kind, (o, d)) in rays.into_iter().enumerate() {
                 for t_max in [f32::INFINITY, f32::NAN, -1.0, 0.0, 1e-45, f32::MAX] {
                     let ray = Ray::new(o, d);
                     let h = a.intersect(&ray, t_max);
@@ -165,10 +183,23 @@ fn rays_with_nan_or_infinite_components_never_crash_a_backend() {
                     if !ray.is_valid() || t_max.is_nan() || t_max <= 0.0 {
                         assert!(h.is_none() && !occ, "{backend}: {ray:?} t_max {t_max} hit");
                     }
-                    hits += h.is_some() as u32;
+                    assert_eq!(h.is_some(), occ, "{backend}: {ray:?} t_max {t_max}: intersect and occluded disagree");
+                    if let Some(h) = h {
+                        let known = expected.iter().find(|e| e.0 == kind && e.1 == x);
+                        let right = known.is_some_and(|e| e.2 == h.shape && (h.t - e.3).abs() <= 1e-5 * e.3);
+                        assert!(right, "{backend}: {ray:?} t_max {t_max}: a hit that is not there: {h:?}");
+                        hits.push((kind, x.to_bits(), t_max.to_bits()));
+                    }
                 }
             }
         }
-        println!("{backend}: {hits} hits from the valid rays");
+        // Brute force and the octree find every one, for t_max = inf and MAX. Embree misses them all (and
+        // (0, 1e30, 1) too), directions this far from unit length being past its traversal's precision; it
+        // may miss them, but must not invent a hit.
+        let all = 2 * expected.len();
+        match backend {
+            accel::Backend::Embree => assert!(hits.len() <= all, "{backend}: {} hits", hits.len()),
+            _ => assert_eq!(hits.len(), all, "{backend}: hits {hits:?}"),
+        }
     }
 }
