@@ -5,22 +5,63 @@ mod common;
 use caustic::accel::Backend;
 use caustic::light::{Constant, Directional, SceneSphere};
 use caustic::scene::builtin::furnace;
-use caustic::scene::desc::{EmitterDesc, FiveTermDesc, IntegratorDesc, Rgb};
+use caustic::scene::desc::{EmitterDesc, FiveTermDesc, IntegratorDesc, Rgb, SceneDesc};
 use common::{image_mean, render_desc};
 use glam::Vec3;
 
-const SPP: u32 = 64;
+/// Two seeds of 32 samples per check (the 64 samples of one seed before).
+const SEEDS: [u64; 2] = [7, 8];
+const SPP: u32 = 32;
+
+/// False-rejection rate of one check (its 3 channels on both seeds, Sidak-corrected): 1e-5; over this
+/// file's 19 checks, 1.9e-4.
+const ALPHA: f64 = 1e-5;
+
+/// Whether the image mean of `desc` is `expected` on every seed and channel, within its measured noise:
+/// the furnace traces no photons (checked) and its box-filtered pixels are independent, so the image mean's
+/// variance is the sum of the pixels' variances of the mean over the pixel count squared; a two-sided
+/// Z-test at the Sidak level of `ALPHA` over channels and seeds, beyond the film's rounding.
+fn furnace_verdict(desc: &SceneDesc, expected: f32) -> Result<(), String> {
+    assert!(common::stats::traces_no_photons(desc));
+    let level = common::stats::sidak(ALPHA, 3 * SEEDS.len());
+    for seed in SEEDS {
+        let film = render_desc(desc, Backend::Brute, SPP, seed);
+        if film.saturated != 0 {
+            return Err(format!("seed {seed}: {} saturated samples", film.saturated));
+        }
+        let (m, var) = (image_mean(&film), common::stats::image_mean_variance(&film));
+        for c in 0..3 {
+            // The film's f32 means round at 1e-7 relative; 1e-5 of the expectation is allowed on top.
+            let diff = ((m[c] - expected).abs() as f64 - 1e-5 * expected as f64).max(0.0);
+            let p = if var[c] > 0.0 { common::erfc(diff / (2.0 * var[c]).sqrt()) } else { (diff == 0.0) as u8 as f64 };
+            if p < level {
+                return Err(format!(
+                    "seed {seed}: mean {} expected {expected} +- {:.2e} (p = {p:.2e})",
+                    m[c],
+                    var[c].sqrt()
+                ));
+            }
+        }
+    }
+    Ok(())
+}
 
 fn check(label: &str, integrator: IntegratorDesc, expected: f32) {
     let mut desc = furnace(0.5, 0.5, 16, 16);
     desc.integrator = integrator;
-    let film = render_desc(&desc, Backend::Brute, SPP, 7);
-    let m = image_mean(&film);
-    for c in 0..3 {
-        let rel = (m[c] - expected).abs() / expected;
-        assert!(rel < 0.01, "{label}: mean {} expected {expected} (relative error {rel})", m[c]);
+    if let Err(e) = furnace_verdict(&desc, expected) {
+        panic!("{label}: {e}");
     }
-    assert_eq!(film.saturated, 0);
+}
+
+/// A light 2% too bright is rejected: the furnace's emission 0.51 makes the radiance 1.02.
+#[test]
+fn a_light_two_percent_too_bright_is_rejected() {
+    for integrator in [IntegratorDesc::path(-1, 5), IntegratorDesc::FiveTerm(FiveTermDesc::default())] {
+        let mut desc = furnace(0.5, 0.5 * 1.02, 16, 16);
+        desc.integrator = integrator.clone();
+        assert!(furnace_verdict(&desc, 1.0).is_err(), "{integrator:?}: a 2% brighter furnace passes");
+    }
 }
 
 #[test]

@@ -4,6 +4,7 @@
 //! converges as the first vertex's does; it sees nothing from the back side; and the grid gathers what the
 //! kd-tree gathers.
 
+mod common;
 use caustic::photon::{CausticMap, EstimateParams, Photon, PhotonMap, ProgressiveRadius, DEEP_STRIDE};
 use caustic::scene::desc::{PhotonFilter, Rgb};
 use glam::Vec3;
@@ -87,15 +88,72 @@ fn the_coarse_estimate_converges_over_progressive_passes() {
     }
 }
 
+/// 4.5 sigma: a two-sided false rejection of 6.8e-6 per check (Sidak over this file's two: 1.4e-5).
+const SIGMAS: f64 = 4.5;
+
+/// The coarse map keeps the flux of the full map: every `DEEP_STRIDE`-th photon with that many times its
+/// flux has the expected total `full * DEEP_STRIDE m / n`; its spread is at most a simple random sample's of
+/// `m` of the `n` fluxes (Cochran, "Sampling Techniques", 2.8: variance of a total `S^2 m (1 - m/n)` times
+/// the stride squared; the tree's order, neighbours together, samples systematically, which is no worse for
+/// a field that varies smoothly), plus the f32 sums' rounding.
+fn thinning_verdict(full: &CausticMap, coarse: &CausticMap) -> Result<(), String> {
+    let fluxes: Vec<f64> = full.map.photons().iter().map(|p| p.flux().x as f64).collect();
+    let (n, m) = (fluxes.len() as f64, coarse.map.len() as f64);
+    let mean = fluxes.iter().sum::<f64>() / n;
+    let s2 = fluxes.iter().map(|f| (f - mean) * (f - mean)).sum::<f64>() / (n - 1.0);
+    let stride = DEEP_STRIDE as f64;
+    let sigma = stride * (s2 * m * (1.0 - m / n)).sqrt();
+    let (total, thin) = (full.map.total_flux().x as f64, coarse.map.total_flux().x as f64);
+    let expected = total * stride * m / n;
+    let bound = SIGMAS * sigma + 1e-5 * total;
+    if (thin - expected).abs() <= bound {
+        Ok(())
+    } else {
+        Err(format!("coarse flux {thin} against {expected} +- {bound}"))
+    }
+}
+
+/// The coarse gather inside the disk, where E = E_IN + E_BG, averaged over a grid of query points 0.1
+/// apart within 0.35 of its centre (its edge is 0.15 away, more than four gather radii): the k-nearest
+/// estimate (k - 1) / (pi r_k^2) per photon flux is unbiased for a uniform density, and its points, further
+/// apart than two gather radii (about 0.034 here: 16 of about 4,400 photons per unit area), gather disjoint
+/// photons, so they are independent and their spread measures the mean's noise (Student's t with M - 1
+/// degrees of freedom at the two-sided level of SIGMAS).
+fn inside_verdict(coarse: &CausticMap) -> Result<(), String> {
+    let points: Vec<Vec3> = (-4..=4)
+        .flat_map(|i| (-4..=4).map(move |j| Vec3::new(0.1 * i as f32, 0.1 * j as f32, 0.0)))
+        .filter(|p| p.length() <= 0.35)
+        .collect();
+    let e: Vec<f64> = points.iter().map(|&p| coarse.irradiance(p, Vec3::Z).x as f64).collect();
+    let (mean, var) = common::stats::mean_and_variance(&e);
+    let t = (mean - (E_IN + E_BG) as f64) / var.sqrt();
+    let p = common::stats::student_t_p(t, e.len() as f64 - 1.0);
+    if p >= common::erfc(SIGMAS / std::f64::consts::SQRT_2) {
+        Ok(())
+    } else {
+        Err(format!("coarse gather inside {mean} +- {} over {} points, p = {p:.2e}", var.sqrt(), e.len()))
+    }
+}
+
 #[test]
 fn the_coarse_map_thins_the_photons_keeping_their_power_and_sees_only_its_side() {
     let map = pass_map(1);
     let coarse = map.deep().expect("coarse map");
     assert_eq!(coarse.map.len(), PASS_PHOTONS.div_ceil(DEEP_STRIDE));
-    let (full, thin) = (map.map.total_flux().x, coarse.map.total_flux().x);
-    assert!((thin - full).abs() < 0.05 * full, "flux {thin} of {full}");
-    let inside = coarse.irradiance(Vec3::ZERO, Vec3::Z).x;
-    assert!((inside - (E_IN + E_BG)).abs() < 0.25 * (E_IN + E_BG), "inside {inside}");
+    assert!(thinning_verdict(&map, coarse).is_ok(), "{:?}", thinning_verdict(&map, coarse));
+    // The checks have power: a coarse map that keeps its photons' flux unscaled (a lost factor of
+    // DEEP_STRIDE) is rejected by both, one 3% too bright by the flux total (the gather's mean over the 37
+    // points has a relative noise of 1/sqrt(14 x 37), 4.4%: it is checked against the lost factor only).
+    let scaled = |k: f32| {
+        let photons: Vec<Photon> =
+            coarse.map.photons().iter().map(|p| Photon::new(p.position(), p.wi(), p.normal(), p.flux() * k)).collect();
+        CausticMap::new(PhotonMap::build(photons), coarse.params)
+    };
+    for k in [1.0 / DEEP_STRIDE as f32, 1.03] {
+        assert!(thinning_verdict(&map, &scaled(k)).is_err(), "a coarse map {k} times too bright passes");
+    }
+    assert!(inside_verdict(&scaled(1.0 / DEEP_STRIDE as f32)).is_err(), "a coarse gather without its stride passes");
+    assert!(inside_verdict(coarse).is_ok(), "{:?}", inside_verdict(coarse));
     assert_eq!(coarse.irradiance(Vec3::ZERO, -Vec3::Z), Rgb::ZERO);
     assert_eq!(coarse.irradiance(Vec3::new(0.0, 0.0, 5.0), Vec3::Z), Rgb::ZERO);
     assert_eq!(coarse.irradiance(Vec3::NAN, Vec3::Z), Rgb::ZERO);

@@ -8,8 +8,10 @@ use caustic::film::Film;
 use caustic::sampler::SamplerKind;
 use caustic::scene::builtin::cornell_box;
 use caustic::scene::desc::IntegratorDesc;
+use caustic::scene::desc::SceneDesc;
 use caustic::scene::load_scene_str;
-use common::{render_range, z_test};
+use common::render_range;
+use common::stats::{compare_seeds, Batches, SeedFamily};
 use std::path::Path;
 
 fn scene_with_sampler(ty: &str) -> String {
@@ -46,7 +48,7 @@ fn squared_error(f: &Film, reference: &Film) -> f64 {
     e
 }
 
-fn direct_light_box(sampler: SamplerKind) -> caustic::scene::desc::SceneDesc {
+fn direct_light_box(sampler: SamplerKind) -> SceneDesc {
     let mut desc = cornell_box(24, 18, 0);
     // Direct light only: the dimensions the sampler stratifies best (pixel, light point).
     desc.integrator = IntegratorDesc::path(2, 5);
@@ -54,12 +56,42 @@ fn direct_light_box(sampler: SamplerKind) -> caustic::scene::desc::SceneDesc {
     desc
 }
 
+/// Seeds of the convergence check, 32 samples each (64 of one seed before).
+const SEEDS: [u64; 2] = [1, 2];
+
+/// False-rejection rate of the convergence check over both seeds (per pixel channel and the image mean
+/// per channel, Sidak-corrected): 1e-4.
+const ALPHA: f64 = 1e-4;
+
+/// `desc` rendered on every seed (`salt` keeps two sets from sharing seeds).
+fn render_seeds(desc: &SceneDesc, salt: u64) -> Vec<Batches> {
+    SEEDS
+        .iter()
+        .map(|&seed| Batches { films: vec![render_range(desc, Backend::Brute, 0, 32, 100 * salt + seed, 2)] })
+        .collect()
+}
+
+/// Sobol renders `a` against independent ones `b` over the seeds at `ALPHA` (per seed, pixel channels and
+/// image mean; over both, the scale test weighted by the other seed's real renders `pilot`).
+/// The films' own variances: honest for independent sampling, and for Sobol an upper bound (its stratified
+/// samples' mean varies less than independent samples of the same spread), so the test is conservative.
+fn convergence_verdict(a: &[Batches], b: &[Batches], pilot: (&[Batches], &[Batches])) -> SeedFamily {
+    compare_seeds(a, b, pilot, ALPHA)
+}
+
 #[test]
 fn sobol_converges_to_the_same_image() {
-    let sobol = render_range(&direct_light_box(SamplerKind::Sobol), Backend::Brute, 0, 64, 1, 2);
-    let independent = render_range(&direct_light_box(SamplerKind::Independent), Backend::Brute, 0, 64, 2, 2);
-    let z = z_test(&sobol, &independent, 0.01);
-    assert_eq!(z.rejected, 0, "{z:?}");
+    let sobol = render_seeds(&direct_light_box(SamplerKind::Sobol), 0);
+    let independent = render_seeds(&direct_light_box(SamplerKind::Independent), 1);
+    let verdict = convergence_verdict(&sobol, &independent, (&sobol, &independent));
+    println!("{verdict:#?}");
+    assert!(!verdict.rejects(), "{verdict:#?}");
+    // The check has power: a light 2% too bright under the Sobol sampler is rejected.
+    let mut bright = direct_light_box(SamplerKind::Sobol);
+    bright.shapes.iter_mut().filter_map(|s| s.emitter.as_mut()).for_each(|e| e.radiance *= 1.02);
+    let mutant = convergence_verdict(&render_seeds(&bright, 2), &independent, (&sobol, &independent));
+    println!("light 2% too bright: {mutant:#?}");
+    assert!(mutant.rejects(), "a light 2% too bright passes: {mutant:#?}");
 }
 
 #[test]

@@ -1,6 +1,6 @@
-//! Leaks: a closed box with the light outside is black inside (but for the rare edge case below), and
-//! rays started inside a closed mesh
-//! escape at a rate below 2e-5 (Embree's watertightness bound) on every backend.
+//! Leaks: a closed box with the light outside is black inside (but for the rare edge case below, bounded by
+//! its rate), and rays started inside a closed mesh escape at a rate below 2e-5 (Embree's watertightness
+//! bound) on every backend.
 
 mod common;
 
@@ -31,8 +31,48 @@ fn closed_box(integrator: &str) -> SceneDesc {
     load_scene_str(&xml, Path::new("closed_box.xml"), &[]).expect("closed box loads")
 }
 
+/// Camera samples per render of the closed box.
+const BOX_SPP: u32 = 64;
+
+/// The most pixels the edge case below may light in one render of the box, at false-rejection rate 1e-4
+/// over the 2 integrators and all backends (Sidak).
+///
+/// A shadow ray leaving a wall within delta of the wall it meets at the box's edge can pass it: the
+/// watertight test's conservative t bound (pbrt-v4, section 6.8.4) rejects hits that close to the origin,
+/// delta <= gamma(7) |p| <= 7.3e-7 for |p| <= sqrt(3). Vertices spread over the walls (area 24) fall within
+/// delta of one of the 12 edges with probability 2 delta; a camera sample makes at most 3 vertices on
+/// average (albedo 0.5, Russian roulette) and each casts at most 2 shadow rays, so such rays come at rate
+/// lambda <= 12 delta per camera sample, Poisson in the 16,384 samples of a render: the bound is the
+/// smallest k with P(N > k) below the level.
+fn edge_case_bound() -> usize {
+    let e = f32::EPSILON as f64 * 0.5;
+    let delta = 7.0 * e / (1.0 - 7.0 * e) * 3f64.sqrt();
+    let lambda = 12.0 * delta * (16 * 16 * BOX_SPP) as f64;
+    let level = common::stats::sidak(1e-4, 2 * backends().len());
+    let (mut k, mut term, mut cdf) = (0usize, (-lambda).exp(), (-lambda).exp());
+    while 1.0 - cdf >= level {
+        k += 1;
+        term *= lambda / k as f64;
+        cdf += term;
+    }
+    k
+}
+
+/// The pixels of the closed box `desc` that see light, and whether that is a leak (more than the edge case
+/// explains).
+fn leak_verdict(desc: &SceneDesc, backend: Backend) -> Result<usize, usize> {
+    let film = render_desc(desc, backend, BOX_SPP, 7);
+    let lit = film.beauty().iter().filter(|p| **p != Vec3::ZERO).count();
+    if lit <= edge_case_bound() {
+        Ok(lit)
+    } else {
+        Err(lit)
+    }
+}
+
 #[test]
 fn closed_box_with_the_light_outside_is_black_inside() {
+    println!("at most {} pixels from the edge case", edge_case_bound());
     for integrator in ["path", "fiveterm"] {
         let desc = closed_box(integrator);
         assert!(matches!(
@@ -40,13 +80,27 @@ fn closed_box_with_the_light_outside_is_black_inside() {
             (IntegratorDesc::Path { .. }, "path") | (IntegratorDesc::FiveTerm(_), "fiveterm")
         ));
         for backend in backends() {
-            let film = render_desc(&desc, backend, 64, 7);
-            let lit = film.beauty().iter().filter(|p| **p != Vec3::ZERO).count();
-            // A shadow ray leaving a wall within ~1e-5 of the wall it meets at the box's edge can pass it:
-            // the watertight test's conservative t bound (pbrt-v4, section 6.8.4) rejects hits that close to
-            // the origin. Seen once in 16,384 camera samples (seed 7, brute force); more is a real leak.
-            assert!(lit <= 1, "{backend}, {integrator}: {lit} pixels see light through the closed box");
+            let v = leak_verdict(&desc, backend);
+            assert!(v.is_ok(), "{backend}, {integrator}: {v:?} pixels see light through the closed box");
         }
+        // The check has power: the box with a slit (its +z face, toward the area light, shrunk by 1% about
+        // its centre) is rejected.
+        let mut slit = desc.clone();
+        let Shape::Mesh(m) = &mut slit.shapes[0].shape else { panic!("the cube is a mesh") };
+        let face: std::collections::BTreeSet<u32> = m
+            .indices
+            .iter()
+            .filter(|t| t.iter().all(|&i| m.positions[i as usize].z > 0.999))
+            .flatten()
+            .copied()
+            .collect();
+        for i in face {
+            let p = &mut m.positions[i as usize];
+            *p = Vec3::new(0.99 * p.x, 0.99 * p.y, p.z);
+        }
+        let v = leak_verdict(&slit, Backend::Brute);
+        println!("{integrator} with a slit: {v:?} pixels lit");
+        assert!(v.is_err(), "{integrator}: a box with a slit passes for closed: {v:?}");
     }
 }
 

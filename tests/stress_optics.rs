@@ -11,7 +11,8 @@ use caustic::pipeline::{RenderSettings, Rendered};
 use caustic::render::RenderStats;
 use caustic::scene::builtin::{cornell_box, diffuse};
 use caustic::scene::desc::{AreaEmitterDesc, EmitterDesc, IntegratorDesc, Rgb, SceneDesc, ShapeDesc, SourceLoc};
-use common::{backends, image_mean, render_with, z_test};
+use common::stats::{compare_renders, scale_weights, sidak, traces_no_photons, Batches, Comparison, PixelNoise};
+use common::{backends, image_mean, render_with};
 use glam::{Vec2, Vec3};
 use std::sync::Arc;
 
@@ -164,15 +165,50 @@ fn index_matched_glass_renders_as_if_absent() {
     base.shapes[5].emitter.as_mut().expect("light").radiance /= 12.96;
     let mut with = base.clone();
     add(&mut with, sphere(Vec3::new(0.0, 0.2, 0.2), 0.35), glass(1.0, 1.0), None);
-    for backend in backends() {
-        let (a, _) = render_checked(&base, backend, 512, 1, true);
-        let (b, _) = render_checked(&with, backend, 512, 2, true);
-        let z = z_test(&a, &b, 0.01);
-        println!("{backend}: mean {} vs {}, {z:?}", image_mean(&a), image_mean(&b));
-        assert_eq!(z.rejected, 0, "{backend}: the index-1 sphere changes the image: {z:?}");
-        let (ma, mb) = (image_mean(&a), image_mean(&b));
-        assert!((ma - mb).abs().max_element() < 0.01 * ma.max_element(), "{backend}: means {ma} vs {mb}");
+    assert!(traces_no_photons(&base) && traces_no_photons(&with));
+    // Seeds per backend: the backends render the same image from the same seed, and the scale test's
+    // weights for one backend come from the others' renders, which must be independent of it.
+    let renders: Vec<(Film, Film)> = backends()
+        .into_iter()
+        .enumerate()
+        .map(|(i, backend)| {
+            let seed = 10 * i as u64;
+            (
+                render_checked(&base, backend, 512, seed + 1, true).0,
+                render_checked(&with, backend, 512, seed + 2, true).0,
+            )
+        })
+        .collect();
+    for (i, backend) in backends().into_iter().enumerate() {
+        let v = index_matched_verdict(&renders, i, &renders[i].1);
+        println!("{backend}: mean {} vs {}, {v:?}", image_mean(&renders[i].0), image_mean(&renders[i].1));
+        assert!(!v.rejects(), "{backend}: the index-1 sphere changes the image: {v:?}");
     }
+    // The check has power: the scene with the sphere and its light 2% too bright is rejected.
+    let mut bright = with.clone();
+    bright.shapes[5].emitter.as_mut().expect("light").radiance *= 1.02;
+    let v = index_matched_verdict(&renders, 0, &render_checked(&bright, backends()[0], 512, 3, true).0);
+    println!("light 2% too bright: {v:?}");
+    assert!(v.rejects(), "a light 2% too bright passes: {v:?}");
+}
+
+/// False-rejection rate of the index-matched check over all backends: 1e-4 (per pixel channel, image mean
+/// and scale test, Sidak-corrected over them and the backends).
+const INDEX_MATCHED_ALPHA: f64 = 1e-4;
+
+/// `with` against backend `i`'s render without the sphere, from the films' own variances (path tracing, no
+/// photons: independent samples and pixels), the scale test weighted by the other backends' renders.
+fn index_matched_verdict(renders: &[(Film, Film)], i: usize, with: &Film) -> Comparison {
+    let pilot: Vec<&Film> =
+        renders.iter().enumerate().filter(|(j, _)| *j != i).flat_map(|(_, (a, b))| [a, b]).collect();
+    let weights = if pilot.is_empty() { None } else { Some(scale_weights(&pilot, &pilot)) };
+    compare_renders(
+        &Batches { films: vec![renders[i].0.clone()] },
+        &Batches { films: vec![with.clone()] },
+        PixelNoise::Samples,
+        sidak(INDEX_MATCHED_ALPHA, renders.len()),
+        weights.as_deref(),
+    )
 }
 
 #[test]

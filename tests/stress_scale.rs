@@ -6,42 +6,59 @@ mod common;
 use caustic::accel::Backend;
 use caustic::film::Film;
 use caustic::scene::builtin::cornell_box;
+use common::backends;
+use common::stats::{compare_renders, scale_weights, sidak, traces_no_photons, Batches, Comparison, PixelNoise};
 use common::stress::scale;
-use common::{backends, image_mean, render_desc, z_test};
 
 const RES: u32 = 24;
 const SPP: u32 = 64;
+/// The reference has four times the samples of a scaled render, so that its noise adds a quarter.
+const REFERENCE_SPP: u32 = 256;
+const SCALES: [f32; 4] = [1e-4, 1.0, 1e3, 1e5];
+
+/// False-rejection rate of the whole sweep (every backend and scale: per pixel channel, the image mean per
+/// channel and the scale test, Sidak-corrected over all of them): 1e-4.
+const ALPHA: f64 = 1e-4;
+
+/// One render of the sweep against the unscaled reference, at the sweep's Sidak share: per pixel channel,
+/// the image mean and the scale test (weighted by `pilot`, the sweep's other renders), from the films' own
+/// variances (the box traces no photons, checked, so samples and pixels are independent).
+fn scale_verdict(film: &Film, reference: &Film, pilot: &[&Film]) -> Comparison {
+    let level = sidak(ALPHA, backends().len() * SCALES.len());
+    let weights = scale_weights(pilot, pilot);
+    let (a, b) = (Batches { films: vec![film.clone()] }, Batches { films: vec![reference.clone()] });
+    compare_renders(&a, &b, PixelNoise::Samples, level, Some(&weights))
+}
 
 #[test]
 fn cornell_box_renders_the_same_at_every_scale() {
     let base = cornell_box(RES, RES, SPP);
-    let reference = render_desc(&base, Backend::Brute, SPP, 1);
-    let m_ref = image_mean(&reference);
-    assert!(m_ref.min_element() > 0.01, "reference is too dark: {m_ref}");
-    for backend in backends() {
-        for (i, &k) in [1e-4f32, 1.0, 1e3, 1e5].iter().enumerate() {
-            let film = render_desc(&scale(&base, k), backend, SPP, 100 + i as u64);
-            let z = z_test(&reference, &film, 0.01);
-            let m = image_mean(&film);
-            println!("{backend} x{k:e}: mean {m} (reference {m_ref}), min p {:.3e}, {} rejected", z.min_p, z.rejected);
-            assert_eq!(z.rejected, 0, "{backend} at scale {k}: {z:?}");
-            // The image means agree within 4.5 standard errors (from the films' own variance estimates).
-            let bound = 4.5 * (mean_variance(&reference) + mean_variance(&film)).map(f32::sqrt);
-            assert!(
-                (m - m_ref).abs().cmple(bound).all(),
-                "{backend} at scale {k}: image mean {m} vs {m_ref} (bound {bound})"
-            );
+    assert!(traces_no_photons(&base));
+    let reference = common::render_desc(&base, Backend::Brute, REFERENCE_SPP, 1);
+    let mut cells: Vec<(Backend, f32, Film)> = Vec::new();
+    // A seed per cell: the backends render the same image from the same seed, and the scale test's weights
+    // for a cell must come from renders independent of it.
+    for (b, backend) in backends().into_iter().enumerate() {
+        for (i, &k) in SCALES.iter().enumerate() {
+            cells.push((
+                backend,
+                k,
+                common::render_desc(&scale(&base, k), backend, SPP, 100 + 10 * b as u64 + i as u64),
+            ));
         }
     }
-}
-
-/// Variance of a film's image mean: the sum of its pixels' variances of the mean over the pixel count squared.
-fn mean_variance(f: &Film) -> glam::Vec3 {
-    let mut v = glam::DVec3::ZERO;
-    for y in 0..f.height {
-        for x in 0..f.width {
-            v += f.variance(x, y).as_dvec3() / f.spp as f64;
-        }
+    let pilot = |skip: usize| -> Vec<&Film> {
+        cells.iter().enumerate().filter(|(j, _)| *j != skip).map(|(_, c)| &c.2).collect()
+    };
+    for (i, (backend, k, film)) in cells.iter().enumerate() {
+        let v = scale_verdict(film, &reference, &pilot(i));
+        println!("{backend} x{k:e}: {v:?}");
+        assert!(!v.rejects(), "{backend} at scale {k}: {v:?}");
     }
-    (v / ((f.width * f.height) as f64).powi(2)).as_vec3()
+    // The check has power: the largest scale with its light 2% too bright is rejected.
+    let mut bright = scale(&base, 1e5);
+    bright.shapes.iter_mut().filter_map(|s| s.emitter.as_mut()).for_each(|e| e.radiance *= 1.02);
+    let mutant = scale_verdict(&common::render_desc(&bright, Backend::Brute, SPP, 200), &reference, &pilot(usize::MAX));
+    println!("light 2% too bright: {mutant:?}");
+    assert!(mutant.rejects(), "a light 2% too bright passes: {mutant:?}");
 }
