@@ -13,7 +13,8 @@ use caustic::geometry::{Quad, Shape, Sphere};
 use caustic::scene::builtin::{self, cornell_box};
 use caustic::scene::desc::{AreaEmitterDesc, FiveTermDesc, IntegratorDesc, SceneDesc, ShapeDesc, SourceLoc};
 use caustic::texture::{Checkerboard, Texture, UvTransform};
-use common::{render_desc, z_test};
+use common::render_desc;
+use common::stats::{compare_seeds, traces_no_photons, Batches, SeedFamily};
 use glam::{Affine2, Vec2, Vec3};
 use std::sync::Arc;
 
@@ -112,79 +113,108 @@ fn glossy_highlight(width: u32, height: u32) -> SceneDesc {
     }
 }
 
-fn five_term_sum_matches_path_tracer(five: SceneDesc, spp: u32) {
+/// Seeds of every partition check: each renders a quarter of the samples the one seed rendered before.
+const SEEDS: [u64; 4] = [1, 2, 3, 4];
+
+/// Samples per seed and render.
+const SPP: u32 = 256;
+
+/// False-rejection rate of one partition check over all its seeds (per pixel channel and the image mean
+/// per channel, Sidak-corrected over them and the seeds): 1e-4; over this file's 8 checks, 8e-4.
+const ALPHA: f64 = 1e-4;
+
+/// `desc` rendered on every seed (salted, so that two renders compared never share a seed).
+fn render_seeds(desc: &SceneDesc, salt: u64) -> Vec<Batches> {
+    render_seeds_at(desc, salt, SPP)
+}
+
+fn render_seeds_at(desc: &SceneDesc, salt: u64, spp: u32) -> Vec<Batches> {
+    SEEDS.iter().map(|&s| Batches::render(desc, Backend::Brute, 1, spp, 1000 * salt + s)).collect()
+}
+
+/// The partition check over the seeds at `ALPHA`: per seed, per-pixel Z-tests (Mitsuba's image
+/// regression) and the image mean per channel; over all seeds, the scale test (weighted by the other seeds'
+/// renders `pilot`, the real ones, so that a light too bright or too dim shows however few pixels carry it). The scenes trace no photons (checked), so every sample is independent and the films' own
+/// variances are honest.
+fn partition_verdict(a: &[Batches], b: &[Batches], pilot: (&[Batches], &[Batches])) -> SeedFamily {
+    compare_seeds(a, b, pilot, ALPHA)
+}
+
+fn rejected(verdict: &SeedFamily) -> bool {
+    verdict.rejects()
+}
+
+/// The five terms of `five` against the path tracer, and the same with its lights 2% too bright, which the
+/// same check must reject where `has_power` (the glossy highlight's noise is a few BSDF-sampled paths to
+/// the light: at these samples its combined scale Z-score for 2% is about 3, below the level's 4.1).
+fn five_term_sum_matches_path_tracer(five: SceneDesc, spp: u32, has_power: bool) {
     let mut five = five;
     five.integrator = IntegratorDesc::FiveTerm(FiveTermDesc::default());
     let mut path = five.clone();
     path.integrator = IntegratorDesc::path(-1, 5);
-    let a = render_desc(&five, Backend::Brute, spp, 1);
-    let b = render_desc(&path, Backend::Brute, spp, 2);
-    let z = z_test(&a, &b, 0.01);
-    println!("Z-test: {} channels, min p = {:.3e}, rejected {}", z.tests, z.min_p, z.rejected);
-    assert_eq!(z.rejected, 0, "{z:?}");
-    // The test has power: a 10% brighter light must be rejected.
-    let mut dim = five.clone();
-    let light = dim.shapes.iter_mut().find_map(|s| s.emitter.as_mut()).expect("a light");
-    light.radiance *= 1.1;
-    let c = render_desc(&dim, Backend::Brute, spp, 3);
-    assert!(z_test(&c, &b, 0.01).rejected > 0, "the Z-test cannot tell a 10% change apart");
+    assert!(traces_no_photons(&five));
+    let (real, reference) = (render_seeds_at(&five, 1, spp), render_seeds_at(&path, 2, spp));
+    let verdict = partition_verdict(&real, &reference, (&real, &reference));
+    println!("five terms against the path tracer: {verdict:#?}");
+    assert!(!rejected(&verdict), "{verdict:#?}");
+    let mut bright = five.clone();
+    bright.shapes.iter_mut().filter_map(|s| s.emitter.as_mut()).for_each(|e| e.radiance *= 1.02);
+    let mutant = partition_verdict(&render_seeds_at(&bright, 3, spp), &reference, (&real, &reference));
+    println!("lights 2% too bright: {mutant:#?}");
+    assert!(!has_power || rejected(&mutant), "the check cannot tell lights 2% too bright apart: {mutant:#?}");
 }
 
 #[test]
 fn five_term_sum_matches_path_tracer_lambertian() {
-    five_term_sum_matches_path_tracer(cornell_box(20, 20, 0), 1024);
+    five_term_sum_matches_path_tracer(cornell_box(20, 20, 0), SPP, true);
 }
 
 #[test]
 fn five_term_sum_matches_path_tracer_glossy() {
-    five_term_sum_matches_path_tracer(glossy_box(20, 20), 1024);
-    five_term_sum_matches_path_tracer(glossy_highlight(16, 16), 1024);
+    five_term_sum_matches_path_tracer(glossy_box(20, 20), SPP, true);
+    five_term_sum_matches_path_tracer(glossy_highlight(16, 16), SPP, false);
+}
+
+#[test]
+fn five_term_sum_matches_path_tracer_textured() {
+    five_term_sum_matches_path_tracer(textured_box(20, 20), SPP, true);
 }
 
 /// With a fixed number of bounces (where the glossy vertices' BSDF samples are drawn even though the level
 /// ends) and with the report's fixed roulette, against the path tracer's equivalent depth where there is one.
 #[test]
-fn five_term_sum_matches_path_tracer_textured() {
-    five_term_sum_matches_path_tracer(textured_box(20, 20), 1024);
-}
-
-#[test]
 fn glossy_partition_holds_under_every_termination() {
     let five = glossy_highlight(12, 12);
     let path = |max_depth| SceneDesc { integrator: IntegratorDesc::path(max_depth, 5), ..five.clone() };
+    let with = |p: FiveTermDesc| SceneDesc { integrator: IntegratorDesc::FiveTerm(p), ..five.clone() };
+    assert!(traces_no_photons(&five));
     // `max_bounces` N counts non-delta vertices; without Dirac lobes that is path length N + 1 (segments).
+    let mut one_bounce = None;
     for (n, depth) in [(1, 2), (2, 3)] {
-        let fixed = FiveTermDesc { max_bounces: Some(n), ..FiveTermDesc::default() };
-        let a = render_desc(
-            &SceneDesc { integrator: IntegratorDesc::FiveTerm(fixed), ..five.clone() },
-            Backend::Brute,
-            1024,
-            4,
-        );
-        let b = render_desc(&path(depth), Backend::Brute, 1024, 5);
-        let z = z_test(&a, &b, 0.01);
-        println!("max_bounces {n}: {} channels, min p = {:.3e}, rejected {}", z.tests, z.min_p, z.rejected);
-        assert_eq!(z.rejected, 0, "max_bounces {n}: {z:?}");
+        let a = render_seeds(&with(FiveTermDesc { max_bounces: Some(n), ..FiveTermDesc::default() }), 4 + n as u64);
+        let b = render_seeds(&path(depth), 6 + n as u64);
+        let verdict = partition_verdict(&a, &b, (&a, &b));
+        println!("max_bounces {n}: {verdict:#?}");
+        assert!(!rejected(&verdict), "max_bounces {n}: {verdict:#?}");
+        match one_bounce.take() {
+            None => one_bounce = Some(a),
+            Some(one) => {
+                // The check has power: one bounce against two (a bounce lost) is rejected.
+                let mutant = partition_verdict(&one, &b, (&a, &b));
+                assert!(rejected(&mutant), "one bounce passes for two: {mutant:#?}");
+            }
+        }
     }
     // Three shadow rays per vertex: the power heuristic over the sample counts.
-    let three = FiveTermDesc { shadow_rays: 3, ..FiveTermDesc::default() };
-    let a = render_desc(
-        &SceneDesc { integrator: IntegratorDesc::FiveTerm(three), ..five.clone() },
-        Backend::Brute,
-        1024,
-        8,
-    );
-    let b = render_desc(&path(-1), Backend::Brute, 1024, 9);
-    let z = z_test(&a, &b, 0.01);
-    println!("shadow_rays 3: {} channels, min p = {:.3e}, rejected {}", z.tests, z.min_p, z.rejected);
-    assert_eq!(z.rejected, 0, "shadow_rays 3: {z:?}");
-    let rr = FiveTermDesc { rr_termination: Some(0.3), ..FiveTermDesc::default() };
-    let a =
-        render_desc(&SceneDesc { integrator: IntegratorDesc::FiveTerm(rr), ..five.clone() }, Backend::Brute, 1024, 6);
-    let b = render_desc(&path(-1), Backend::Brute, 1024, 7);
-    let z = z_test(&a, &b, 0.01);
-    println!("rr 0.3: {} channels, min p = {:.3e}, rejected {}", z.tests, z.min_p, z.rejected);
-    assert_eq!(z.rejected, 0, "rr 0.3: {z:?}");
+    let three = render_seeds(&with(FiveTermDesc { shadow_rays: 3, ..FiveTermDesc::default() }), 9);
+    let reference = render_seeds(&path(-1), 10);
+    let verdict = partition_verdict(&three, &reference, (&three, &reference));
+    println!("shadow_rays 3: {verdict:#?}");
+    assert!(!rejected(&verdict), "shadow_rays 3: {verdict:#?}");
+    let rr = render_seeds(&with(FiveTermDesc { rr_termination: Some(0.3), ..FiveTermDesc::default() }), 11);
+    let verdict = partition_verdict(&rr, &reference, (&rr, &reference));
+    println!("rr 0.3: {verdict:#?}");
+    assert!(!rejected(&verdict), "rr 0.3: {verdict:#?}");
 }
 
 fn terms_are_disjoint_and_sum_to_the_whole(desc: SceneDesc) {

@@ -10,6 +10,10 @@ use caustic::light::{EnvMap, EnvTable, Light, SceneSphere};
 use caustic::scene::desc::{FiveTermDesc, IntegratorDesc, Rgb};
 use caustic::scene::load_scene_str;
 use common::chi2::{run, sidak, Chi2Config};
+use common::stats::{
+    compare_renders, image_mean_variance, mean_and_variance, render_with_photons_of, traces_no_photons, welch_p,
+    Batches, PixelNoise,
+};
 use common::{image_mean, render_desc};
 use glam::{Mat3, Vec2, Vec3};
 use std::f32::consts::PI;
@@ -150,9 +154,13 @@ fn a_constant_map_in_a_white_furnace_gives_its_value_everywhere() {
     };
     let envmap = format!(r#"<emitter type="envmap"><string name="filename" value="{}"/></emitter>"#, file.display());
     let constant = r#"<emitter type="constant"><rgb name="radiance" value="0.6, 0.7, 0.8"/></emitter>"#;
+    // Per integrator: 5 sigma per pixel channel (432 two-sided tests at 5.7e-7), 4.5 sigma on the image mean
+    // (3 at 6.8e-6) and the envmap-constant comparison at 1e-4: 3.7e-4 of false rejection, 1.1e-3 for all
+    // three. The sphere traces no photons (checked): samples and box-filtered pixels are independent.
     for integrator in common::light_integrators() {
         let mut desc = load_scene_str(&scene(&envmap), &file, &[]).expect("scene loads");
         desc.integrator = integrator.clone();
+        assert!(traces_no_photons(&desc));
         let film = render_desc(&desc, Backend::Octree, 64, 1);
         for y in 0..12 {
             for x in 0..12 {
@@ -161,12 +169,20 @@ fn a_constant_map_in_a_white_furnace_gives_its_value_everywhere() {
                 assert!(within, "{integrator:?} ({x}, {y}): {p} +- {sigma}");
             }
         }
-        let m = image_mean(&film);
-        assert!((m - l).abs().max_element() < 0.01, "{integrator:?}: mean {m}");
+        let (m, var) = (image_mean(&film), image_mean_variance(&film));
+        for c in 0..3 {
+            assert!((m[c] - l[c]).abs() as f64 <= 4.5 * var[c].sqrt() + 1e-5, "{integrator:?}: mean {m} +- {var:?}");
+        }
         let mut twin = load_scene_str(&scene(constant), &file, &[]).expect("scene loads");
         twin.integrator = desc.integrator.clone();
-        let z = common::z_test(&film, &render_desc(&twin, Backend::Octree, 64, 2), 0.01);
-        assert_eq!(z.rejected, 0, "{integrator:?}: envmap and constant differ: {z:?}");
+        let z = compare_renders(
+            &Batches { films: vec![film] },
+            &Batches { films: vec![render_desc(&twin, Backend::Octree, 64, 2)] },
+            PixelNoise::Samples,
+            1e-4,
+            None,
+        );
+        assert!(!z.rejects(), "{integrator:?}: envmap and constant differ: {z:?}");
     }
 }
 
@@ -219,8 +235,64 @@ fn readers_decode_exr_hdr_and_srgb_png_to_the_same_linear_pixels() {
     assert!((bitmap::srgb_to_linear(0.5) - 0.214_04).abs() < 1e-4);
 }
 
+/// The glass sphere on a floor under a map with a broad bright sun (`scale` multiplies the map), rendered
+/// by `integrator`.
+fn sun_scene(file: &std::path::Path, scale: f32, integrator: IntegratorDesc) -> caustic::scene::desc::SceneDesc {
+    let xml = format!(
+        r#"<scene version="3.0.0">
+  <sensor type="perspective"><float name="fov" value="40"/>
+    <transform name="to_world"><lookat origin="0, 3, 3" target="-0.4, 0, 0" up="0, 1, 0"/></transform>
+    <film type="hdrfilm"><integer name="width" value="20"/><integer name="height" value="20"/><rfilter type="box"/></film>
+  </sensor>
+  <emitter type="envmap"><string name="filename" value="{}"/><float name="scale" value="{scale}"/></emitter>
+  <shape type="rectangle">
+    <transform name="to_world"><scale value="3"/><rotate x="1" angle="-90"/></transform>
+    <bsdf type="diffuse"><rgb name="reflectance" value="0.8"/></bsdf>
+  </shape>
+  <shape type="sphere"><point name="center" value="0, 0.5, 0"/><float name="radius" value="0.5"/>
+    <bsdf type="dielectric"/></shape>
+</scene>"#,
+        file.display()
+    );
+    let mut desc = load_scene_str(&xml, file, &[]).expect("scene loads");
+    desc.integrator = integrator;
+    desc
+}
+
+/// False-rejection rate of the caustic check: 1e-4 (its region test and its per-pixel and image-mean
+/// family at half of it each, Sidak).
+const CAUSTIC_ALPHA: f64 = 1e-4;
+
+/// The caustic check of `five` (16 batches of one photon pass each) against the path tracer (16 batches of
+/// 64 samples) over `region`: Welch's t on the region's batch means (red channel), and per pixel channel
+/// and image mean on batch means too, since the five-term pixels share each pass's photons (their own
+/// variance would understate the noise). `Err` when rejected.
+fn caustic_verdict(five: &Batches, path: &Batches, region: &[(u32, u32)]) -> Result<String, String> {
+    let level = sidak(CAUSTIC_ALPHA, 2);
+    let mean =
+        |f: &caustic::film::Film| region.iter().map(|&(x, y)| f.mean(x, y).x as f64).sum::<f64>() / region.len() as f64;
+    let (qa, qb) = (five.values(mean), path.values(mean));
+    let p = welch_p(&qa, &qb);
+    let image = compare_renders(five, path, PixelNoise::Batches, level, None);
+    let (ma, mb) = (mean_and_variance(&qa), mean_and_variance(&qb));
+    let note = format!(
+        "caustic region ({} px): five-term {:.4} +- {:.4}, path {:.4} +- {:.4}, p = {p:.2e}; {image:?}",
+        region.len(),
+        ma.0,
+        ma.1.sqrt(),
+        mb.0,
+        mb.1.sqrt()
+    );
+    if p < level || image.rejects() {
+        Err(note)
+    } else {
+        Ok(note)
+    }
+}
+
 /// A glass sphere on a floor under a map with a broad bright sun: the five-term integrator, whose caustic
-/// comes from photons emitted by the map, agrees with the path tracer on the image and on the caustic.
+/// comes from photons emitted by the map, agrees with the path tracer on the image and on the caustic; a
+/// map 2% too bright is rejected.
 #[test]
 fn a_glass_sphere_under_a_map_casts_its_caustic_from_photons() {
     let file = scratch().join("sun.exr");
@@ -235,40 +307,31 @@ fn a_glass_sphere_under_a_map_casts_its_caustic_from_photons() {
             Rgb::splat(0.05)
         }
     });
-    let xml = format!(
-        r#"<scene version="3.0.0">
-  <sensor type="perspective"><float name="fov" value="40"/>
-    <transform name="to_world"><lookat origin="0, 3, 3" target="-0.4, 0, 0" up="0, 1, 0"/></transform>
-    <film type="hdrfilm"><integer name="width" value="20"/><integer name="height" value="20"/><rfilter type="box"/></film>
-  </sensor>
-  <emitter type="envmap"><string name="filename" value="{}"/></emitter>
-  <shape type="rectangle">
-    <transform name="to_world"><scale value="3"/><rotate x="1" angle="-90"/></transform>
-    <bsdf type="diffuse"><rgb name="reflectance" value="0.8"/></bsdf>
-  </shape>
-  <shape type="sphere"><point name="center" value="0, 0.5, 0"/><float name="radius" value="0.5"/>
-    <bsdf type="dielectric"/></shape>
-</scene>"#,
-        file.display()
-    );
-    let mut five = load_scene_str(&xml, &file, &[]).expect("scene loads");
-    five.integrator = IntegratorDesc::FiveTerm(FiveTermDesc::default());
-    let mut path = five.clone();
-    path.integrator = IntegratorDesc::path(-1, 5);
-    let a = render_desc(&five, Backend::Octree, 256, 1);
-    let b = render_desc(&path, Backend::Octree, 1024, 2);
-    // The caustic: the floor pixels that photons light (term 5) most.
-    let caustic: Vec<(u32, u32)> = {
-        let mut px: Vec<(f32, u32, u32)> =
-            (0..20).flat_map(|y| (0..20).map(move |x| (x, y))).map(|(x, y)| (a.group_mean(x, y, 4).x, x, y)).collect();
-        px.sort_by(|p, q| q.0.total_cmp(&p.0));
-        assert!(px[0].0 > 1.0, "no caustic from the map's photons: brightest {}", px[0].0);
-        px.iter().take(12).map(|&(_, x, y)| (x, y)).collect()
+    let five_term = || IntegratorDesc::FiveTerm(FiveTermDesc::default());
+    let five = sun_scene(&file, 1.0, five_term());
+    let path = Batches::render(&sun_scene(&file, 1.0, IntegratorDesc::path(-1, 5)), Backend::Octree, 16, 64, 2);
+    // The caustic region, from an independent render of term 5 alone (its own seed): the pixels where the
+    // map's photons give more than a tenth of the peak.
+    let region: Vec<(u32, u32)> = {
+        let only = FiveTermDesc { terms: 0b10000, ..FiveTermDesc::default() };
+        let t5 = render_desc(&sun_scene(&file, 1.0, IntegratorDesc::FiveTerm(only)), Backend::Octree, 32, 3);
+        let px: Vec<(u32, u32)> = (0..20).flat_map(|y| (0..20).map(move |x| (x, y))).collect();
+        let peak = px.iter().map(|&(x, y)| t5.mean(x, y).x).fold(0.0, f32::max);
+        assert!(peak > 1.0, "no caustic from the map's photons: brightest {peak}");
+        px.into_iter().filter(|&(x, y)| t5.mean(x, y).x > 0.1 * peak).collect()
     };
-    let mean = |f: &caustic::film::Film| caustic.iter().map(|&(x, y)| f.mean(x, y).x as f64).sum::<f64>() / 12.0;
-    let (ca, cb) = (mean(&a), mean(&b));
-    println!("caustic region: five-term {ca:.4}, path {cb:.4}; image {} vs {}", image_mean(&a), image_mean(&b));
-    assert!((ca - cb).abs() < 0.08 * cb, "caustic: five-term {ca} vs path {cb}");
-    let (ma, mb) = (image_mean(&a), image_mean(&b));
-    assert!((ma - mb).abs().max_element() < 0.03 * mb.max_element(), "image: {ma} vs {mb}");
+    assert!(region.len() >= 4, "the caustic covers {} pixels", region.len());
+    let batches = |desc: &caustic::scene::desc::SceneDesc, photons: &caustic::scene::desc::SceneDesc| Batches {
+        films: (0..16).map(|k| render_with_photons_of(desc, photons, 16 * k, 16, 1)).collect(),
+    };
+    let verdict = caustic_verdict(&batches(&five, &five), &path, &region);
+    println!("{verdict:?}");
+    assert!(verdict.is_ok(), "{verdict:?}");
+    let bright = sun_scene(&file, 1.02, five_term());
+    let mutant = caustic_verdict(&batches(&bright, &bright), &path, &region);
+    println!("map 2% too bright: {mutant:?}");
+    assert!(mutant.is_err(), "a map 2% too bright passes: {mutant:?}");
+    // A photon flux 3% off is beyond this check: the region's mean carries 2.5% of noise from the
+    // five-term batches and 5.5% from the path tracer's (measured), so caustic_render checks that mutant,
+    // against a reference cropped to its caustic.
 }
