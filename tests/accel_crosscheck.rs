@@ -1,6 +1,7 @@
 //! Cross-check of the accelerators on seeded random rays: the octree against brute force (and against
-//! Embree when it is built and works) on the real meshes, on a sphere-and-quad scene and on an instanced
-//! scene; and every backend on the instanced scene against the same backend on its flattened twin.
+//! Embree in a build with Embree, where a scene Embree refuses fails the test) on the real meshes, on a
+//! sphere-and-quad scene and on an instanced scene; and every backend on the instanced scene against the
+//! same backend on its flattened twin.
 //!
 //! Run with `cargo test --test accel_crosscheck -- --nocapture` to see the disagreement rates.
 
@@ -31,17 +32,10 @@ const INSTANCES_EMBREE: usize = 120_000;
 const TWIN: usize = 60_000;
 const _: () = assert!(3 * (SUZANNE + BUNNY + SPHERES + DRAGON_BRUTE) >= 1_000_000);
 
-/// Embree over `g` when this build has it and it initialises.
-fn embree(g: &Geometry) -> Option<Box<dyn Accel>> {
-    match build(Backend::Embree, g) {
-        Ok(a) => Some(a),
-        Err(e) => {
-            if cfg!(embree) {
-                println!("Embree did not build ({e}); checking the octree against brute force only");
-            }
-            None
-        }
-    }
+/// Embree over `g`; a build error fails the test (a scene Embree refuses is a bug, not a reason to skip).
+#[cfg(embree)]
+fn embree(g: &Geometry) -> Box<dyn Accel> {
+    build(Backend::Embree, g).unwrap_or_else(|e| panic!("Embree did not build the scene: {e}"))
 }
 
 #[derive(Default)]
@@ -131,17 +125,22 @@ fn check_scene(name: &str, g: &Geometry, n: usize, reference: &dyn Accel, seed: 
     assert!(failures.is_empty(), "disagreement above {MAX_RATE}: {failures:?}");
 }
 
-/// The octree against brute force on `n` rays per kind, and against Embree (if present) on `n_embree`.
-/// Built against Embree 4 (`scripts/test` runs this file again so), only the Embree half: the octree and
-/// brute force do not change with the Embree linked, and the default build has checked them.
+/// The octree against brute force on `n` rays per kind, and against Embree (in a build with Embree) on
+/// `n_embree`, each half when its reference is among [`common::backends`] (`scripts/test` runs the Embree
+/// half on the two Embree builds, the brute-force half on the build without Embree).
 fn run(name: &str, g: &Geometry, n: usize, n_embree: usize, seed: u64) {
-    if !cfg!(embree4) {
+    let backends = common::backends();
+    assert!(backends.contains(&Backend::Brute) || backends.contains(&Backend::Embree), "no half runs on {backends:?}");
+    if backends.contains(&Backend::Brute) {
         let brute = build(Backend::Brute, g).expect("brute force always builds");
         check_scene(name, g, n, brute.as_ref(), seed);
     }
-    if let Some(e) = embree(g) {
-        check_scene(name, g, n_embree, e.as_ref(), seed + 100);
+    #[cfg(embree)]
+    if backends.contains(&Backend::Embree) {
+        check_scene(name, g, n_embree, embree(g).as_ref(), seed + 100);
     }
+    #[cfg(not(embree))]
+    let _ = n_embree;
 }
 
 #[test]
@@ -231,7 +230,8 @@ fn instances_match_their_flattened_twin() {
     let mut r = common::rng(4101);
     let rays = common::random_rays(&flat, &mut r, TWIN);
     for backend in common::backends() {
-        let (Some(a), Some(b)) = (build(backend, &g).ok(), build(backend, &flat).ok()) else { continue };
+        let a = build(backend, &g).unwrap_or_else(|e| panic!("{backend} on the instanced scene: {e}"));
+        let b = build(backend, &flat).unwrap_or_else(|e| panic!("{backend} on the flattened scene: {e}"));
         let (mut bad, mut hits, mut instanced_hits, mut mirrored) = (0, 0, 0, 0);
         for (ray, t_max) in &rays {
             let (ha, hb) = (a.intersect(ray, *t_max), b.intersect(ray, *t_max));

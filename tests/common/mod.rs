@@ -33,11 +33,21 @@ use caustic::scene::desc::SceneDesc;
 use rand::SeedableRng;
 use rand_pcg::Pcg64;
 
-/// Every backend this build has: brute force, the octree and (with the `embree` feature) Embree.
+/// Every backend this build has: brute force, the octree and (with the `embree` feature) Embree; or, when
+/// `CAUSTIC_TEST_BACKENDS` is set (a comma list), those it names, each of which this build must have.
+/// `scripts/test` sets it to `embree` on the two Embree builds and leaves the octree and brute force to the
+/// build without Embree, so that each backend's cases run once per build that has it.
 pub fn backends() -> Vec<Backend> {
     let mut b = vec![Backend::Brute, Backend::Octree];
     if cfg!(embree) {
         b.push(Backend::Embree);
+    }
+    if let Some(list) = std::env::var_os("CAUSTIC_TEST_BACKENDS") {
+        let list = list.to_str().expect("CAUSTIC_TEST_BACKENDS is UTF-8");
+        let chosen: Vec<Backend> =
+            list.split(',').map(|s| s.trim().parse().expect("CAUSTIC_TEST_BACKENDS names backends")).collect();
+        assert!(chosen.iter().all(|c| b.contains(c)), "CAUSTIC_TEST_BACKENDS={list}: not all in this build");
+        b.retain(|x| chosen.contains(x));
     }
     b
 }
