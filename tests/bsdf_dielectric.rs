@@ -1,8 +1,11 @@
 //! Fresnel terms (exact, Schlick's, conductors, the diffuse mean) and smooth glass: Snell's law, total internal
 //! reflection, lobe choice, transport modes, for both Fresnel models.
 
+mod common;
+
 use caustic::bsdf::fresnel::{self, schlick};
 use caustic::bsdf::{reflect, refract, Bsdf, Dielectric, FresnelModel, Lobes, ShadingPoint, Transport};
+use common::chi2::{seeds, sidak, two_sided_z};
 use glam::{Vec2, Vec3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
@@ -185,30 +188,36 @@ fn refraction_obeys_snell_and_is_reversible() {
     }
 }
 
+/// The reflected fraction of the samples is `F`, on 3 seeds per case: a family of 12 cases x 3 seeds of
+/// two-sided binomial tests (normal approximation, `n F` above 1,000) whose false-rejection rate is 1e-3.
 #[test]
 fn reflection_is_chosen_with_probability_f() {
-    let mut rng = Pcg64::seed_from_u64(12);
-    let n = 200_000;
+    let n = 66_667;
     let cases = [(0.0, false), (0.7, false), (1.3, false), (1.55, false), (0.3, true), (0.65, true)];
-    for ((theta, below), model) in cases.into_iter().flat_map(|c| MODELS.map(|m| (c, m))) {
+    let z = two_sided_z(sidak(1e-3, cases.len() * MODELS.len() * 3));
+    for (k, ((theta, below), model)) in cases.into_iter().flat_map(|c| MODELS.map(|m| (c, m))).enumerate() {
         let b = glass(1.5).with_fresnel(model);
         let wo = dir(theta, 1.0, below);
         let f = model.reflectance(wo.z, 1.5) as f64;
-        let mut refl = 0;
-        for _ in 0..n {
-            let s = b
-                .sample(&ShadingPoint::ZERO, wo, rng.random(), Vec2::ZERO, Lobes::ALL, Transport::Importance)
-                .expect("sample");
-            let expect = if s.lobe == Lobes::SPECULAR_REFLECTION { reflect(wo) } else { refract(wo, 1.5).unwrap().0 };
-            assert!((s.wi - expect).length() < 1e-6);
-            if s.lobe == Lobes::SPECULAR_REFLECTION {
-                refl += 1;
-                assert!((s.pdf as f64 - f).abs() < 1e-6);
+        for seed in seeds(12 + k as u64, 3) {
+            let mut rng = Pcg64::seed_from_u64(seed);
+            let mut refl = 0;
+            for _ in 0..n {
+                let s = b
+                    .sample(&ShadingPoint::ZERO, wo, rng.random(), Vec2::ZERO, Lobes::ALL, Transport::Importance)
+                    .expect("sample");
+                let expect =
+                    if s.lobe == Lobes::SPECULAR_REFLECTION { reflect(wo) } else { refract(wo, 1.5).unwrap().0 };
+                assert!((s.wi - expect).length() < 1e-6);
+                if s.lobe == Lobes::SPECULAR_REFLECTION {
+                    refl += 1;
+                    assert!((s.pdf as f64 - f).abs() < 1e-6);
+                }
             }
+            let p = refl as f64 / n as f64;
+            let sd = (f * (1.0 - f) / n as f64).sqrt();
+            assert!((p - f).abs() < z * sd + 1e-9, "theta {theta} below {below}: P(refl) = {p}, F = {f}");
         }
-        let p = refl as f64 / n as f64;
-        let sd = (f * (1.0 - f) / n as f64).sqrt();
-        assert!((p - f).abs() < 5.0 * sd + 1e-9, "theta {theta} below {below}: P(refl) = {p}, F = {f}");
     }
 }
 

@@ -1,6 +1,9 @@
 //! Lobe masks split a BSDF into parts whose expectations add up to the whole.
 
+mod common;
+
 use caustic::bsdf::{reflect, Blend, Bsdf, Conductor, Dielectric, Lambertian, Lobes, ShadingPoint, Transport};
+use common::chi2::{seeds, sidak, two_sided_z};
 use glam::{Vec2, Vec3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
@@ -11,6 +14,10 @@ use std::sync::Arc;
 fn radiance(w: Vec3) -> f64 {
     (1.0 + 0.5 * w.x + w.z * w.z) as f64
 }
+
+/// Seeds of every estimate (each with a third of the samples one seed had); each test function is a family
+/// whose false-rejection rate is 1e-3, shared by Sidak's correction over its cases and seeds.
+const SEEDS: usize = 3;
 
 /// Mean and standard error of `weight * radiance(wi)` (red channel) over `n` samples.
 fn estimate(b: &dyn Bsdf, wo: Vec3, mask: Lobes, n: usize, seed: u64) -> (f64, f64) {
@@ -33,7 +40,9 @@ fn diffuse_plus_mirror_masks() {
     let (w, rho, tint) = (0.35f32, 0.6f32, 0.9f32);
     let b = Blend::new(w, Arc::new(Lambertian::new(Vec3::splat(rho))), Arc::new(Conductor::mirror(Vec3::splat(tint))));
     assert_eq!(b.lobes(), Lobes::DIFFUSE | Lobes::SPECULAR_REFLECTION);
-    let n = 400_000;
+    let n = 133_334;
+    // 3 angles x 3 two-sided tests x SEEDS.
+    let z = two_sided_z(sidak(1e-3, 3 * 3 * SEEDS));
     for (k, deg) in [0.0f32, 40.0, 80.0].into_iter().enumerate() {
         let t = deg.to_radians();
         let wo = Vec3::new(t.sin() * 0.6, t.sin() * 0.8, t.cos());
@@ -58,18 +67,19 @@ fn diffuse_plus_mirror_masks() {
         assert_eq!((s.lobe, s.wi, s.pdf), (Lobes::SPECULAR_REFLECTION, reflect(wo), 1.0));
         assert!((s.weight - Vec3::splat(w * tint)).abs().max_element() < 1e-6);
 
-        let seed = 100 + k as u64;
-        let (d, sd) = estimate(&b, wo, Lobes::DIFFUSE, n, seed);
-        let (s, ss) = estimate(&b, wo, Lobes::SPECULAR, n, seed + 10);
-        let (a, sa) = estimate(&b, wo, Lobes::ALL, n, seed + 20);
-        let exact_d = ((1.0 - w) * rho) as f64 * 1.5;
-        let exact_s = (w * tint) as f64 * radiance(reflect(wo));
-        println!("mask theta_o={deg}: DIFFUSE {d:.5}+-{sd:.5} ({exact_d:.5}) SPECULAR {s:.5} ({exact_s:.5}) ALL {a:.5}+-{sa:.5}");
-        assert!((d - exact_d).abs() < 4.0 * sd + 1e-9, "diffuse {d} vs {exact_d}");
-        assert!((s - exact_s).abs() < 1e-5, "specular {s} vs {exact_s}");
-        let se = (sd * sd + ss * ss + sa * sa).sqrt();
-        assert!((d + s - a).abs() < 4.0 * se, "DIFFUSE + SPECULAR = {} vs ALL = {a} (se {se})", d + s);
-        assert!((a - exact_d - exact_s).abs() < 4.0 * sa, "ALL {a} vs {}", exact_d + exact_s);
+        for seed in seeds(100 + k as u64, SEEDS) {
+            let (d, sd) = estimate(&b, wo, Lobes::DIFFUSE, n, seed);
+            let (s, ss) = estimate(&b, wo, Lobes::SPECULAR, n, seed + 10);
+            let (a, sa) = estimate(&b, wo, Lobes::ALL, n, seed + 20);
+            let exact_d = ((1.0 - w) * rho) as f64 * 1.5;
+            let exact_s = (w * tint) as f64 * radiance(reflect(wo));
+            println!("mask theta_o={deg}: DIFFUSE {d:.5}+-{sd:.5} ({exact_d:.5}) SPECULAR {s:.5} ({exact_s:.5}) ALL {a:.5}+-{sa:.5}");
+            assert!((d - exact_d).abs() < z * sd + 1e-9, "diffuse {d} vs {exact_d}");
+            assert!((s - exact_s).abs() < 1e-5, "specular {s} vs {exact_s}");
+            let se = (sd * sd + ss * ss + sa * sa).sqrt();
+            assert!((d + s - a).abs() < z * se, "DIFFUSE + SPECULAR = {} vs ALL = {a} (se {se})", d + s);
+            assert!((a - exact_d - exact_s).abs() < z * sa, "ALL {a} vs {}", exact_d + exact_s);
+        }
     }
 }
 
@@ -78,16 +88,19 @@ fn three_lobes_of_diffuse_plus_glass_add_up() {
     let glass = Dielectric::new(1.5, 1.0, Vec3::ONE, Vec3::ONE);
     let b = Blend::new(0.6, Arc::new(Lambertian::new(Vec3::splat(0.8))), Arc::new(glass));
     assert_eq!(b.lobes(), Lobes::DIFFUSE | Lobes::SPECULAR);
-    let n = 400_000;
+    let n = 133_334;
+    // 3 directions x SEEDS two-sided tests.
+    let z = two_sided_z(sidak(1e-3, 3 * SEEDS));
     for (k, wo) in [Vec3::Z, Vec3::new(0.6, 0.0, 0.8), Vec3::new(0.0, 0.99, 0.141).normalize()].into_iter().enumerate()
     {
-        let seed = 200 + 10 * k as u64;
-        let parts = [Lobes::DIFFUSE, Lobes::SPECULAR_REFLECTION, Lobes::SPECULAR_TRANSMISSION]
-            .map(|m| estimate(&b, wo, m, n, seed + m.0 as u64));
-        let (a, sa) = estimate(&b, wo, Lobes::ALL, n, seed + 7);
-        let sum: f64 = parts.iter().map(|p| p.0).sum();
-        let se = (parts.iter().map(|p| p.1 * p.1).sum::<f64>() + sa * sa).sqrt();
-        assert!((sum - a).abs() < 4.0 * se, "wo {wo}: parts {parts:?} sum {sum} vs ALL {a} (se {se})");
+        for seed in seeds(200 + 10 * k as u64, SEEDS) {
+            let parts = [Lobes::DIFFUSE, Lobes::SPECULAR_REFLECTION, Lobes::SPECULAR_TRANSMISSION]
+                .map(|m| estimate(&b, wo, m, n, seed + m.0 as u64));
+            let (a, sa) = estimate(&b, wo, Lobes::ALL, n, seed + 7);
+            let sum: f64 = parts.iter().map(|p| p.0).sum();
+            let se = (parts.iter().map(|p| p.1 * p.1).sum::<f64>() + sa * sa).sqrt();
+            assert!((sum - a).abs() < z * se, "wo {wo}: parts {parts:?} sum {sum} vs ALL {a} (se {se})");
+        }
     }
 }
 

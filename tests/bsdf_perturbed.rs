@@ -13,15 +13,18 @@ use caustic::bsdf::{
 use caustic::color::Rgb;
 use caustic::scene::load_scene_str;
 use caustic::texture::Texture;
-use common::chi2::{run, sidak, Chi2Config};
+use common::chi2::{run_seeds, seeds, sidak, Chi2Config};
 use glam::{Vec2, Vec3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 use std::path::Path;
 use std::sync::Arc;
 
-/// Chi-square cases in this file, for the Sidak correction: 3 nested BSDFs, 2 normals, 3 angles of `wo`.
-const N_TESTS: usize = 18;
+/// Chi-square cases in this file, for the Sidak correction: 3 nested BSDFs, 2 normals, 3 angles of `wo`,
+/// each on [`SEEDS`] seeds of a third of the default samples; the family's false-rejection rate is 1e-3.
+const N_TESTS: usize = 18 * SEEDS;
+/// Seeds of each chi-square case.
+const SEEDS: usize = 3;
 
 /// The encoded colour `(n + 1) / 2` of the direction `n`.
 fn encode(n: Vec3) -> Rgb {
@@ -90,21 +93,24 @@ fn a_flat_normal_map_changes_nothing() {
 #[test]
 fn sampling_matches_the_pdf() {
     let at = flat_point();
-    let level = sidak(0.01, N_TESTS);
+    let level = sidak(1e-3, N_TESTS);
     for (name, nested) in nested_bsdfs() {
         for n in [Vec3::new(0.4, -0.3, 1.0), Vec3::new(-1.2, 0.5, 1.0)] {
             let b = normal_mapped(n, nested.clone());
             for deg in [0.0, 40.0, 75.0] {
                 let wo = wo_at(deg);
-                let seed = (deg as u64) << 8 | (n.x.to_bits() as u64 & 0xff) | (name.len() as u64) << 20;
-                let cfg = Chi2Config { seed, ..Chi2Config::default() };
+                let base = (deg as u64) << 8 | (n.x.to_bits() as u64 & 0xff) | (name.len() as u64) << 20;
+                let cfg = Chi2Config { samples: 333_334, ..Chi2Config::default() };
                 let mut sample =
                     |ul: f32, u: Vec2| b.sample(&at, wo, ul, u, Lobes::ALL, Transport::Radiance).map(|s| s.wi);
                 let pdf = |wi: Vec3| b.pdf(&at, wo, wi, Lobes::ALL);
-                let r = run(&cfg, &mut sample, &pdf).unwrap_or_else(|e| panic!("{name} n={n} wo={wo}: {e:?}"));
-                println!("chi2 {name} n={n} wo.z={:.3}: chi2={:.1} dof={} p={:.4}", wo.z, r.chi2, r.dof, r.p_value);
-                assert!(r.p_value >= level, "{name} n={n} wo={wo}: p = {}", r.p_value);
-                assert!((r.pdf_integral - r.histogram_sum).abs() < 5e-3, "{name} n={n} wo={wo}: {r:?}");
+                let results = run_seeds(&cfg, &seeds(base, SEEDS), &mut sample, &pdf)
+                    .unwrap_or_else(|e| panic!("{name} n={n} wo={wo}: {e:?}"));
+                for r in results {
+                    println!("chi2 {name} n={n} wo.z={:.3}: chi2={:.1} dof={} p={:.4}", wo.z, r.chi2, r.dof, r.p_value);
+                    assert!(r.p_value >= level, "{name} n={n} wo={wo}: p = {}", r.p_value);
+                    assert!((r.pdf_integral - r.histogram_sum).abs() < 5e-3, "{name} n={n} wo={wo}: {r:?}");
+                }
             }
         }
     }

@@ -1,13 +1,20 @@
 //! The rough conductor: per-sample consistency, reciprocity, one-sidedness, its lobe mask, and a white
-//! furnace whose expected albedo comes from quadrature of the model (not from its sampler).
+//! furnace whose expected albedo comes from quadrature of the model (not from its sampler), with its mutation
+//! check.
 
+mod bsdf_mutants;
+mod common;
+
+use bsdf_mutants::{Mutant, Mutation};
 use caustic::bsdf::{
     Bsdf, ComplexIor, ConductorIor, Lobes, Microfacet, MicrofacetType, RoughConductor, ShadingPoint, Transport,
 };
+use common::chi2::{seeds, sidak, two_sided_z};
 use glam::{Vec2, Vec3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 use std::f64::consts::{PI, TAU};
+use std::sync::Arc;
 
 const KINDS: [MicrofacetType; 2] = [MicrofacetType::Beckmann, MicrofacetType::Ggx];
 
@@ -143,16 +150,52 @@ fn albedo_quadrature(b: &dyn Bsdf, wo: Vec3) -> f64 {
     sum * (PI / 2.0 / nt as f64) * (TAU / np as f64)
 }
 
+/// Seeds of each furnace case, and samples per seed (200,000 over the seeds, as one seed had).
+const SEEDS: usize = 3;
+const FURNACE_N: usize = 66_667;
+
+/// Per-test `z` of the furnace: 2 kinds x 5 roughnesses x 4 angles x 2 samplers x [`SEEDS`] two-sided tests
+/// (the red channel; the weights are grey) at a family-wise false-rejection rate of 1e-3 (Sidak).
+fn furnace_z() -> f64 {
+    two_sided_z(sidak(1e-3, 2 * 5 * 4 * 2 * SEEDS))
+}
+
+/// One furnace case on every seed: the mean weight of `n` samples lies within `z` standard errors of the
+/// albedo `q` (the mean of `n` i.i.d. weights is normal with variance `v / n`, `v` their sample variance),
+/// plus the 0.5% allowance for the Beckmann masking's rational fit (see [`white_furnace`]) and 1e-4.
+fn furnace(b: &dyn Bsdf, wo: Vec3, q: f64, seeds: &[u64], (n, z): (usize, f64)) -> Result<(), String> {
+    for &seed in seeds {
+        let mut rng = Pcg64::seed_from_u64(seed);
+        let (mut s1, mut s2) = (0.0f64, 0.0f64);
+        for _ in 0..n {
+            let u = Vec2::new(rng.random(), rng.random());
+            let Some(s) = b.sample(&ShadingPoint::ZERO, wo, rng.random(), u, Lobes::ALL, Transport::Radiance) else {
+                continue;
+            };
+            if s.weight.x != s.weight.z {
+                return Err(format!("white but not grey: {s:?}"));
+            }
+            s1 += s.weight.x as f64;
+            s2 += (s.weight.x as f64).powi(2);
+        }
+        let mean = s1 / n as f64;
+        let se = ((s2 / n as f64 - mean * mean).max(0.0) / n as f64).sqrt();
+        if !((mean - q).abs() < z * se + 5e-3 * q + 1e-4) {
+            return Err(format!("seed {seed}: sampled {mean} +- {se}, quadrature {q}"));
+        }
+    }
+    Ok(())
+}
+
 /// A white rough conductor loses only what a single-scattering microfacet model loses: the sampled mean
 /// weight (both samplers) equals the albedo by quadrature of `eval`, which is at most 1, and close to 1 for
 /// a narrow lobe seen from above. The Beckmann masking is Walter's rational fit (0.35% error), which the
 /// visible-normal sampler, drawing exact visible normals, does not share: hence the 0.5% allowance.
 #[test]
 fn white_furnace() {
-    let mut rng = Pcg64::seed_from_u64(13);
-    let n = 200_000;
-    for kind in KINDS {
-        for alpha in ALPHAS {
+    let z = furnace_z();
+    for (k, kind) in KINDS.into_iter().enumerate() {
+        for (a, alpha) in ALPHAS.into_iter().enumerate() {
             for deg in [0.0, 45.0, 75.0, 88.0] {
                 let wo = wo_at(deg, 0.9);
                 let q = albedo_quadrature(&white(kind, alpha, true), wo);
@@ -160,30 +203,31 @@ fn white_furnace() {
                 if alpha.0.max(alpha.1) <= 0.1 && deg <= 45.0 {
                     assert!(q > 0.98, "{kind:?} {alpha:?} at {deg}: albedo {q}");
                 }
-                let mut line = format!("furnace {kind:?} alpha {alpha:?} theta_o={deg:>4}: quadrature {q:.5}");
+                println!("furnace {kind:?} alpha {alpha:?} theta_o={deg:>4}: quadrature {q:.5}");
                 for visible in [true, false] {
-                    let b = white(kind, alpha, visible);
-                    let (mut s1, mut s2) = (0.0f64, 0.0f64);
-                    for _ in 0..n {
-                        let u = Vec2::new(rng.random(), rng.random());
-                        let w = b
-                            .sample(&ShadingPoint::ZERO, wo, rng.random(), u, Lobes::ALL, Transport::Radiance)
-                            .map_or(0.0, |s| {
-                                assert_eq!(s.weight.x, s.weight.z, "white: grey weights");
-                                s.weight.x as f64
-                            });
-                        s1 += w;
-                        s2 += w * w;
-                    }
-                    let mean = s1 / n as f64;
-                    let se = ((s2 / n as f64 - mean * mean).max(0.0) / n as f64).sqrt();
-                    line += &format!(", sampled (visible={visible}) {mean:.5} +- {se:.5}");
-                    assert!(
-                        (mean - q).abs() < 4.0 * se + 5e-3 * q + 1e-4,
-                        "{kind:?} {alpha:?} visible={visible} at {deg}: sampled {mean} +- {se}, quadrature {q}"
-                    );
+                    let s = seeds((k * 100 + a * 10) as u64 ^ (deg as u64) << 16 ^ visible as u64, SEEDS);
+                    furnace(&white(kind, alpha, visible), wo, q, &s, (FURNACE_N, z))
+                        .unwrap_or_else(|e| panic!("{kind:?} {alpha:?} visible={visible} at {deg}: {e}"));
                 }
-                println!("{line}");
+            }
+        }
+    }
+}
+
+/// Mutation check of the furnace: a white rough conductor with 5% less energy (`eval` and weight times
+/// 0.95) is rejected, narrow to very rough, both samplers, with the family's samples and level.
+#[test]
+fn white_furnace_rejects_five_percent_less_energy() {
+    let z = furnace_z();
+    for kind in KINDS {
+        for alpha in [(0.05, 0.05), (1.0, 1.0), (0.08, 0.4)] {
+            for visible in [true, false] {
+                let wo = wo_at(45.0, 0.9);
+                let q = albedo_quadrature(&white(kind, alpha, true), wo);
+                let mutant = Mutant::new(Arc::new(white(kind, alpha, visible)), Mutation::Energy(0.95));
+                let s = seeds(991 ^ visible as u64, SEEDS);
+                let r = furnace(&mutant, wo, q, &s, (FURNACE_N, z));
+                assert!(r.is_err(), "{kind:?} {alpha:?} visible={visible}: 5% less energy passed");
             }
         }
     }

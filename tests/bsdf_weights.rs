@@ -1,10 +1,17 @@
-//! Per-sample consistency (`weight == f |cos| / pdf`), white furnaces, and Oren-Nayar's limits.
+//! Per-sample consistency (`weight == f |cos| / pdf`), white furnaces bounded on both sides, Oren-Nayar's
+//! limits, and the mutation checks showing that the consistency and furnace families reject a weight that
+//! disagrees with `f |cos| / pdf` and a BSDF with 5% less energy.
 
+mod bsdf_mutants;
+mod common;
+
+use bsdf_mutants::{Mutant, Mutation};
 use caustic::bsdf::{
     Blend, Bsdf, BsdfSample, ComplexIor, Conductor, Dielectric, Lambertian, Lobes, Microfacet, MicrofacetType,
     OrenNayar, Plastic, RoughDielectric, RoughPlastic, ShadingPoint, ThinDielectric, Transport, TwoSided,
 };
-use glam::{Vec2, Vec3};
+use common::chi2::{seeds, sidak, two_sided_z};
+use glam::{DVec3, Vec2, Vec3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
 use std::f32::consts::PI;
@@ -17,54 +24,291 @@ fn wo_at(deg: f32, phi: f32) -> Vec3 {
 
 const WO_DEGREES: [f32; 6] = [0.0, 25.0, 50.0, 60.0, 75.0, 89.0];
 
-/// Draws `n` samples of every BSDF at each of [`WO_DEGREES`], from above and from below, the transport
-/// modes taken in turn, and hands each `(bsdf, wo, mode, sample)` to `check`.
+/// Seeds every statistical case of this file runs on.
+const SEEDS: usize = 3;
+
+/// False-rejection rate of each statistical family of this file (one test function), shared by Sidak's
+/// correction over its cases, its seeds and the three channels: a change that only reshuffles the random
+/// streams fails a given family with probability 1e-3.
+const FAMILY_ALPHA: f64 = 1e-3;
+
+/// The `z` of one test in a family of `tests` two-sided tests at [`FAMILY_ALPHA`] (Sidak).
+fn family_z(tests: usize) -> f64 {
+    two_sided_z(sidak(FAMILY_ALPHA, tests))
+}
+
+/// Draws `n` samples of `b` at each of [`WO_DEGREES`], from above and from below, the transport modes taken
+/// in turn, and hands each `(wo, mode, sample)` to `check`; stops at the first complaint.
 fn for_each_sample(
-    bsdfs: &[Box<dyn Bsdf>],
+    b: &dyn Bsdf,
     rng: &mut Pcg64,
     n: usize,
     modes: &[Transport],
-    mut check: impl FnMut(&dyn Bsdf, Vec3, Transport, BsdfSample),
-) {
-    for b in bsdfs {
-        for deg in WO_DEGREES {
-            for below in [false, true] {
-                let mut wo = wo_at(deg, 0.3);
-                if below {
-                    wo.z = -wo.z;
-                }
-                for i in 0..n {
-                    let mode = modes[i % modes.len()];
-                    let u = Vec2::new(rng.random(), rng.random());
-                    if let Some(s) = b.sample(&ShadingPoint::ZERO, wo, rng.random(), u, Lobes::ALL, mode) {
-                        check(b.as_ref(), wo, mode, s);
-                    }
+    mut check: impl FnMut(Vec3, Transport, BsdfSample) -> Result<(), String>,
+) -> Result<(), String> {
+    for deg in WO_DEGREES {
+        for below in [false, true] {
+            let mut wo = wo_at(deg, 0.3);
+            if below {
+                wo.z = -wo.z;
+            }
+            for i in 0..n {
+                let mode = modes[i % modes.len()];
+                let u = Vec2::new(rng.random(), rng.random());
+                if let Some(s) = b.sample(&ShadingPoint::ZERO, wo, rng.random(), u, Lobes::ALL, mode) {
+                    check(wo, mode, s)?;
                 }
             }
         }
     }
+    Ok(())
 }
 
-/// Albedo-1 versions of every BSDF, with the mode their furnace is run in.
-fn white_bsdfs() -> Vec<(&'static str, Box<dyn Bsdf>, Transport)> {
+/// The consistency family: every sampled weight is finite and non-negative, the sample's pdf is `pdf`'s,
+/// and the weight is `f |cos| / pdf` (times `eta^2` in importance transport when `adjoint`, the adjoint BSDF
+/// of refraction) to relative tolerance `tol` (of the largest channel, floored at `floor`); returns the
+/// number of non-delta samples checked. Deterministic: the seed only picks the directions.
+fn weights_consistent(
+    b: &dyn Bsdf,
+    rng: &mut Pcg64,
+    n: usize,
+    modes: &[Transport],
+    adjoint: bool,
+    (tol, floor): (f32, f32),
+) -> Result<usize, String> {
+    let mut checked = 0;
+    for_each_sample(b, rng, n, modes, |wo, mode, s| {
+        if !(s.weight.is_finite() && s.weight.min_element() >= 0.0) {
+            return Err(format!("{b:?}: weight {}", s.weight));
+        }
+        if s.lobe.intersects(Lobes::SPECULAR) {
+            return Ok(());
+        }
+        if (s.eta != 1.0) != (s.lobe == Lobes::GLOSSY_TRANSMISSION) {
+            return Err(format!("{b:?}: eta {} on lobe {:?}", s.eta, s.lobe));
+        }
+        let pdf = b.pdf(&ShadingPoint::ZERO, wo, s.wi, Lobes::ALL);
+        if !((pdf - s.pdf).abs() <= tol * pdf) {
+            return Err(format!("{b:?} wo={wo}: pdf {pdf} vs sampled {}", s.pdf));
+        }
+        let eta2 = if adjoint && mode == Transport::Importance { s.eta * s.eta } else { 1.0 };
+        let expect = b.eval(&ShadingPoint::ZERO, wo, s.wi, Lobes::ALL) * (s.wi.z.abs() * eta2 / pdf);
+        let err = (expect - s.weight).abs().max_element();
+        if !(err <= tol * expect.max_element().max(floor)) {
+            return Err(format!("{b:?} wo={wo} wi={}: weight {} vs f cos / pdf {expect}", s.wi, s.weight));
+        }
+        checked += 1;
+        Ok(())
+    })?;
+    Ok(checked)
+}
+
+/// The diffuse, blended, two-sided and plastic BSDFs whose `weight == f |cos| / pdf` is checked.
+fn smooth_bsdfs() -> Vec<Arc<dyn Bsdf>> {
+    let grey = Vec3::new(0.9, 0.5, 0.1);
+    vec![
+        Arc::new(Lambertian::new(grey)),
+        Arc::new(OrenNayar::new(grey, 0.0)),
+        Arc::new(OrenNayar::new(grey, 0.3)),
+        Arc::new(OrenNayar::new(grey, 1.0)),
+        Arc::new(OrenNayar::new(grey, 1e4)),
+        Arc::new(Blend::new(0.6, Arc::new(Lambertian::new(grey)), Arc::new(OrenNayar::new(Vec3::ONE, 0.8)))),
+        Arc::new(Blend::new(0.5, Arc::new(Conductor::mirror(grey)), Arc::new(OrenNayar::new(grey, 0.8)))),
+        Arc::new(Blend::new(0.3, Arc::new(OrenNayar::new(grey, 0.2)), Arc::new(Dielectric::new(1.5, 1.0, grey, grey)))),
+        Arc::new(TwoSided::new(Arc::new(OrenNayar::new(grey, 0.5)))),
+        Arc::new(Plastic::new(1.49, grey, Vec3::ONE, false, false)),
+        Arc::new(Plastic::new(1.9, grey, Vec3::new(0.8, 0.8, 0.5), true, true)),
+        Arc::new(Blend::new(0.4, Arc::new(ThinDielectric::new(1.5, 1.0, grey, grey)), Arc::new(Lambertian::new(grey)))),
+    ]
+}
+
+/// Tolerance of the smooth BSDFs' consistency check: f32 rounding of `eval`, `pdf` and the weight.
+const SMOOTH_TOL: (f32, f32) = (1e-4, 1e-6);
+
+#[test]
+fn weight_is_f_cos_over_pdf() {
+    let mut rng = Pcg64::seed_from_u64(1);
+    let mut checked = 0;
+    for b in smooth_bsdfs() {
+        checked += weights_consistent(b.as_ref(), &mut rng, 20_000, &[Transport::Radiance], false, SMOOTH_TOL)
+            .unwrap_or_else(|e| panic!("{e}"));
+    }
+    assert!(checked > 500_000, "only {checked} non-delta samples");
+}
+
+/// Mutation check of the consistency family: a weight 1% off `f |cos| / pdf`, or a `pdf` reported 1.1x,
+/// is rejected on every BSDF; 5% less energy (`eval` and weight scaled together) is not its business and
+/// passes (the furnace below rejects it).
+#[test]
+fn weight_check_rejects_a_weight_off_f_cos_over_pdf() {
+    let mut rng = Pcg64::seed_from_u64(101);
+    for b in smooth_bsdfs() {
+        for m in [Mutation::Weight(1.01), Mutation::Pdf(1.1)] {
+            let mutant = Mutant::new(b.clone(), m);
+            let r = weights_consistent(&mutant, &mut rng, 2_000, &[Transport::Radiance], false, SMOOTH_TOL);
+            assert!(r.is_err(), "{mutant:?} passed the weight check");
+        }
+        let lossy = Mutant::new(b.clone(), Mutation::Energy(0.95));
+        weights_consistent(&lossy, &mut rng, 2_000, &[Transport::Radiance], false, SMOOTH_TOL)
+            .unwrap_or_else(|e| panic!("consistent scaling rejected: {e}"));
+    }
+}
+
+/// Mean weight per channel over `n` samples of one seed, and the standard error of that mean (the sample
+/// standard deviation of the weights over `sqrt n`).
+fn mean_weight(b: &dyn Bsdf, wo: Vec3, mask: Lobes, mode: Transport, n: usize, seed: u64) -> (DVec3, DVec3) {
+    let mut rng = Pcg64::seed_from_u64(seed);
+    let (mut s1, mut s2) = (DVec3::ZERO, DVec3::ZERO);
+    for _ in 0..n {
+        let u = Vec2::new(rng.random(), rng.random());
+        if let Some(s) = b.sample(&ShadingPoint::ZERO, wo, rng.random(), u, mask, mode) {
+            let w = s.weight.as_dvec3();
+            s1 += w;
+            s2 += w * w;
+        }
+    }
+    let m = s1 / n as f64;
+    (m, ((s2 / n as f64 - m * m).max(DVec3::ZERO) / n as f64).powf(0.5))
+}
+
+/// A furnace case: on each seed, each channel's mean weight lies within `z` standard errors of the mean of
+/// `reference` (by the central limit theorem the mean of `n` i.i.d. weights of variance `v` is normal with
+/// variance `v / n`, estimated by the sample variance), plus `slack` for the reference's own error.
+#[allow(clippy::too_many_arguments)]
+fn furnace(
+    b: &dyn Bsdf,
+    wo: Vec3,
+    mask: Lobes,
+    mode: Transport,
+    reference: DVec3,
+    slack: f64,
+    seeds: &[u64],
+    (n, z): (usize, f64),
+) -> Result<(), String> {
+    for &seed in seeds {
+        let (mean, se) = mean_weight(b, wo, mask, mode, n, seed);
+        let bound = z * se + DVec3::splat(slack);
+        if (mean - reference).abs().cmpgt(bound).any() {
+            return Err(format!("{b:?} wo={wo} seed {seed}: mean weight {mean} +- {se}, albedo {reference}"));
+        }
+    }
+    Ok(())
+}
+
+/// Directional albedo per channel by quadrature of `f cos` over `wo`'s hemisphere, midpoint rule in
+/// `(cos theta, phi)` on `k x k` points.
+fn albedo_quadrature_k(b: &dyn Bsdf, wo: Vec3, k: usize) -> DVec3 {
+    let side = if wo.z < 0.0 { -1.0 } else { 1.0 };
+    let mut sum = DVec3::ZERO;
+    for i in 0..k {
+        let z = (i as f32 + 0.5) / k as f32;
+        for j in 0..k {
+            let phi = 2.0 * PI * (j as f32 + 0.5) / k as f32;
+            let r = (1.0 - z * z).sqrt();
+            let wi = Vec3::new(r * phi.cos(), r * phi.sin(), side * z);
+            sum += (b.eval(&ShadingPoint::ZERO, wo, wi, Lobes::ALL) * z).as_dvec3();
+        }
+    }
+    sum * (2.0 * PI as f64) / (k * k) as f64
+}
+
+/// Albedo by quadrature on 400 x 400 points, and a bound on its error: the midpoint rule's error falls as
+/// `h^2`, so the error of the finer rule is a third of its difference from the rule on 200 x 200; the
+/// difference itself (three times that) is the bound, plus 1e-5 for f32 rounding of the summed `f cos`.
+fn albedo_with_error(b: &dyn Bsdf, wo: Vec3) -> (DVec3, f64) {
+    let (fine, coarse) = (albedo_quadrature_k(b, wo, 400), albedo_quadrature_k(b, wo, 200));
+    (fine, (fine - coarse).abs().max_element() + 1e-5)
+}
+
+/// Complex numbers as `(re, im)`, for the Fresnel equations of a conductor.
+fn cmul(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+    (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0)
+}
+
+fn cdiv(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+    let d = b.0 * b.0 + b.1 * b.1;
+    ((a.0 * b.0 + a.1 * b.1) / d, (a.1 * b.0 - a.0 * b.1) / d)
+}
+
+fn csqrt(a: (f64, f64)) -> (f64, f64) {
+    let r = (a.0 * a.0 + a.1 * a.1).sqrt();
+    let re = ((r + a.0) / 2.0).sqrt();
+    (re, ((r - a.0) / 2.0).sqrt().copysign(a.1))
+}
+
+/// Unpolarised Fresnel reflectance of a smooth interface of complex relative index `n` seen at `cos_i`,
+/// straight from the amplitude coefficients (Born and Wolf 1999, 1.5.2 and 14.2: `r_s = (cos_i - c) /
+/// (cos_i + c)`, `r_p = (n^2 cos_i - c) / (n^2 cos_i + c)`, `c = sqrt(n^2 - sin^2 theta_i)`), in f64,
+/// sharing nothing with `src/bsdf/fresnel.rs`'s closed forms.
+fn fresnel_exact(cos_i: f64, n: (f64, f64)) -> f64 {
+    let n2 = cmul(n, n);
+    let c = csqrt((n2.0 - (1.0 - cos_i * cos_i), n2.1));
+    let norm = |a: (f64, f64)| a.0 * a.0 + a.1 * a.1;
+    let rs = cdiv((cos_i - c.0, -c.1), (cos_i + c.0, c.1));
+    let rp = cdiv((n2.0 * cos_i - c.0, n2.1 * cos_i - c.1), (n2.0 * cos_i + c.0, n2.1 * cos_i + c.1));
+    0.5 * (norm(rs) + norm(rp))
+}
+
+/// The white furnace's BSDFs: each with the mode it runs in, the albedo of its Dirac lobes per channel at
+/// `wo` (known in closed form), and whether it conserves energy exactly (its albedo then must be 1).
+type WhiteCase = (&'static str, Arc<dyn Bsdf>, Transport, fn(Vec3) -> DVec3, bool);
+
+fn white_bsdfs() -> Vec<WhiteCase> {
     let white = Vec3::ONE;
     let r = Transport::Radiance;
+    let none: fn(Vec3) -> DVec3 = |_| DVec3::ZERO;
+    let one: fn(Vec3) -> DVec3 = |_| DVec3::ONE;
     vec![
-        ("lambertian", Box::new(Lambertian::new(white)), r),
-        ("oren-nayar 0.3", Box::new(OrenNayar::new(white, 0.3)), r),
-        ("oren-nayar 1", Box::new(OrenNayar::new(white, 1.0)), r),
-        ("oren-nayar 1e4", Box::new(OrenNayar::new(white, 1e4)), r),
-        ("oren-nayar inf", Box::new(OrenNayar::new(white, f32::INFINITY)), r),
-        ("mirror", Box::new(Conductor::mirror(white)), r),
+        ("lambertian", Arc::new(Lambertian::new(white)), r, none, true),
+        // Oren-Nayar (Mitsuba's full model) neither conserves energy nor bounds it: it loses some at normal
+        // view and gains some at grazing view; its albedo is the quadrature.
+        ("oren-nayar 0.3", Arc::new(OrenNayar::new(white, 0.3)), r, none, false),
+        ("oren-nayar 1", Arc::new(OrenNayar::new(white, 1.0)), r, none, false),
+        ("oren-nayar 1e4", Arc::new(OrenNayar::new(white, 1e4)), r, none, false),
+        ("oren-nayar inf", Arc::new(OrenNayar::new(white, f32::INFINITY)), r, none, false),
+        ("mirror", Arc::new(Conductor::mirror(white)), r, one, true),
         // Flux is conserved across glass; radiance is not (it scales by eta^2), so glass runs on importance.
-        ("glass", Box::new(Dielectric::new(1.5, 1.0, white, white)), Transport::Importance),
-        ("blend", Box::new(Blend::new(0.3, Arc::new(Lambertian::new(white)), Arc::new(Conductor::mirror(white)))), r),
-        ("twosided lambertian", Box::new(TwoSided::new(Arc::new(Lambertian::new(white)))), r),
-        ("gold", Box::new(Conductor::new(white, gold())), r),
-        ("thin glass", Box::new(ThinDielectric::new(1.5, 1.0, white, white)), r),
-        ("plastic", Box::new(Plastic::new(1.49, white, white, false, false)), r),
-        ("plastic nonlinear", Box::new(Plastic::new(1.49, white, white, false, true)), r),
+        ("glass", Arc::new(Dielectric::new(1.5, 1.0, white, white)), Transport::Importance, one, true),
+        ("glass, radiance", Arc::new(Dielectric::new(1.5, 1.0, white, white)), r, glass_radiance_albedo, false),
+        (
+            "blend",
+            Arc::new(Blend::new(0.3, Arc::new(Lambertian::new(white)), Arc::new(Conductor::mirror(white)))),
+            r,
+            |_| DVec3::splat(0.3),
+            true,
+        ),
+        ("twosided lambertian", Arc::new(TwoSided::new(Arc::new(Lambertian::new(white)))), r, none, true),
+        // A conductor loses what its Fresnel reflectance does not reflect.
+        (
+            "gold",
+            Arc::new(Conductor::new(white, gold())),
+            r,
+            |wo| {
+                let g = gold();
+                let f = |c: usize| fresnel_exact(wo.z as f64, (g.eta[c] as f64, g.k[c] as f64));
+                DVec3::new(f(0), f(1), f(2))
+            },
+            false,
+        ),
+        ("thin glass", Arc::new(ThinDielectric::new(1.5, 1.0, white, white)), r, one, true),
+        // Plastic: F(wo) from the coat, the rest from the diffuse base through it (quadrature); 1.001 in all,
+        // Mitsuba's fit of the coat's diffuse reflectance (`fresnel::diffuse_reflectance`) not being exact.
+        ("plastic", Arc::new(Plastic::new(1.49, white, white, false, false)), r, plastic_specular, false),
+        ("plastic nonlinear", Arc::new(Plastic::new(1.49, white, white, false, true)), r, plastic_specular, false),
     ]
+}
+
+/// The specular albedo of a white plastic coat of index 1.49: the Fresnel reflectance at `wo`.
+fn plastic_specular(wo: Vec3) -> DVec3 {
+    DVec3::splat(fresnel_exact(wo.z as f64, (1.49, 0.0)))
+}
+
+/// Glass in radiance transport from outside: `R + (1 - R) / eta^2` (refraction scales radiance by
+/// `1 / eta^2`, Veach 1997, 5.2); from inside `R + (1 - R) eta^2`.
+fn glass_radiance_albedo(wo: Vec3) -> DVec3 {
+    let (eta, cos) = if wo.z > 0.0 { (1.5, wo.z as f64) } else { (1.0 / 1.5, -wo.z as f64) };
+    let r = fresnel_exact(cos, (eta, 0.0));
+    DVec3::splat(r + (1.0 - r) / (eta * eta))
 }
 
 /// Mitsuba's RGB index of gold.
@@ -72,143 +316,96 @@ fn gold() -> ComplexIor {
     ComplexIor { eta: Vec3::new(0.1431, 0.3749, 1.4425), k: Vec3::new(3.9831, 2.3857, 1.6032) }
 }
 
-#[test]
-fn weight_is_f_cos_over_pdf() {
-    let mut rng = Pcg64::seed_from_u64(1);
-    let grey = Vec3::new(0.9, 0.5, 0.1);
-    let bsdfs: Vec<Box<dyn Bsdf>> = vec![
-        Box::new(Lambertian::new(grey)),
-        Box::new(OrenNayar::new(grey, 0.0)),
-        Box::new(OrenNayar::new(grey, 0.3)),
-        Box::new(OrenNayar::new(grey, 1.0)),
-        Box::new(OrenNayar::new(grey, 1e4)),
-        Box::new(Blend::new(0.6, Arc::new(Lambertian::new(grey)), Arc::new(OrenNayar::new(Vec3::ONE, 0.8)))),
-        Box::new(Blend::new(0.5, Arc::new(Conductor::mirror(grey)), Arc::new(OrenNayar::new(grey, 0.8)))),
-        Box::new(Blend::new(0.3, Arc::new(OrenNayar::new(grey, 0.2)), Arc::new(Dielectric::new(1.5, 1.0, grey, grey)))),
-        Box::new(TwoSided::new(Arc::new(OrenNayar::new(grey, 0.5)))),
-        Box::new(Plastic::new(1.49, grey, Vec3::ONE, false, false)),
-        Box::new(Plastic::new(1.9, grey, Vec3::new(0.8, 0.8, 0.5), true, true)),
-        Box::new(Blend::new(0.4, Arc::new(ThinDielectric::new(1.5, 1.0, grey, grey)), Arc::new(Lambertian::new(grey)))),
-    ];
-    let mut checked = 0;
-    for_each_sample(&bsdfs, &mut rng, 20_000, &[Transport::Radiance], |b, wo, _, s| {
-        assert!(s.weight.is_finite() && s.weight.min_element() >= 0.0, "{b:?}: weight {}", s.weight);
-        if s.lobe.intersects(Lobes::SPECULAR) {
-            return;
-        }
-        let pdf = b.pdf(&ShadingPoint::ZERO, wo, s.wi, Lobes::ALL);
-        assert!((pdf - s.pdf).abs() <= 1e-5 * pdf, "{b:?}: pdf {pdf} vs sampled {}", s.pdf);
-        let expect = b.eval(&ShadingPoint::ZERO, wo, s.wi, Lobes::ALL) * s.wi.z.abs() / pdf;
-        let err = (expect - s.weight).abs().max_element();
-        assert!(err <= 1e-4 * expect.max_element().max(1e-6), "{b:?} wo={wo} wi={}: {} vs {expect}", s.wi, s.weight);
-        checked += 1;
-    });
-    assert!(checked > 500_000, "only {checked} non-delta samples");
+/// Samples per seed of the white furnace: 200,000 over [`SEEDS`] seeds, as many in all as one seed had.
+const FURNACE_N: usize = 66_667;
+
+/// `wo` of the white furnace case `name` at `deg` degrees (the two-sided one from below).
+fn furnace_wo(name: &str, deg: f32) -> Vec3 {
+    let wo = wo_at(deg, 1.1);
+    if name.starts_with("twosided") {
+        Vec3::new(wo.x, wo.y, -wo.z)
+    } else {
+        wo
+    }
 }
 
+/// The white furnace, bounded on both sides: every BSDF's mean weight equals its directional albedo, the
+/// closed-form albedo of its Dirac lobes plus the quadrature of `f cos` over the rest, within noise; where the
+/// BSDF conserves energy exactly that albedo is 1. Per test, the level that keeps the family at
+/// [`FAMILY_ALPHA`] over 15 BSDFs x 6 angles x 3 seeds x 3 channels (z = 4.8).
 #[test]
-fn white_furnace_mean_weight_below_one() {
-    let mut rng = Pcg64::seed_from_u64(2);
-    let n = 200_000;
-    for (name, b, mode) in white_bsdfs() {
-        for deg in WO_DEGREES {
-            let mut wo = wo_at(deg, 1.1);
-            if name.starts_with("twosided") {
-                wo.z = -wo.z;
+fn white_furnace_matches_the_albedo() {
+    let cases = white_bsdfs();
+    let z = family_z(cases.len() * WO_DEGREES.len() * SEEDS * 3);
+    for (k, (name, b, mode, dirac, conserving)) in cases.into_iter().enumerate() {
+        for (i, deg) in WO_DEGREES.into_iter().enumerate() {
+            let wo = furnace_wo(name, deg);
+            let (q, err) = albedo_with_error(b.as_ref(), wo);
+            let albedo = q + dirac(wo);
+            println!("furnace {name:<20} theta_o={deg:>4} albedo {albedo:.5} (+- {err:.1e})");
+            if conserving {
+                assert!((albedo - DVec3::ONE).abs().max_element() < err, "{name} at {deg}: albedo {albedo}");
             }
-            let mut sum = 0.0f64;
-            for _ in 0..n {
-                let u = Vec2::new(rng.random(), rng.random());
-                if let Some(s) = b.sample(&ShadingPoint::ZERO, wo, rng.random(), u, Lobes::ALL, mode) {
-                    sum += s.weight.max_element() as f64;
-                }
-            }
-            let mean = sum / n as f64;
-            println!("furnace {name:<16} theta_o={deg:>4} mean weight {mean:.5}");
-            // The full Oren-Nayar model gains energy at grazing view (see its docs): there only a looser bound.
-            let bound = if name.contains("oren-nayar") && deg > 60.0 { 1.06 } else { 1.01 };
-            assert!(mean < bound, "{name} at {deg} deg: mean weight {mean}");
+            let s = seeds(1000 * k as u64 + i as u64, SEEDS);
+            furnace(b.as_ref(), wo, Lobes::ALL, mode, albedo, err, &s, (FURNACE_N, z))
+                .unwrap_or_else(|e| panic!("{name} at {deg}: {e}"));
         }
     }
 }
 
-/// Directional albedo by quadrature of `f cos` over the hemisphere (midpoint rule in `(cos theta, phi)`).
-fn albedo_quadrature(b: &dyn Bsdf, wo: Vec3) -> f64 {
-    let (nz, np) = (400, 400);
-    let mut sum = 0.0f64;
-    for i in 0..nz {
-        let z = (i as f32 + 0.5) / nz as f32;
-        for j in 0..np {
-            let phi = 2.0 * PI * (j as f32 + 0.5) / np as f32;
-            let r = (1.0 - z * z).sqrt();
-            let wi = Vec3::new(r * phi.cos(), r * phi.sin(), z);
-            sum += (b.eval(&ShadingPoint::ZERO, wo, wi, Lobes::ALL).x * z) as f64;
+/// Mutation check of the furnace: every white BSDF with 5% less energy (`eval` and weight times 0.95,
+/// `weight == f |cos| / pdf` still true) is rejected at each angle, with the same samples and level.
+#[test]
+fn white_furnace_rejects_five_percent_less_energy() {
+    let cases = white_bsdfs();
+    let z = family_z(cases.len() * WO_DEGREES.len() * SEEDS * 3);
+    for (k, (name, b, mode, dirac, _)) in cases.into_iter().enumerate() {
+        let mutant = Mutant::new(b.clone(), Mutation::Energy(0.95));
+        for (i, deg) in [0.0, 60.0, 89.0].into_iter().enumerate() {
+            let wo = furnace_wo(name, deg);
+            let (q, err) = albedo_with_error(b.as_ref(), wo);
+            let s = seeds(5000 + 1000 * k as u64 + i as u64, SEEDS);
+            let r = furnace(&mutant, wo, Lobes::ALL, mode, q + dirac(wo), err, &s, (FURNACE_N, z));
+            assert!(r.is_err(), "{name} at {deg}: 5% less energy passed the furnace");
         }
     }
-    sum * (2.0 * PI as f64) / (nz * np) as f64
 }
 
-/// The sampled mean weight is the directional albedo, which quadrature of `eval` computes independently.
+/// The sampled mean weight of a grey Oren-Nayar is its directional albedo, which quadrature of `eval`
+/// computes independently; family of 4 alphas x 3 angles x 3 seeds x 3 channels.
 #[test]
 fn mean_weight_matches_quadrature_of_eval() {
-    let mut rng = Pcg64::seed_from_u64(3);
-    let n = 200_000;
+    let z = family_z(4 * 3 * SEEDS * 3);
     for alpha in [0.0, 0.3, 1.0, 1e4] {
         let b = OrenNayar::new(Vec3::splat(0.8), alpha);
         for deg in [0.0, 45.0, 80.0] {
             let wo = wo_at(deg, 0.4);
-            let (mut s1, mut s2) = (0.0f64, 0.0f64);
-            for _ in 0..n {
-                let u = Vec2::new(rng.random(), rng.random());
-                let w = b
-                    .sample(&ShadingPoint::ZERO, wo, rng.random(), u, Lobes::ALL, Transport::Radiance)
-                    .map_or(0.0, |s| s.weight.x as f64);
-                s1 += w;
-                s2 += w * w;
-            }
-            let mean = s1 / n as f64;
-            let se = ((s2 / n as f64 - mean * mean).max(0.0) / n as f64).sqrt();
-            let q = albedo_quadrature(&b, wo);
-            assert!(
-                (mean - q).abs() < 4.0 * se + 2e-3 * q,
-                "alpha {alpha} at {deg}: MC {mean} +- {se}, quadrature {q}"
-            );
+            let (q, err) = albedo_with_error(&b, wo);
+            let s = seeds(alpha.to_bits() as u64 ^ (deg as u64) << 40, SEEDS);
+            furnace(&b, wo, Lobes::ALL, Transport::Radiance, q, err, &s, (FURNACE_N, z))
+                .unwrap_or_else(|e| panic!("alpha {alpha} at {deg}: {e}"));
         }
     }
 }
 
 /// Plastic's diffuse lobe alone: its sampled mean weight is the quadrature of `eval`; with the specular lobe
-/// added, `F(wo)` more; and the thin pane reflects and transmits everything between its two lobes.
+/// added, `F(wo)` more (family of 2 x 3 angles x 2 masks x 3 seeds x 3 channels); and the thin pane reflects
+/// and transmits everything between its two lobes.
 #[test]
 fn plastic_and_thin_glass_albedos() {
-    let mut rng = Pcg64::seed_from_u64(4);
-    let n = 200_000;
+    let z = family_z(2 * 3 * 2 * SEEDS * 3);
     for nonlinear in [false, true] {
         let b = Plastic::new(1.49, Vec3::splat(0.7), Vec3::ONE, false, nonlinear);
         for deg in [0.0, 45.0, 80.0] {
             let wo = wo_at(deg, 0.4);
-            let mean = |mask: Lobes, rng: &mut Pcg64| {
-                let (mut s1, mut s2) = (0.0f64, 0.0f64);
-                for _ in 0..n {
-                    let u = Vec2::new(rng.random(), rng.random());
-                    let w = b
-                        .sample(&ShadingPoint::ZERO, wo, rng.random(), u, mask, Transport::Radiance)
-                        .map_or(0.0, |s| s.weight.x as f64);
-                    s1 += w;
-                    s2 += w * w;
-                }
-                let m = s1 / n as f64;
-                (m, ((s2 / n as f64 - m * m).max(0.0) / n as f64).sqrt())
-            };
-            let q = albedo_quadrature(&b, wo);
-            let (d, se) = mean(Lobes::DIFFUSE, &mut rng);
-            assert!(
-                (d - q).abs() < 4.0 * se + 2e-3 * q,
-                "nonlinear {nonlinear} at {deg}: MC {d} +- {se}, quadrature {q}"
-            );
-            let (all, se) = mean(Lobes::ALL, &mut rng);
-            let f = caustic::bsdf::fresnel::dielectric(wo.z, 1.49) as f64;
-            assert!((all - q - f).abs() < 4.0 * se + 2e-3, "nonlinear {nonlinear} at {deg}: {all} vs {q} + {f}");
+            let (q, err) = albedo_with_error(&b, wo);
+            let s = seeds(nonlinear as u64 * 100 + deg as u64, SEEDS);
+            furnace(&b, wo, Lobes::DIFFUSE, Transport::Radiance, q, err, &s, (FURNACE_N, z))
+                .unwrap_or_else(|e| panic!("nonlinear {nonlinear} at {deg}, diffuse: {e}"));
+            let all = q + plastic_specular(wo);
+            let s = seeds(nonlinear as u64 * 100 + deg as u64 + 50, SEEDS);
+            furnace(&b, wo, Lobes::ALL, Transport::Radiance, all, err, &s, (FURNACE_N, z))
+                .unwrap_or_else(|e| panic!("nonlinear {nonlinear} at {deg}, all: {e}"));
         }
     }
     let pane = ThinDielectric::new(1.5, 1.0, Vec3::ONE, Vec3::ONE);
@@ -232,29 +429,46 @@ fn plastic_and_thin_glass_albedos() {
 #[test]
 fn rough_weights_are_f_cos_over_pdf() {
     let mut rng = Pcg64::seed_from_u64(7);
+    let mut checked = 0;
+    for b in rough_bsdfs() {
+        checked += weights_consistent(b.as_ref(), &mut rng, 4_000, BOTH_MODES, true, ROUGH_TOL)
+            .unwrap_or_else(|e| panic!("{e}"));
+    }
+    assert!(checked > 300_000, "only {checked} samples");
+}
+
+/// Mutation check of the consistency family on the rough BSDFs: a weight 1% off, or a `pdf` reported 1.1x,
+/// is rejected on every one.
+#[test]
+fn rough_weight_check_rejects_a_weight_off_f_cos_over_pdf() {
+    let mut rng = Pcg64::seed_from_u64(107);
+    for b in rough_bsdfs() {
+        for m in [Mutation::Weight(1.01), Mutation::Pdf(1.1)] {
+            let mutant = Mutant::new(b.clone(), m);
+            let r = weights_consistent(&mutant, &mut rng, 1_000, BOTH_MODES, true, ROUGH_TOL);
+            assert!(r.is_err(), "{mutant:?} passed the weight check");
+        }
+    }
+}
+
+const BOTH_MODES: &[Transport] = &[Transport::Radiance, Transport::Importance];
+
+/// Tolerance of the rough BSDFs' consistency check (see [`rough_weights_are_f_cos_over_pdf`]).
+const ROUGH_TOL: (f32, f32) = (2e-3, 1e-4);
+
+/// Rough dielectrics and rough plastics, Beckmann and GGX, narrow to wide and anisotropic, both samplers.
+fn rough_bsdfs() -> Vec<Arc<dyn Bsdf>> {
     let grey = Vec3::new(0.9, 0.5, 0.1);
-    let mut bsdfs: Vec<Box<dyn Bsdf>> = Vec::new();
+    let mut bsdfs: Vec<Arc<dyn Bsdf>> = Vec::new();
     for kind in [MicrofacetType::Beckmann, MicrofacetType::Ggx] {
         for (au, av, visible) in [(0.05, 0.05, true), (0.3, 0.3, false), (0.1, 0.6, true), (1.0, 1.0, false)] {
             let m = Microfacet::new(kind, au, av, visible);
-            bsdfs.push(Box::new(RoughDielectric::new(m, 1.5, 1.0, grey, Vec3::new(0.3, 0.8, 1.0))));
+            bsdfs.push(Arc::new(RoughDielectric::new(m, 1.5, 1.0, grey, Vec3::new(0.3, 0.8, 1.0))));
             let iso = Microfacet::new(kind, au, au, visible);
-            bsdfs.push(Box::new(RoughPlastic::new(iso, 1.6, grey, Vec3::new(0.8, 0.9, 1.0), true, visible)));
+            bsdfs.push(Arc::new(RoughPlastic::new(iso, 1.6, grey, Vec3::new(0.8, 0.9, 1.0), true, visible)));
         }
     }
-    let mut checked = 0;
-    for_each_sample(&bsdfs, &mut rng, 4_000, &[Transport::Radiance, Transport::Importance], |b, wo, mode, s| {
-        assert!(s.weight.is_finite() && s.weight.min_element() >= 0.0, "{b:?}: weight {}", s.weight);
-        assert_eq!(s.eta != 1.0, s.lobe == Lobes::GLOSSY_TRANSMISSION, "{s:?}");
-        let pdf = b.pdf(&ShadingPoint::ZERO, wo, s.wi, Lobes::ALL);
-        assert!((pdf - s.pdf).abs() <= 2e-3 * pdf, "{b:?} wo={wo}: pdf {pdf} vs sampled {}", s.pdf);
-        let adjoint = if mode == Transport::Importance { s.eta * s.eta } else { 1.0 };
-        let expect = b.eval(&ShadingPoint::ZERO, wo, s.wi, Lobes::ALL) * (s.wi.z.abs() * adjoint / pdf);
-        let err = (expect - s.weight).abs().max_element();
-        assert!(err <= 2e-3 * expect.max_element().max(1e-4), "{b:?} wo={wo} wi={}: {} vs {expect}", s.wi, s.weight);
-        checked += 1;
-    });
-    assert!(checked > 300_000, "only {checked} samples");
+    bsdfs
 }
 
 /// `integral f_I(wo, wi) |cos theta_i| dwi` of a rough dielectric over the sphere, `f_I = eta_p^2 f` the
@@ -296,11 +510,12 @@ fn rough_glass_albedo(b: &RoughDielectric, wo: Vec3) -> f64 {
 /// A white rough dielectric in a furnace (importance transport, where flux is conserved): reflection and
 /// transmission together keep all but what single scattering on microfacets loses, the sampled mean weight
 /// equals the quadrature of `eval`, at most 1 and falling as alpha grows, from both sides (from inside the
-/// single-scattering losses are larger, so the near-1 bound is checked from outside only).
+/// single-scattering losses are larger, so the near-1 bound is checked from outside only). Family of 2 kinds
+/// x 5 directions x 3 alphas x 3 seeds x 3 channels; the 5e-3 slack is the Beckmann masking's rational fit
+/// (0.35%, see `bsdf_roughconductor.rs`), which the visible-normal sampler does not share.
 #[test]
 fn rough_glass_furnace_loses_only_single_scattering() {
-    let mut rng = Pcg64::seed_from_u64(8);
-    let n = 200_000;
+    let z = family_z(2 * 5 * 3 * SEEDS * 3);
     for kind in [MicrofacetType::Beckmann, MicrofacetType::Ggx] {
         for (deg, below) in [(0.0, false), (50.0, false), (75.0, false), (0.0, true), (30.0, true)] {
             let mut wo = wo_at(deg, 0.6);
@@ -312,24 +527,10 @@ fn rough_glass_furnace_loses_only_single_scattering() {
                 let m = Microfacet::new(kind, alpha, alpha, true);
                 let b = RoughDielectric::new(m, 1.5, 1.0, Vec3::ONE, Vec3::ONE);
                 let q = rough_glass_albedo(&b, wo);
-                let (mut s1, mut s2) = (0.0f64, 0.0f64);
-                for _ in 0..n {
-                    let u = Vec2::new(rng.random(), rng.random());
-                    let s = b.sample(&ShadingPoint::ZERO, wo, rng.random(), u, Lobes::ALL, Transport::Importance);
-                    let w = s.map_or(0.0, |s| s.weight.x as f64);
-                    s1 += w;
-                    s2 += w * w;
-                }
-                let mean = s1 / n as f64;
-                let se = ((s2 / n as f64 - mean * mean).max(0.0) / n as f64).sqrt();
-                println!(
-                    "rough glass furnace {kind:?} alpha {alpha} wo.z={:+.3}: {mean:.5} +- {se:.5}, quadrature {q:.5}",
-                    wo.z
-                );
-                assert!(
-                    (mean - q).abs() < 4.0 * se + 5e-3,
-                    "{kind:?} {alpha} {wo}: sampled {mean} +- {se}, quadrature {q}"
-                );
+                println!("rough glass furnace {kind:?} alpha {alpha} wo.z={:+.3}: quadrature {q:.5}", wo.z);
+                let s = seeds((kind as u64) << 32 ^ (deg as u64) << 8 ^ below as u64 ^ alpha.to_bits() as u64, SEEDS);
+                furnace(&b, wo, Lobes::ALL, Transport::Importance, DVec3::splat(q), 5e-3, &s, (FURNACE_N, z))
+                    .unwrap_or_else(|e| panic!("{kind:?} {alpha}: {e}"));
                 assert!(q <= 1.002 && q < last + 2e-3, "{kind:?} {alpha} {wo}: albedo {q} after {last}");
                 if alpha <= 0.2 && deg <= 50.0 && !below {
                     assert!(q > 0.97, "{kind:?} {alpha} {wo}: albedo {q}");

@@ -2,7 +2,7 @@
 //!
 //! Directions are binned in `(cos theta, phi)`, where solid angle is `dz dphi`, so every bin has the same area;
 //! the expected count of a bin is the pdf integrated over it by composite Gauss-Legendre quadrature. Bins
-//! expecting fewer than [`POOL_THRESHOLD`] samples are pooled, and the p-value of Pearson's statistic comes
+//! expecting fewer than [`POOL_THRESHOLD`] samples are pooled (see [`pool`]), and the p-value of Pearson's statistic comes
 //! from the chi-square distribution (regularised upper incomplete gamma function, Numerical Recipes 6.2).
 #![allow(dead_code)]
 
@@ -123,34 +123,62 @@ pub fn histogram(
     Ok((hist, landed))
 }
 
-/// Pearson's statistic with pooling of small bins (Mitsuba 3's `chi2`); returns `(statistic, dof)`.
-pub fn pearson(observed: &[u64], expected: &[f64]) -> Result<(f64, usize), Chi2Error> {
-    let (mut chi2, mut cells) = (0.0, 0usize);
-    let (mut pool_obs, mut pool_exp) = (0.0, 0.0);
+/// The cells Pearson's statistic is taken over, as `(observed, expected)` pairs: bins expecting at least
+/// [`POOL_THRESHOLD`] stay cells of their own; the others are visited in order of increasing expectation and
+/// gathered into cells expecting at least the threshold (Mitsuba 3's `math::chi2`, which visits them sorted,
+/// as its Python harness does). What is left over once the small bins run out is kept as a cell of its own
+/// when it expects at least 1 (Cochran's rule, 1954: no cell below 1 and few below 5) and merged into the
+/// last pooled cell otherwise, or into the smallest regular bin when there is none: no expected mass is
+/// dropped. A bin expecting nothing must observe nothing.
+pub fn pool(observed: &[u64], expected: &[f64]) -> Result<Vec<(f64, f64)>, Chi2Error> {
+    let mut small = Vec::new();
+    let mut cells = Vec::new();
     for (bin, (&o, &e)) in observed.iter().zip(expected).enumerate() {
         if e <= 0.0 {
             if o > 0 {
                 return Err(Chi2Error::ZeroExpected { bin, observed: o });
             }
-            continue;
-        }
-        if e < POOL_THRESHOLD {
-            pool_obs += o as f64;
-            pool_exp += e;
-            if pool_exp >= POOL_THRESHOLD {
-                chi2 += (pool_obs - pool_exp).powi(2) / pool_exp;
-                cells += 1;
-                (pool_obs, pool_exp) = (0.0, 0.0);
-            }
+        } else if e < POOL_THRESHOLD {
+            small.push((o as f64, e));
         } else {
-            chi2 += (o as f64 - e).powi(2) / e;
-            cells += 1;
+            cells.push((o as f64, e));
         }
     }
-    if cells < 2 {
+    small.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let regular = cells.len();
+    let mut pooled = 0;
+    let mut acc = (0.0, 0.0);
+    for (o, e) in small {
+        acc = (acc.0 + o, acc.1 + e);
+        if acc.1 >= POOL_THRESHOLD {
+            cells.push(acc);
+            pooled += 1;
+            acc = (0.0, 0.0);
+        }
+    }
+    if acc.1 > 0.0 {
+        if acc.1 >= 1.0 || cells.is_empty() {
+            cells.push(acc);
+        } else {
+            let into = if pooled > 0 {
+                cells.len() - 1
+            } else {
+                (0..regular).min_by(|&a, &b| cells[a].1.total_cmp(&cells[b].1)).unwrap_or(0)
+            };
+            cells[into] = (cells[into].0 + acc.0, cells[into].1 + acc.1);
+        }
+    }
+    Ok(cells)
+}
+
+/// Pearson's statistic over the cells of [`pool`]; returns `(statistic, dof)`.
+pub fn pearson(observed: &[u64], expected: &[f64]) -> Result<(f64, usize), Chi2Error> {
+    let cells = pool(observed, expected)?;
+    if cells.len() < 2 {
         return Err(Chi2Error::NoDof);
     }
-    Ok((chi2, cells - 1))
+    let chi2 = cells.iter().map(|&(o, e)| (o - e).powi(2) / e).sum();
+    Ok((chi2, cells.len() - 1))
 }
 
 /// Runs the whole test: pre-checks, histogram, statistic and p-value.
@@ -160,6 +188,26 @@ pub fn run(
     pdf: &dyn Fn(Vec3) -> f32,
 ) -> Result<Chi2Result, Chi2Error> {
     let table = tabulate_pdf(cfg, pdf);
+    run_tabulated(cfg, &table, sample)
+}
+
+/// The test on every seed of `seeds` (`cfg.seed` ignored), the pdf tabulated once; the results in order.
+pub fn run_seeds(
+    cfg: &Chi2Config,
+    seeds: &[u64],
+    sample: &mut dyn FnMut(f32, Vec2) -> Option<Vec3>,
+    pdf: &dyn Fn(Vec3) -> f32,
+) -> Result<Vec<Chi2Result>, Chi2Error> {
+    let table = tabulate_pdf(cfg, pdf);
+    seeds.iter().map(|&seed| run_tabulated(&Chi2Config { seed, ..*cfg }, &table, sample)).collect()
+}
+
+/// The test against a pdf already tabulated by [`tabulate_pdf`] with the same binning.
+pub fn run_tabulated(
+    cfg: &Chi2Config,
+    table: &[f64],
+    sample: &mut dyn FnMut(f32, Vec2) -> Option<Vec3>,
+) -> Result<Chi2Result, Chi2Error> {
     let pdf_integral: f64 = table.iter().sum();
     if pdf_integral > 1.1 {
         return Err(Chi2Error::PdfIntegral(pdf_integral));
@@ -174,9 +222,29 @@ pub fn run(
     Ok(Chi2Result { chi2, dof, p_value: chi2_sf(chi2, dof), pdf_integral, histogram_sum })
 }
 
-/// Per-test significance that keeps the family-wise rate at `alpha` over `n` tests (Sidak).
+/// Per-test significance that keeps the family-wise rate at `alpha` over `n` independent tests (Sidak:
+/// `1 - (1 - a)^n = alpha`).
 pub fn sidak(alpha: f64, n: usize) -> f64 {
     1.0 - (1.0 - alpha).powf(1.0 / n as f64)
+}
+
+/// The `z` beyond which a normal deviate falls, on either side, with probability `level`:
+/// `P(|Z| > z) = erfc(z / sqrt 2) = level`, so `z = sqrt 2 erfinv(1 - level)`.
+pub fn two_sided_z(level: f64) -> f64 {
+    std::f64::consts::SQRT_2 * caustic::special::erfinv(1.0 - level)
+}
+
+/// The seeds of a family run over several streams: `n` seeds derived from `base` (SplitMix64 steps, so
+/// that neighbouring bases give unrelated streams).
+pub fn seeds(base: u64, n: usize) -> Vec<u64> {
+    (1..=n as u64)
+        .map(|i| {
+            let mut z = base.wrapping_add(i.wrapping_mul(0x9e37_79b9_7f4a_7c15));
+            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            z ^ (z >> 31)
+        })
+        .collect()
 }
 
 /// The library's `ln Gamma(x)`, which [`gamma_q`] uses (re-exported for the tests of it).
