@@ -16,6 +16,10 @@ use std::time::{Duration, Instant};
 /// One Ray cluster at a time: the machine has two cores.
 static RAY: Mutex<()> = Mutex::new(());
 
+/// How long a render, a farm or a farm task may run: a deadline against a hang, not a measure of speed
+/// (each finishes in well under a minute on an idle machine, a few minutes on a loaded one).
+const FARM_DEADLINE: Duration = Duration::from_secs(900);
+
 fn backend() -> &'static str {
     if cfg!(feature = "embree") {
         "embree"
@@ -57,7 +61,7 @@ fn single(d: &Path, options: &[String], spp: u32, out: &str) -> Vec<u8> {
             .args(["--spp", &spp.to_string()])
             .args(["--quiet", "-o"])
             .arg(&file),
-        Duration::from_secs(300),
+        FARM_DEADLINE,
         "caustic render",
     );
     ok(&o, "caustic render");
@@ -99,41 +103,66 @@ fn alive(pid: u32) -> bool {
     std::fs::read_to_string(format!("/proc/{pid}/stat")).is_ok_and(|s| !s.contains(") Z "))
 }
 
+/// A `caustic` (a shell script before the real binary) that holds the first run of the chunk of samples
+/// `held` in flight: it makes the folder `marker` (at most one run can) and waits as `sleep`, which the death
+/// of its worker kills (the farm's PR_SET_PDEATHSIG outlives exec). Every other run is the real binary.
+fn holding_caustic(d: &Path, held: &str, marker: &Path) -> String {
+    let fake = d.join("holding-caustic");
+    let body = format!(
+        "#!/bin/sh\ncase \"$*\" in *\"--samples {held} \"*) mkdir {} 2>/dev/null && exec sleep 3600;; esac\nexec {} \"$@\"\n",
+        marker.display(),
+        env!("CARGO_BIN_EXE_caustic")
+    );
+    std::fs::write(&fake, body).expect("write the holding caustic");
+    let _ = Command::new("chmod").arg("+x").arg(&fake).status();
+    fake.display().to_string()
+}
+
 #[test]
 fn ray_farm_survives_a_killed_worker_bit_identical() {
     let _one = RAY.lock().unwrap_or_else(|e| e.into_inner());
     let d = short_dir("kill");
-    let (spp, chunks) = (128, 5);
+    let (spp, chunks, chunk) = (128, 5, 1);
+    // The chunk's samples, as scripts/farm_common.py's chunk_range cuts them (25..51).
+    let held = format!("{}..{}", chunk * spp / chunks, (chunk + 1) * spp / chunks);
     let expected = single(&d, &fiveterm(), spp, "single.exr");
     let cluster = RayCluster::start(&d, 2);
     let pids = d.join("pids");
     std::fs::create_dir_all(&pids).expect("pid dir");
-    let child = farm(&d, spp, chunks, "farm.exr", &["--address", &cluster.address, "--pid-dir", "pids"], &fiveterm())
+    let marker = d.join("held");
+    let fake = holding_caustic(&d, &held, &marker);
+    let flags = ["--address", &cluster.address, "--pid-dir", "pids", "--caustic", &fake];
+    let mut child = farm(&d, spp, chunks, "farm.exr", &flags, &fiveterm())
         .current_dir(&d)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
         .expect("start the farm");
-    // Kill the worker process of the first chunk seen rendering, by its PID.
+    // Wait for the held run of the chunk (it waits until its worker dies, so it is in flight whatever the
+    // machine's speed), then kill that worker by its PID. The deadline only ends a farm that hangs.
     let start = Instant::now();
-    let killed = loop {
-        if let Some(&(chunk, worker, caustic)) = runs(&pids).iter().find(|r| alive(r.2)) {
-            let _ = Command::new("kill").args(["-KILL", &worker.to_string()]).status();
-            break Some((chunk, worker, caustic));
+    let (worker, caustic) = loop {
+        if let Some(&(_, worker, caustic)) = runs(&pids).iter().find(|r| r.0 == chunk && alive(r.2)) {
+            if marker.exists() {
+                break (worker, caustic);
+            }
         }
-        if start.elapsed() > Duration::from_secs(240) {
-            break None;
+        if child.try_wait().expect("poll the farm").is_some() {
+            let out = wait_within(child, FARM_DEADLINE, "scripts/farm");
+            panic!("the farm ended before chunk {chunk} was held:\n{}", String::from_utf8_lossy(&out.stderr));
         }
-        std::thread::sleep(Duration::from_millis(20));
+        assert!(start.elapsed() < FARM_DEADLINE, "chunk {chunk} was not started within {FARM_DEADLINE:?}");
+        std::thread::sleep(Duration::from_millis(50));
     };
-    let out = wait_within(child, Duration::from_secs(300), "scripts/farm");
+    let _ = Command::new("kill").args(["-KILL", &worker.to_string()]).status();
+    let out = wait_within(child, FARM_DEADLINE, "scripts/farm");
     ok(&out, "scripts/farm");
-    let (chunk, worker, caustic) = killed.expect("no chunk was seen rendering");
     let all = runs(&pids);
     assert!(
         all.iter().any(|r| r.0 == chunk && r.1 != worker),
         "chunk {chunk} was not run again after its worker {worker} was killed: {all:?}"
     );
+    assert_eq!(all.iter().filter(|r| r.0 != chunk).count(), chunks as usize - 1, "runs of the other chunks: {all:?}");
     assert!(!alive(caustic), "the killed worker's caustic ({caustic}) outlived it");
     let merged = std::fs::read(d.join("farm.exr")).expect("the farm's image");
     assert!(merged == expected, "the farm's image differs from the single render");
@@ -149,7 +178,7 @@ fn ray_farm_on_its_own_local_cluster_bit_identical_and_stopped() {
     let stats = d.join("farm.json").display().to_string();
     let out = output_within(
         &mut farm(&d, 24, 3, "farm.png", &["--workers", "2", "--stats-json", &stats], &path()),
-        Duration::from_secs(300),
+        FARM_DEADLINE,
         "scripts/farm",
     );
     let leaked = processes_mentioning(&d.display().to_string());
@@ -178,7 +207,7 @@ fn farm_refuses_bad_arguments_before_starting_ray() {
     for (flags, options, word) in cases {
         let mut c = script("farm");
         c.arg(shipped_scene("cornell.xml")).args(["--spp", "24", "-o"]).arg(d.join("x.exr")).args(flags);
-        let o = output_within(c.arg("--").args(options), Duration::from_secs(60), "scripts/farm");
+        let o = output_within(c.arg("--").args(options), FARM_DEADLINE, "scripts/farm");
         let stderr = String::from_utf8_lossy(&o.stderr);
         assert!(!o.status.success(), "{flags:?} -- {options:?} accepted");
         assert!(stderr.contains(word), "{flags:?} -- {options:?}: no \"{word}\" in {stderr}");
@@ -188,7 +217,7 @@ fn farm_refuses_bad_arguments_before_starting_ray() {
             .arg(d.join("missing.xml"))
             .args(["--spp", "4", "--chunks", "2", "--caustic", env!("CARGO_BIN_EXE_caustic"), "-o"])
             .arg(d.join("x.exr")),
-        Duration::from_secs(120),
+        FARM_DEADLINE,
         "scripts/farm",
     );
     assert!(!o.status.success(), "a missing scene accepted");
@@ -213,7 +242,7 @@ fn farm_task(parts: &Path, spp: u32, chunks: u32, var: Option<(&str, String)>) -
     if let Some((name, value)) = var {
         c.env(name, value);
     }
-    output_within(&mut c, Duration::from_secs(300), "scripts/farm-task")
+    output_within(&mut c, FARM_DEADLINE, "scripts/farm-task")
 }
 
 #[test]
@@ -260,7 +289,7 @@ fn ray_farm_names_a_failing_chunk_and_writes_no_image() {
     let fake = fake.display().to_string();
     // The last --caustic counts.
     let flags = ["--workers", "2", "--shared-fs", "--retries", "1", "--caustic", &fake];
-    let o = output_within(&mut farm(&d, 32, 4, "farm.exr", &flags, &path()), Duration::from_secs(300), "scripts/farm");
+    let o = output_within(&mut farm(&d, 32, 4, "farm.exr", &flags, &path()), FARM_DEADLINE, "scripts/farm");
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success(), "a failing chunk was not reported");
     assert!(stderr.contains("chunk 1 (samples 8..16) failed") && stderr.contains("disk full"), "{stderr}");

@@ -1,7 +1,6 @@
 //! Running `caustic` and the farm scripts (`scripts/farm`, `scripts/farm-task`) from tests: short fresh
 //! directories, commands with a deadline, and a local Ray cluster stopped (by its PID) when dropped.
 
-use std::net::TcpListener;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
 use std::time::{Duration, Instant};
@@ -59,11 +58,6 @@ pub fn output_within(cmd: &mut Command, limit: Duration, what: &str) -> Output {
     wait_within(child, limit, what)
 }
 
-/// A free TCP port on the loopback interface.
-fn free_port() -> u16 {
-    TcpListener::bind("127.0.0.1:0").and_then(|l| l.local_addr()).map(|a| a.port()).expect("a free port")
-}
-
 /// A local Ray cluster (`ray start --head --block` from `target/venv`), stopped by SIGTERM to that
 /// process, then SIGKILL, when dropped, even when the test fails.
 pub struct RayCluster {
@@ -72,40 +66,63 @@ pub struct RayCluster {
     pub address: String,
 }
 
+/// How long a cluster may take to serve: a deadline against a hung start, not a measure of speed (a head
+/// node starts in a few seconds on an idle machine, well under a minute on a loaded one).
+const CLUSTER_START: Duration = Duration::from_secs(600);
+
 impl RayCluster {
-    /// Starts a head node of `cpus` CPUs with its files under `dir`; waits (at most 120 s) until it serves.
+    /// Starts a head node of `cpus` CPUs with its files under `dir`; waits until it serves.
+    ///
+    /// Ray picks its ports (`--port 0`: the GCS binds a free port itself and publishes it, as every other
+    /// server of the node does by default), so no port is chosen here and given away before Ray binds it;
+    /// the address is read from the file `ray start` writes in its temp dir (`ray_current_cluster`).
     pub fn start(dir: &Path, cpus: u32) -> RayCluster {
         let venv = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/venv/bin");
         let ray = venv.join("ray");
         assert!(ray.exists(), "{}: missing; run scripts/install-deps --farm", ray.display());
-        let port = free_port();
+        let temp = dir.join("ray");
         let mut cmd = Command::new(&ray);
         cmd.args(["start", "--head", "--block", "--disable-usage-stats", "--include-dashboard=false"])
             .args(["--node-ip-address", "127.0.0.1", "--num-cpus", &cpus.to_string()])
-            .args(["--port", &port.to_string()])
-            .args(["--dashboard-agent-listen-port", &free_port().to_string()])
+            .args(["--port", "0", "--dashboard-agent-listen-port", "0"])
             .arg("--temp-dir")
-            .arg(dir.join("ray"))
+            .arg(&temp)
             .env_remove("RAY_ADDRESS")
             .stdout(Stdio::null())
             .stderr(std::fs::File::create(dir.join("ray-start.log")).expect("log file"));
         let child = cmd.spawn().expect("start ray");
-        let cluster = RayCluster { child, address: format!("127.0.0.1:{port}") };
+        let mut cluster = RayCluster { child, address: String::new() };
+        let log = || std::fs::read_to_string(dir.join("ray-start.log")).unwrap_or_default();
         let start = Instant::now();
         loop {
-            let status = Command::new(venv.join("python"))
-                .args(["-c", "import ray, sys; ray.init(address=sys.argv[1], logging_level='ERROR'); ray.shutdown()"])
-                .arg(&cluster.address)
-                .env_remove("RAY_ADDRESS")
-                .stdout(Stdio::null())
-                .stderr(Stdio::null())
-                .status()
-                .expect("python");
-            if status.success() {
-                return cluster;
+            if let Some(status) = cluster.child.try_wait().expect("poll ray start") {
+                panic!("ray start ended ({status}) before its cluster served:\n{}", log());
             }
-            let log = std::fs::read_to_string(dir.join("ray-start.log")).unwrap_or_default();
-            assert!(start.elapsed() < Duration::from_secs(120), "the Ray cluster did not start:\n{log}");
+            if cluster.address.is_empty() {
+                let written = std::fs::read_to_string(temp.join("ray_current_cluster")).unwrap_or_default();
+                cluster.address = written.trim().to_string();
+            }
+            if !cluster.address.is_empty() {
+                let status = Command::new(venv.join("python"))
+                    .args([
+                        "-c",
+                        "import ray, sys; ray.init(address=sys.argv[1], logging_level='ERROR'); ray.shutdown()",
+                    ])
+                    .arg(&cluster.address)
+                    .env_remove("RAY_ADDRESS")
+                    .stdout(Stdio::null())
+                    .stderr(Stdio::null())
+                    .status()
+                    .expect("python");
+                if status.success() {
+                    return cluster;
+                }
+            }
+            assert!(
+                start.elapsed() < CLUSTER_START,
+                "the Ray cluster did not serve within {CLUSTER_START:?}:\n{}",
+                log()
+            );
             std::thread::sleep(Duration::from_millis(500));
         }
     }
