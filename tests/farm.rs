@@ -152,6 +152,7 @@ fn overlapping_ranges_are_refused() {
     let flags = common(&["--integrator", "path"]);
     p.extend(parts(&d, "cornell.xml", &flags, 16, &["4..8"]));
     refused(&d, &p, Some(&p[2]), "overlap");
+    let _ = std::fs::remove_dir_all(&d);
 }
 
 #[test]
@@ -174,6 +175,7 @@ fn parts_of_other_scenes_or_seeds_are_refused() {
     p.truncate(1);
     p.push(other_n[0].clone());
     refused(&d, &p, Some(&other_n[0]), "other spp");
+    let _ = std::fs::remove_dir_all(&d);
 }
 
 #[test]
@@ -199,6 +201,7 @@ fn damaged_parts_are_refused() {
         assert!(stderr.contains(word), "{what}: expected \"{word}\" in: {stderr}");
     }
     refused(&d, &[p[0].clone(), d.join("missing.part")], Some(&d.join("missing.part")), "missing");
+    let _ = std::fs::remove_dir_all(&d);
 }
 
 fn flip(b: &[u8], i: usize) -> Vec<u8> {
@@ -230,6 +233,7 @@ fn gaps_need_partial_ok_and_are_noted() {
     };
     assert!(note("caustic_spp").is_some_and(|v| v.contains("10")), "no caustic_spp attribute");
     assert!(note("caustic_samples").is_some_and(|v| v.contains("6..16 of 16")), "no caustic_samples attribute");
+    let _ = std::fs::remove_dir_all(&d);
 }
 
 #[test]
@@ -248,6 +252,7 @@ fn bad_ranges_are_refused() {
     }
     let o = run(caustic().arg("render").arg(scene("cornell.xml")).args(common(&["--samples", "0..1"])));
     assert!(!o.status.success(), "--samples without --partial accepted");
+    let _ = std::fs::remove_dir_all(&d);
 }
 
 #[test]
@@ -267,7 +272,7 @@ fn files_lists_the_scene_and_the_files_it_reads() {
 #[test]
 fn version_1_parts_without_seconds_are_still_read() {
     use caustic::farm::Part;
-    let (_d, p) = two_parts("version1", &[]);
+    let (d, p) = two_parts("version1", &[]);
     let part = Part::read(&p[0]).expect("a part");
     assert!(part.seconds > 0.0, "a new part carries no seconds");
     let v2 = part.to_bytes();
@@ -286,4 +291,5 @@ fn version_1_parts_without_seconds_are_still_read() {
     let mut back = old.clone();
     back.seconds = part.seconds;
     assert!(back.to_bytes() == v2, "the version 1 part decodes to other sums");
+    let _ = std::fs::remove_dir_all(&d);
 }
