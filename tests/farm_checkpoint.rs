@@ -24,19 +24,29 @@ fn dir(test: &str) -> PathBuf {
 }
 
 /// Samples per pixel of the render.
-const SPP: u32 = 1024;
+const SPP: u32 = 512;
 
 /// A deadline against a hung render, not a measure of speed.
 const DEADLINE: Duration = Duration::from_secs(600);
+
+/// Embree where this build has it, the octree otherwise.
+fn backend() -> &'static str {
+    if cfg!(embree) {
+        "embree"
+    } else {
+        "octree"
+    }
+}
 
 /// The render: SPP samples in chunks of 16, each chunk ending with a checkpoint (`--checkpoint-every 0`).
 /// The interrupted runs render on one thread (the image and the checkpoint do not depend on the thread
 /// count), the others on two.
 fn flags(integrator: &str) -> Vec<String> {
-    let mut v: Vec<String> = ["-D", "res_x=32", "-D", "res_y=24", "--quiet", "--integrator", integrator]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    let mut v: Vec<String> =
+        ["-D", "res_x=32", "-D", "res_y=24", "--quiet", "--integrator", integrator, "--backend", backend()]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
     v.extend(["--spp".to_string(), SPP.to_string()]);
     if integrator == "fiveterm" {
         v.extend(["--photons", "5000"].map(String::from));
@@ -53,9 +63,10 @@ fn held(path: &Path) -> Option<Range<u32>> {
 /// `signal`, and checks that the render stopped early: non-zero, the resume hint naming the checkpoint, no
 /// image, and a checkpoint of samples `0..k`, `before.end < k < SPP`. Returns `0..k`.
 ///
-/// The render cannot end before the signal arrives: when the checkpoint appears, 60 or more chunks are left
-/// (about 4 s on one thread of this 2-core machine under load), each of which costs the render more than
-/// noticing the file and sending the signal (a 10 ms poll, a read, a `kill`) costs the test.
+/// The render cannot end before the signal arrives: when the checkpoint appears, 30 or more chunks are left
+/// (about 2 s on one thread of this 2-core machine under load), each of which costs the render more than
+/// noticing the file and sending the signal (a 10 ms poll, a read, a `kill`) costs the test; the signal
+/// has been seen to land within the next chunk.
 fn interrupt(d: &Path, flags: &[String], extra: &[&str], signal: &str, before: Range<u32>) -> Range<u32> {
     let ckpt = d.join("render.ckpt");
     let mut child = caustic()

@@ -21,7 +21,7 @@ static RAY: Mutex<()> = Mutex::new(());
 const FARM_DEADLINE: Duration = Duration::from_secs(900);
 
 fn backend() -> &'static str {
-    if cfg!(feature = "embree") {
+    if cfg!(embree) {
         "embree"
     } else {
         "octree"
