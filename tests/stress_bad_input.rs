@@ -149,15 +149,21 @@ fn huge_spp_on_the_command_line_is_bounded_by_time() {
 }
 
 /// The valid rays below that reach the Cornell box (walls at +-1, open at z = 1, the light at y = 0.99 in
-/// |x|, |z| <= 0.25) at a t an f32 holds, as (ray kind, x, shape, t): from the centre along (0, MAX, 1)
-/// to the light (shape 5) at t = 0.99 / MAX; along (x, x, 0) to the edge of the ceiling (shape 1) with the
-/// green wall at t = 1 / x; from (x, x, x) along (x, x, x) to the ceiling's corner at t = (1 - x) / x. The
-/// others miss: kind 0 and kind 1 with x <= MIN_POSITIVE leave through the open front far from its rim, the
-/// x = MAX origins lie 3e38 away and move away, and x = 1e-45 would need t = 1 / x = 7e44 > f32::MAX;
-/// t_max = 1e-45 is shorter than every hit.
-fn expected_hits() -> Vec<(usize, f32, u32, f32)> {
+/// |x|, |z| <= 0.25) at a t an f32 holds, as (ray kind, x, shapes it may hit, t): from the centre along
+/// (0, MAX, 1) to the light (shape 5) at t = 0.99 / MAX; along (x, x, 0) to the edge of the ceiling (shape 1)
+/// and the green wall (shape 4) at t = 1 / x; from (x, x, x) along (x, x, x) to their corner at
+/// t = (1 - x) / x. The others miss: kind 0 and kind 1 with x <= MIN_POSITIVE leave through the open front
+/// far from its rim, the x = MAX origins lie 3e38 away and move away, and x = 1e-45 would need
+/// t = 1 / x = 7e44 > f32::MAX; t_max = 1e-45 is shorter than every hit.
+fn expected_hits() -> Vec<(usize, f32, &'static [u32], f32)> {
     let (max, min) = (f32::MAX, f32::MIN_POSITIVE);
-    vec![(1, max, 5, 0.99 / max), (3, max, 1, 1.0 / max), (3, min, 1, 1.0 / min), (2, min, 1, (1.0 - min) / min)]
+    let edge: &[u32] = &[1, 4];
+    vec![
+        (1, max, &[5], 0.99 / max),
+        (3, max, edge, 1.0 / max),
+        (3, min, edge, 1.0 / min),
+        (2, min, edge, (1.0 - min) / min),
+    ]
 }
 
 #[test]
@@ -186,7 +192,7 @@ fn rays_with_nan_or_infinite_components_never_crash_a_backend() {
                     assert_eq!(h.is_some(), occ, "{backend}: {ray:?} t_max {t_max}: intersect and occluded disagree");
                     if let Some(h) = h {
                         let known = expected.iter().find(|e| e.0 == kind && e.1 == x);
-                        let right = known.is_some_and(|e| e.2 == h.shape && (h.t - e.3).abs() <= 1e-5 * e.3);
+                        let right = known.is_some_and(|e| e.2.contains(&h.shape) && (h.t - e.3).abs() <= 1e-5 * e.3);
                         assert!(right, "{backend}: {ray:?} t_max {t_max}: a hit that is not there: {h:?}");
                         hits.push((kind, x.to_bits(), t_max.to_bits()));
                     }
