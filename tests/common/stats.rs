@@ -98,7 +98,7 @@ pub struct Batches {
 impl Batches {
     /// Renders `count` batches of `spp` samples (a multiple of the photon pass) of `desc` with `seed`.
     pub fn render(desc: &SceneDesc, backend: Backend, count: u32, spp: u32, seed: u64) -> Self {
-        assert!(count >= 1 && spp % PASS_SAMPLES == 0, "batches of whole photon passes");
+        assert!(count >= 1 && spp.is_multiple_of(PASS_SAMPLES), "batches of whole photon passes");
         let threads = rayon::current_num_threads();
         let films = (0..count).map(|k| super::render_range(desc, backend, k * spp, spp, seed, threads)).collect();
         Self { films }
@@ -125,11 +125,15 @@ pub enum PixelNoise {
     /// variance is then the sum of the pixels' over the pixel count squared: with a box filter and
     /// per-pixel random streams, pixels are independent too.
     Samples,
-    /// The spread of the pixel's batch means (Welch's t): honest with photon maps too.
+    /// The spread of the pixel's batch means (Welch's t): honest with photon maps too, as long as each batch
+    /// holds enough of a pixel's events for its mean to be near normal (a light's sliver that a pixel sees in
+    /// one sample of 500 is not: against a far more converged reference a 256-sample render without a hit is
+    /// rejected, so the caustic checks test regions, where such pixels weigh little).
     Batches,
 }
 
-/// Two renders compared: per pixel and channel, and the image mean per channel, all at one Sidak level.
+/// Two renders compared: per pixel and channel, the image mean per channel and optionally the scale test,
+/// half the family's rate to the pixels and half to the rest.
 #[derive(Debug)]
 pub struct Comparison {
     /// Smallest two-sided p-value of the per-pixel tests.
