@@ -49,6 +49,7 @@ fn traced_photons_give_the_analytic_irradiance() {
     let frac = 4.0 * (a * a / (a * a + h * h)).asin() / (4.0 * PI);
     let sd = (N as f64 * frac * (1.0 - frac)).sqrt();
     println!("stored {} of {} emitted (expected {:.0} +- {sd:.0})", pass.stored, pass.emitted, frac * N as f64);
+    // Every comparison here is at 4 sigma (two-sided 6.3e-5): over the 10 of this test, 6.3e-4.
     assert!((pass.stored as f64 - frac * N as f64).abs() < 4.0 * sd);
     let flux = 4.0 * PI * I.x as f64 / N as f64;
     let params = EstimateParams::fixed(R as f32, PhotonFilter::Box);

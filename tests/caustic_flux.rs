@@ -65,6 +65,8 @@ fn several_lights_emit_their_total_power() {
     let err = (pass.emitted_flux.as_dvec3() - power).abs();
     println!("emitted flux {} vs power {power}, sigma {sigma}", pass.emitted_flux);
     assert!(sigma.max_element() > 0.0);
+    // 4 sigma, two-sided 6.3e-5 per channel; with the 9 channels of the aiming check below, 7.6e-4 for the
+    // file's 12 Gaussian comparisons (fixed seeds: the rate is of the streams, not of a lucky seed).
     assert!(err.cmple(4.0 * sigma + 1e-6 * power).all(), "error {err} sigma {sigma}");
 }
 
