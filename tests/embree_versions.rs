@@ -102,10 +102,12 @@ fn paired(a: &Path, b: &Path) -> Paired {
         for i in 0..a[c].len() {
             let (x, y) = (a[c][i] as f64, b[c][i] as f64);
             let over = (x - y).abs() / allowed(x, y, a[&var][i] as f64, b[&var][i] as f64).max(f64::MIN_POSITIVE);
+            // A NaN in either image counts as rejected.
+            let over = if over.is_nan() { f64::INFINITY } else { over };
             p.channels += 1;
             p.differing += usize::from(x != y);
-            p.rejected += usize::from(!(over <= 1.0));
-            p.worst = p.worst.max(if over.is_nan() { f64::INFINITY } else { over });
+            p.rejected += usize::from(over > 1.0);
+            p.worst = p.worst.max(over);
         }
     }
     p
