@@ -116,7 +116,8 @@ fn glossy_highlight(width: u32, height: u32) -> SceneDesc {
 /// Seeds of every partition check: each renders a quarter of the samples the one seed rendered before.
 const SEEDS: [u64; 4] = [1, 2, 3, 4];
 
-/// Samples per seed and render.
+/// Samples per seed and render; the checks with the 2% mutant take twice as many (so that its combined
+/// scale Z-score, about 5 sigma at these samples for the glossy box, clears the level with room).
 const SPP: u32 = 256;
 
 /// False-rejection rate of one partition check over all its seeds (per pixel channel and the image mean
@@ -146,7 +147,7 @@ fn rejected(verdict: &SeedFamily) -> bool {
 
 /// The five terms of `five` against the path tracer, and the same with its lights 2% too bright, which the
 /// same check must reject where `has_power` (the glossy highlight's noise is a few BSDF-sampled paths to
-/// the light: at these samples its combined scale Z-score for 2% is about 3, below the level's 4.1).
+/// the light: at these samples its combined scale Z-score for 2% is about 2, below the level's 4.1).
 fn five_term_sum_matches_path_tracer(five: SceneDesc, spp: u32, has_power: bool) {
     let mut five = five;
     five.integrator = IntegratorDesc::FiveTerm(FiveTermDesc::default());
@@ -166,18 +167,18 @@ fn five_term_sum_matches_path_tracer(five: SceneDesc, spp: u32, has_power: bool)
 
 #[test]
 fn five_term_sum_matches_path_tracer_lambertian() {
-    five_term_sum_matches_path_tracer(cornell_box(20, 20, 0), SPP, true);
+    five_term_sum_matches_path_tracer(cornell_box(20, 20, 0), 2 * SPP, true);
 }
 
 #[test]
 fn five_term_sum_matches_path_tracer_glossy() {
-    five_term_sum_matches_path_tracer(glossy_box(20, 20), SPP, true);
+    five_term_sum_matches_path_tracer(glossy_box(20, 20), 2 * SPP, true);
     five_term_sum_matches_path_tracer(glossy_highlight(16, 16), SPP, false);
 }
 
 #[test]
 fn five_term_sum_matches_path_tracer_textured() {
-    five_term_sum_matches_path_tracer(textured_box(20, 20), SPP, true);
+    five_term_sum_matches_path_tracer(textured_box(20, 20), 2 * SPP, true);
 }
 
 /// With a fixed number of bounces (where the glossy vertices' BSDF samples are drawn even though the level

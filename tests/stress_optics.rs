@@ -174,8 +174,8 @@ fn index_matched_glass_renders_as_if_absent() {
         .map(|(i, backend)| {
             let seed = 10 * i as u64;
             (
-                render_checked(&base, backend, 512, seed + 1, true).0,
-                render_checked(&with, backend, 512, seed + 2, true).0,
+                render_checked(&base, backend, 1024, seed + 1, true).0,
+                render_checked(&with, backend, 1024, seed + 2, true).0,
             )
         })
         .collect();
@@ -187,7 +187,8 @@ fn index_matched_glass_renders_as_if_absent() {
     // The check has power: the scene with the sphere and its light 2% too bright is rejected.
     let mut bright = with.clone();
     bright.shapes[5].emitter.as_mut().expect("light").radiance *= 1.02;
-    let v = index_matched_verdict(&renders, 0, &render_checked(&bright, backends()[0], 512, 3, true).0);
+    // (At 1024 and 2048 samples: its scale Z-score is then about 7, the level's 4.6.)
+    let v = index_matched_verdict(&renders, 0, &render_checked(&bright, backends()[0], 2048, 3, true).0);
     println!("light 2% too bright: {v:?}");
     assert!(v.rejects(), "a light 2% too bright passes: {v:?}");
 }

@@ -11,9 +11,9 @@ use common::stats::{compare_renders, scale_weights, sidak, traces_no_photons, Ba
 use common::stress::scale;
 
 const RES: u32 = 24;
-const SPP: u32 = 64;
+const SPP: u32 = 128;
 /// The reference has four times the samples of a scaled render, so that its noise adds a quarter.
-const REFERENCE_SPP: u32 = 256;
+const REFERENCE_SPP: u32 = 512;
 const SCALES: [f32; 4] = [1e-4, 1.0, 1e3, 1e5];
 
 /// False-rejection rate of the whole sweep (every backend and scale: per pixel channel, the image mean per
