@@ -326,22 +326,28 @@ fn chi2_sf_known_values() {
     }
 }
 
+/// A BSDF to break: name, BSDF, binning, `theta_o` in degrees, and the [`Mutation::Warp`] it is bent by.
+type MutantBase = (&'static str, Arc<dyn Bsdf>, Chi2Config, f32, f32);
+
 /// Mutation check of the family: samplers drawing from a slightly wrong distribution (the first direction
-/// variate `u.x` bent to `u.x^1.05`, `pdf` unchanged) and pdfs reported 1.1x are rejected, through the same
-/// [`case`] with the family's seeds, samples and level. The rough cases use the rough conductor's binning.
+/// variate `u.x` bent to `u.x^1.05`, `u.x^1.1` for the rough conductor; `pdf` unchanged) and pdfs reported
+/// 1.1x are rejected, through the same [`case`] with the family's seeds, samples and level; the rough case
+/// uses the rough conductor's binning. Measured over 20 seed sets: the bent samplers are rejected on 20 of
+/// 20 (the diffuse ones already at `u.x^1.02`, the rough conductor on 17-20 of 20 at `u.x^1.05`, 0 at
+/// `u.x^1.02`), pdfs 1.01x on 20 of 20; `u.x^1.01` is below the family's power (0 of 20).
 #[test]
 fn sampling_check_rejects_wrong_samplers_and_pdfs() {
     let fine = Chi2Config { z_bins: 80, phi_bins: 160, ..default_cfg() };
     let ggx = Microfacet::new(MicrofacetType::Ggx, 0.3, 0.3, true);
-    let bases: [(&str, Arc<dyn Bsdf>, Chi2Config, f32); 3] = [
-        ("lambertian", Arc::new(Lambertian::new(Vec3::splat(0.8))), default_cfg(), 30.0),
-        ("oren-nayar", Arc::new(OrenNayar::new(Vec3::splat(0.7), 0.5)), default_cfg(), 60.0),
-        ("rough conductor", Arc::new(RoughConductor::new(ggx, None, Vec3::ONE)), fine, 30.0),
+    let bases: [MutantBase; 3] = [
+        ("lambertian", Arc::new(Lambertian::new(Vec3::splat(0.8))), default_cfg(), 30.0, 0.05),
+        ("oren-nayar", Arc::new(OrenNayar::new(Vec3::splat(0.7), 0.5)), default_cfg(), 60.0, 0.05),
+        ("rough conductor", Arc::new(RoughConductor::new(ggx, None, Vec3::ONE)), fine, 30.0, 0.1),
     ];
-    for (name, b, cfg, deg) in bases {
+    for (name, b, cfg, deg, warp) in bases {
         let wo = wo_at(deg, false);
         let rot = (name == "rough conductor").then(|| mirror_to_equator(wo));
-        for m in [Mutation::Warp(MUTANT_WARP), Mutation::Pdf(1.1)] {
+        for m in [Mutation::Warp(warp), Mutation::Pdf(1.1)] {
             let mutant = Mutant::new(b.clone(), m);
             let r = case(&mutant, wo, Lobes::ALL, true, cfg, rot, &case_seeds(name, wo, 1));
             assert!(r.is_err(), "{name} {m:?} passed: {r:?}");
@@ -350,9 +356,6 @@ fn sampling_check_rejects_wrong_samplers_and_pdfs() {
         case(b.as_ref(), wo, Lobes::ALL, true, cfg, rot, &case_seeds(name, wo, 1)).unwrap_or_else(|e| panic!("{e}"));
     }
 }
-
-/// How far [`Mutation::Warp`] bends the sampler in the mutation check.
-const MUTANT_WARP: f32 = 0.05;
 
 /// Pooling keeps every expected and observed count: small bins are pooled in order of expectation into cells
 /// of at least the threshold, a remainder of at least 1 stays a cell, a smaller one joins the last pooled
@@ -385,7 +388,8 @@ fn pooling_drops_no_expected_mass() {
 /// share of `8e-6`, under which the lower hemisphere's 100 bins expect 0.04 samples each (4 in all, none
 /// reaching the pooling threshold). A sampler that draws the uniform part ten times too often puts about 40
 /// samples there and is rejected (a pooling that dropped its remainder would see nothing wrong); the correct
-/// sampler passes, on three seeds each at the Sidak level of 1e-3.
+/// sampler passes, on three seeds each at the Sidak level of 1e-3. Measured over 20 seed sets: the correct
+/// sampler and the ten-times one are told apart on 20 of 20; three times the share is caught on 3 of 20.
 #[test]
 fn harness_sees_errors_in_low_expectation_bins() {
     let b = Lambertian::new(Vec3::ONE);

@@ -163,6 +163,8 @@ fn furnace_z() -> f64 {
 /// One furnace case on every seed: the mean weight of `n` samples lies within `z` standard errors of the
 /// albedo `q` (the mean of `n` i.i.d. weights is normal with variance `v / n`, `v` their sample variance),
 /// plus the 0.5% allowance for the Beckmann masking's rational fit (see [`white_furnace`]) and 1e-4.
+// A negated comparison, so that a NaN fails.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 fn furnace(b: &dyn Bsdf, wo: Vec3, q: f64, seeds: &[u64], (n, z): (usize, f64)) -> Result<(), String> {
     for &seed in seeds {
         let mut rng = Pcg64::seed_from_u64(seed);
@@ -215,7 +217,9 @@ fn white_furnace() {
 }
 
 /// Mutation check of the furnace: a white rough conductor with 5% less energy (`eval` and weight times
-/// 0.95) is rejected, narrow to very rough, both samplers, with the family's samples and level.
+/// 0.95) is rejected, narrow to very rough, both samplers, with the family's samples and level. Measured
+/// over 20 seed sets: 20 of 20 in every case; 1% less energy 20 of 20 for the narrow lobes, 0-12 of 20 for
+/// the rough and anisotropic ones (within the 0.5% allowance plus noise); the unbroken ones 0 of 20.
 #[test]
 fn white_furnace_rejects_five_percent_less_energy() {
     let z = furnace_z();

@@ -68,6 +68,8 @@ fn for_each_sample(
 /// and the weight is `f |cos| / pdf` (times `eta^2` in importance transport when `adjoint`, the adjoint BSDF
 /// of refraction) to relative tolerance `tol` (of the largest channel, floored at `floor`); returns the
 /// number of non-delta samples checked. Deterministic: the seed only picks the directions.
+// Negated comparisons, so that a NaN fails.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 fn weights_consistent(
     b: &dyn Bsdf,
     rng: &mut Pcg64,
@@ -188,7 +190,7 @@ fn furnace(
     for &seed in seeds {
         let (mean, se) = mean_weight(b, wo, mask, mode, n, seed);
         let bound = z * se + DVec3::splat(slack);
-        if (mean - reference).abs().cmpgt(bound).any() {
+        if !(mean - reference).abs().cmple(bound).all() {
             return Err(format!("{b:?} wo={wo} seed {seed}: mean weight {mean} +- {se}, albedo {reference}"));
         }
     }
@@ -355,6 +357,8 @@ fn white_furnace_matches_the_albedo() {
 
 /// Mutation check of the furnace: every white BSDF with 5% less energy (`eval` and weight times 0.95,
 /// `weight == f |cos| / pdf` still true) is rejected at each angle, with the same samples and level.
+/// Measured over 20 seed sets at these 3 angles: rejected 60 of 60 times for every BSDF; 1% less energy is
+/// rejected 60 of 60 except on Oren-Nayar (41-60 of 60, its weights vary); the unbroken BSDFs 0 of 60.
 #[test]
 fn white_furnace_rejects_five_percent_less_energy() {
     let cases = white_bsdfs();

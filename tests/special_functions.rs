@@ -3,6 +3,8 @@
 //! The tables are mpmath's `erfc`/`erf` at 40 significant digits, rounded to 17 (Python's `math.erfc` agrees to
 //! the last digit or two); the sweep compares against an independent double-precision evaluation: the Maclaurin
 //! series of `erf` (Abramowitz and Stegun 7.1.5) below 2, the continued fraction of `erfc` (A&S 7.1.14) above.
+// The tables keep mpmath's 17 significant digits as printed, more than an f64 holds.
+#![allow(clippy::excessive_precision)]
 
 use caustic::special::{erf, erfc};
 use std::f64::consts::PI;
