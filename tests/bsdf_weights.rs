@@ -333,8 +333,9 @@ fn furnace_wo(name: &str, deg: f32) -> Vec3 {
 
 /// The white furnace, bounded on both sides: every BSDF's mean weight equals its directional albedo, the
 /// closed-form albedo of its Dirac lobes plus the quadrature of `f cos` over the rest, within noise; where the
-/// BSDF conserves energy exactly that albedo is 1. Per test, the level that keeps the family at
-/// [`FAMILY_ALPHA`] over 15 BSDFs x 6 angles x 3 seeds x 3 channels (z = 4.8).
+/// BSDF conserves energy exactly that albedo is 1, and Oren-Nayar's at normal view is its closed form. Per
+/// test, the level that keeps the family at [`FAMILY_ALPHA`] over 14 BSDFs x 6 angles x 3 seeds x 3 channels
+/// (z = 4.8).
 #[test]
 fn white_furnace_matches_the_albedo() {
     let cases = white_bsdfs();
@@ -348,11 +349,24 @@ fn white_furnace_matches_the_albedo() {
             if conserving {
                 assert!((albedo - DVec3::ONE).abs().max_element() < err, "{name} at {deg}: albedo {albedo}");
             }
+            if let (Some(alpha), 0.0) = (name.strip_prefix("oren-nayar "), deg) {
+                let on = oren_nayar_normal_albedo(alpha.parse().expect("alpha"));
+                assert!((albedo.x - on).abs() < err, "{name}: albedo {albedo} at normal view, closed form {on}");
+            }
             let s = seeds(1000 * k as u64 + i as u64, SEEDS);
             furnace(b.as_ref(), wo, Lobes::ALL, mode, albedo, err, &s, (FURNACE_N, z))
                 .unwrap_or_else(|e| panic!("{name} at {deg}: {e}"));
         }
     }
+}
+
+/// The albedo of a white Oren-Nayar at normal view in closed form: there `f = (C1 + C4) / pi` for every `wi`
+/// (Oren and Nayar 1994, equations 27-30 with `rho = 1`; see [`oren_nayar_at_normal_view_matches_the_paper`]),
+/// `C1 = 1 - s / 2 (s + 0.33)`, `C4 = 0.17 s / (s + 0.13)`, `s = sigma^2 = alpha^2 / 2`.
+fn oren_nayar_normal_albedo(alpha: f64) -> f64 {
+    let s = alpha * alpha / 2.0;
+    let ratio = |c: f64| if s.is_infinite() { 1.0 } else { s / (s + c) };
+    1.0 - 0.5 * ratio(0.33) + 0.17 * ratio(0.13)
 }
 
 /// Mutation check of the furnace: every white BSDF with 5% less energy (`eval` and weight times 0.95,

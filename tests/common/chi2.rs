@@ -125,8 +125,8 @@ pub fn histogram(
 
 /// The cells Pearson's statistic is taken over, as `(observed, expected)` pairs: bins expecting at least
 /// [`POOL_THRESHOLD`] stay cells of their own; the others are visited in order of increasing expectation and
-/// gathered into cells expecting at least the threshold (Mitsuba 3's `math::chi2`, which visits them sorted,
-/// as its Python harness does). What is left over once the small bins run out is kept as a cell of its own
+/// gathered into cells expecting at least the threshold (Mitsuba 3's `math::chi2`, which its Python harness
+/// feeds the bins sorted by expectation). What is left over once the small bins run out is kept as a cell of its own
 /// when it expects at least 1 (Cochran's rule, 1954: no cell below 1 and few below 5) and merged into the
 /// last pooled cell otherwise, or into the smallest regular bin when there is none: no expected mass is
 /// dropped. A bin expecting nothing must observe nothing.
