@@ -116,8 +116,9 @@ fn glossy_highlight(width: u32, height: u32) -> SceneDesc {
 /// Seeds of every partition check: each renders a quarter of the samples the one seed rendered before.
 const SEEDS: [u64; 4] = [1, 2, 3, 4];
 
-/// Samples per seed and render; the checks with the 2% mutant take twice as many (so that its combined
-/// scale Z-score, about 5 sigma at these samples for the glossy box, clears the level with room).
+/// Samples per seed and render. The 2% mutant's combined scale Z-score at these samples is about 12 for the
+/// Lambertian box, 7 for the textured one and 5 for the glossy one, which takes twice as many (about 7 then)
+/// to clear the level's 4.1 with room.
 const SPP: u32 = 256;
 
 /// False-rejection rate of one partition check over all its seeds (per pixel channel and the image mean
@@ -167,7 +168,7 @@ fn five_term_sum_matches_path_tracer(five: SceneDesc, spp: u32, has_power: bool)
 
 #[test]
 fn five_term_sum_matches_path_tracer_lambertian() {
-    five_term_sum_matches_path_tracer(cornell_box(20, 20, 0), 2 * SPP, true);
+    five_term_sum_matches_path_tracer(cornell_box(20, 20, 0), SPP, true);
 }
 
 #[test]
@@ -178,7 +179,7 @@ fn five_term_sum_matches_path_tracer_glossy() {
 
 #[test]
 fn five_term_sum_matches_path_tracer_textured() {
-    five_term_sum_matches_path_tracer(textured_box(20, 20), 2 * SPP, true);
+    five_term_sum_matches_path_tracer(textured_box(20, 20), SPP, true);
 }
 
 /// With a fixed number of bounces (where the glossy vertices' BSDF samples are drawn even though the level
