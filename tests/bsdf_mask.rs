@@ -12,6 +12,11 @@ use std::sync::Arc;
 
 const PATH: &str = "<integrator type=\"path\"><integer name=\"max_depth\" value=\"-1\"/></integrator>";
 
+/// The Z-tests' false-rejection rate per comparison (Sidak over the channels in `z_test`): a correct BSDF fails a
+/// run with probability 3e-4 over the three transparent cases, whatever seeds a change of the random streams
+/// hands them.
+const ALPHA: f64 = 1e-4;
+
 /// A square between the camera and the room, facing the camera, with `bsdf`.
 fn pane(bsdf: &str) -> String {
     format!(
@@ -31,7 +36,7 @@ fn transparent_surfaces_render_as_if_absent() {
     ] {
         let desc = room_scene(&pane(&bsdf), PATH, "mask_pane.xml");
         let img = render_desc(&desc, caustic::accel::Backend::Octree, 256, 2);
-        let z = z_test(&img, &reference, 0.01);
+        let z = z_test(&img, &reference, ALPHA);
         println!("{name}: {} channels, min p = {:.3e}, rejected {}", z.tests, z.min_p, z.rejected);
         assert_eq!(z.rejected, 0, "{name}: {z:?}");
     }
@@ -39,7 +44,7 @@ fn transparent_surfaces_render_as_if_absent() {
     for opacity in ["0.5", "1"] {
         let bsdf = format!("<bsdf type=\"mask\"><float name=\"opacity\" value=\"{opacity}\"/>{diffuse}</bsdf>");
         let img = render_desc(&room_scene(&pane(&bsdf), PATH, "mask_pane.xml"), caustic::accel::Backend::Octree, 64, 2);
-        assert!(z_test(&img, &reference, 0.01).rejected > 0, "opacity {opacity} looks like no pane");
+        assert!(z_test(&img, &reference, ALPHA).rejected > 0, "opacity {opacity} looks like no pane");
     }
 }
 

@@ -70,6 +70,10 @@ fn scene(instanced: bool, places: usize, integrator: &str) -> SceneDesc {
 
 const PATH: &str = "<integrator type=\"path\"><integer name=\"max_depth\" value=\"6\"/></integrator>";
 
+/// The path-traced Z-test's false-rejection rate per backend (Sidak over the channels in `z_test`), so a change
+/// that only reshuffles the random streams trips the test with probability 3e-4 on three backends.
+const ALPHA: f64 = 1e-4;
+
 #[test]
 fn path_traced_instances_render_as_their_flattened_twin() {
     let (inst, flat) = (scene(true, 3, PATH), scene(false, 3, PATH));
@@ -78,13 +82,13 @@ fn path_traced_instances_render_as_their_flattened_twin() {
     for backend in common::backends() {
         let a = render_desc(&inst, backend, 256, 1);
         let b = render_desc(&flat, backend, 256, 2);
-        let z = z_test(&a, &b, 0.01);
+        let z = z_test(&a, &b, ALPHA);
         println!("{backend}: {} channels, min p = {:.3e}, rejected {}", z.tests, z.min_p, z.rejected);
         assert_eq!(z.rejected, 0, "{backend}: {z:?}");
         if backend == Backend::Octree {
             // The test has power: the scene without its third placements is told apart.
             let c = render_desc(&missing, backend, 256, 3);
-            assert!(z_test(&c, &b, 0.01).rejected > 0, "the Z-test cannot tell a missing instance apart");
+            assert!(z_test(&c, &b, ALPHA).rejected > 0, "the Z-test cannot tell a missing instance apart");
         }
     }
 }
