@@ -122,6 +122,9 @@ fn missing_scene_file_writes_nothing() {
     assert!(err.contains("/nonexistent/scene.xml:1:1: cannot read scene file"), "{err}");
 }
 
+/// The build's own backend: the binary's default, Embree, is absent from a build without it.
+const BACKEND: &str = if cfg!(embree) { "embree" } else { "octree" };
+
 #[test]
 fn huge_spp_on_the_command_line_is_bounded_by_time() {
     let d = dir().join("huge_spp_time");
@@ -132,7 +135,7 @@ fn huge_spp_on_the_command_line_is_bounded_by_time() {
     let o = Command::new(env!("CARGO_BIN_EXE_caustic"))
         .arg("render")
         .arg(&file)
-        .args(["--quiet", "--spp", "4294967295", "--time", "0.3", "-o"])
+        .args(["--quiet", "--spp", "4294967295", "--time", "0.3", "--backend", BACKEND, "-o"])
         .arg(&out)
         .output()
         .expect("run caustic");
