@@ -2,6 +2,9 @@
 //! quality was built, and the hidden `--no-skip LIST` forces the work and leaves the image file
 //! byte-identical.
 
+mod common;
+use common::cli_backend;
+
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -79,7 +82,7 @@ fn the_summary_lists_what_was_skipped() {
 
 #[test]
 fn no_skip_forces_the_work_and_keeps_the_image() {
-    let backend = if cfg!(embree) { "embree" } else { "octree" };
+    let backend = cli_backend();
     let cases = [
         ("cornell_cubes.xml", "photons", "photons_emitted"),
         ("cornell_cubes.xml", "light-pick", ""),

@@ -1,6 +1,9 @@
 //! `caustic render --samples A..B --partial` and `caustic merge`: the parts of a render merge into exactly
 //! the file `caustic render` writes, and parts that do not make one render are refused.
 
+mod common;
+use common::cli_backend;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -20,18 +23,12 @@ fn dir(test: &str) -> PathBuf {
     d
 }
 
-fn backend() -> &'static str {
-    if cfg!(embree) {
-        "embree"
-    } else {
-        "octree"
-    }
-}
-
 /// The flags every render of a test shares: a small Cornell box with few photons per pass.
 fn common(extra: &[&str]) -> Vec<String> {
-    let mut v: Vec<String> =
-        ["-D", "res_x=24", "-D", "res_y=16", "--quiet", "--backend", backend()].iter().map(|s| s.to_string()).collect();
+    let mut v: Vec<String> = ["-D", "res_x=24", "-D", "res_y=16", "--quiet", "--backend", cli_backend()]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
     v.extend(extra.iter().map(|s| s.to_string()));
     v
 }

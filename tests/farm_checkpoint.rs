@@ -2,6 +2,9 @@
 //! holding the samples done so far, says how to resume, and the resumed render equals the uninterrupted one
 //! byte for byte.
 
+mod common;
+use common::cli_backend;
+
 use caustic::farm::Part;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
@@ -29,21 +32,12 @@ const SPP: u32 = 512;
 /// A deadline against a hung render, not a measure of speed.
 const DEADLINE: Duration = Duration::from_secs(600);
 
-/// Embree where this build has it, the octree otherwise.
-fn backend() -> &'static str {
-    if cfg!(embree) {
-        "embree"
-    } else {
-        "octree"
-    }
-}
-
 /// The render: SPP samples in chunks of 16, each chunk ending with a checkpoint (`--checkpoint-every 0`).
 /// The interrupted runs render on one thread (the image and the checkpoint do not depend on the thread
 /// count), the others on two.
 fn flags(integrator: &str) -> Vec<String> {
     let mut v: Vec<String> =
-        ["-D", "res_x=32", "-D", "res_y=24", "--quiet", "--integrator", integrator, "--backend", backend()]
+        ["-D", "res_x=32", "-D", "res_y=24", "--quiet", "--integrator", integrator, "--backend", cli_backend()]
             .iter()
             .map(|s| s.to_string())
             .collect();

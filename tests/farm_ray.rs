@@ -5,6 +5,7 @@
 
 mod common;
 
+use common::cli_backend;
 use common::farm::{
     caustic, output_within, processes_mentioning, script, shipped_scene, short_dir, wait_within, RayCluster,
 };
@@ -20,24 +21,16 @@ static RAY: Mutex<()> = Mutex::new(());
 /// (each finishes in well under a minute on an idle machine, a few minutes on a loaded one).
 const FARM_DEADLINE: Duration = Duration::from_secs(900);
 
-fn backend() -> &'static str {
-    if cfg!(embree) {
-        "embree"
-    } else {
-        "octree"
-    }
-}
-
 /// The options of every render here (the farm's `-- ...`): a small five-term Cornell box whose chunk
 /// boundaries cut photon passes.
 fn fiveterm() -> Vec<String> {
-    ["-D", "res_x=64", "-D", "res_y=48", "--integrator", "fiveterm", "--photons", "20000", "--backend", backend()]
+    ["-D", "res_x=64", "-D", "res_y=48", "--integrator", "fiveterm", "--photons", "20000", "--backend", cli_backend()]
         .map(String::from)
         .to_vec()
 }
 
 fn path() -> Vec<String> {
-    ["-D", "res_x=32", "-D", "res_y=24", "--integrator", "path", "--backend", backend()].map(String::from).to_vec()
+    ["-D", "res_x=32", "-D", "res_y=24", "--integrator", "path", "--backend", cli_backend()].map(String::from).to_vec()
 }
 
 fn ok(out: &Output, what: &str) {

@@ -2,6 +2,7 @@
 //! output file; rays with NaN or infinite components never crash a backend.
 
 mod common;
+use common::cli_backend;
 
 use caustic::accel;
 use caustic::geometry::{Geometry, Ray};
@@ -122,9 +123,6 @@ fn missing_scene_file_writes_nothing() {
     assert!(err.contains("/nonexistent/scene.xml:1:1: cannot read scene file"), "{err}");
 }
 
-/// The build's own backend: the binary's default, Embree, is absent from a build without it.
-const BACKEND: &str = if cfg!(embree) { "embree" } else { "octree" };
-
 #[test]
 fn huge_spp_on_the_command_line_is_bounded_by_time() {
     let d = dir().join("huge_spp_time");
@@ -135,7 +133,7 @@ fn huge_spp_on_the_command_line_is_bounded_by_time() {
     let o = Command::new(env!("CARGO_BIN_EXE_caustic"))
         .arg("render")
         .arg(&file)
-        .args(["--quiet", "--spp", "4294967295", "--time", "0.3", "--backend", BACKEND, "-o"])
+        .args(["--quiet", "--spp", "4294967295", "--time", "0.3", "--backend", cli_backend(), "-o"])
         .arg(&out)
         .output()
         .expect("run caustic");

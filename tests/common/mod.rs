@@ -52,6 +52,16 @@ pub fn backends() -> Vec<Backend> {
     b
 }
 
+/// The `--backend` name of this build's own default: Embree where the build has it, the octree otherwise (a
+/// build without Embree refuses the binary's default, `embree`).
+pub fn cli_backend() -> &'static str {
+    if cfg!(embree) {
+        "embree"
+    } else {
+        "octree"
+    }
+}
+
 /// A seeded generator.
 pub fn rng(seed: u64) -> Pcg64 {
     Pcg64::seed_from_u64(seed)
