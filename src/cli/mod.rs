@@ -1,4 +1,5 @@
-//! The command line: `caustic render`, `caustic merge`, `caustic files` and `caustic bench-accel`.
+//! The command line: `caustic render`, `caustic merge` and `caustic files` (the benchmark subcommands,
+//! `bench-accel` and `bench-rays`, are in `main.rs`).
 
 mod checkpoint;
 mod merge_cmd;

@@ -99,7 +99,6 @@ pub(crate) fn build_integrator<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> R
     }
 }
 
-/// `"1,2,5"` to the bit mask of terms 1..=5.
 /// The `<string>` `name` read by `from_name`, one of `names`; `None` when absent.
 fn named<T>(p: &Props, name: &str, names: &[&str], from_name: impl Fn(&str) -> Option<T>) -> Result<Option<T>> {
     let Some((s, n)) = p.string(name)? else { return Ok(None) };
@@ -112,6 +111,7 @@ fn named<T>(p: &Props, name: &str, names: &[&str], from_name: impl Fn(&str) -> O
     from_name(&s).map(Some).ok_or_else(unknown)
 }
 
+/// `"1,2,5"` to the bit mask of terms 1..=5.
 fn parse_terms(s: &str) -> std::result::Result<u8, String> {
     let mut mask = 0u8;
     for t in s.split(|c: char| c == ',' || c.is_whitespace()).filter(|t| !t.is_empty()) {
