@@ -222,11 +222,9 @@ pub fn run_tabulated(
     Ok(Chi2Result { chi2, dof, p_value: chi2_sf(chi2, dof), pdf_integral, histogram_sum })
 }
 
-/// Per-test significance that keeps the family-wise rate at `alpha` over `n` independent tests (Sidak:
-/// `1 - (1 - a)^n = alpha`).
-pub fn sidak(alpha: f64, n: usize) -> f64 {
-    1.0 - (1.0 - alpha).powf(1.0 / n as f64)
-}
+/// Sidak's per-test level, reachable as `chi2::sidak` for the chi-square families.
+#[allow(unused_imports)]
+pub use super::stats::sidak;
 
 /// The `z` beyond which a normal deviate falls, on either side, with probability `level`:
 /// `P(|Z| > z) = erfc(z / sqrt 2) = level`, so `z = sqrt 2 erfinv(1 - level)`.

@@ -124,7 +124,7 @@ pub fn z_test(a: &Film, b: &Film, alpha: f64) -> ZTest {
             }
         }
     }
-    let level = 1.0 - (1.0 - alpha).powf(1.0 / tests as f64);
+    let level = stats::sidak(alpha, tests);
     let mut rejected = 0;
     for p in ps {
         min_p = min_p.min(p);
