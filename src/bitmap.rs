@@ -165,3 +165,10 @@ fn read_other(path: &Path, format: image::ImageFormat) -> Result<Bitmap, String>
         .collect();
     Ok(Bitmap { width: rgb.width(), height: rgb.height(), pixels })
 }
+
+/// The first texel of `t` that is not finite, as `(x, y)` from the top-left corner.
+pub fn first_bad_texel(t: &Texels) -> Option<(u32, u32)> {
+    let i = t.data.iter().position(|v| !v.is_finite())? / t.channels.max(1);
+    let w = t.width.max(1) as usize;
+    Some(((i % w) as u32, (i / w) as u32))
+}

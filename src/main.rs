@@ -56,7 +56,7 @@ struct BenchRaysArgs {
 
 fn bench_rays(a: &BenchRaysArgs) -> Result<(), String> {
     let defines = parse_defines(&a.define).map_err(|e| e.to_string())?;
-    let desc = caustic::scene::load_scene(&a.scene, &defines).map_err(|e| e.to_string())?;
+    let desc = caustic::loader::load_scene(&a.scene, &defines).map_err(|e| e.to_string())?;
     if a.max_rays == 0 || a.repetitions == 0 {
         return Err("--max-rays and --repetitions must be at least 1".into());
     }

@@ -1,5 +1,5 @@
-//! Work a scene does not need, left out: the kinds of skip, the set that `--no-skip` turns off, and the
-//! record of what a render skipped, for the summary.
+//! Work a scene does not need, left out: the kinds of skip, the set that `--no-skip` turns off, and one
+//! skip that fired (the pipeline's [`crate::pipeline::skipped`] records them for the summary).
 //!
 //! Every skip leaves the image bit-identical: the work it leaves out either adds exactly nothing (a shadow
 //! ray multiplied by a zero BSDF, an empty photon map, a term nobody reads, a user geometry nothing hits) or
@@ -9,18 +9,8 @@
 //! ties between coincident triangles the other way. A forced photon pass to casters the reachability test
 //! judged unreachable stores nothing unless the test missed a gap (see `Casters::reachable`).
 
-use crate::accel::BuildHints;
-use crate::scene::desc::{CameraDesc, IntegratorDesc};
-use crate::scene::render_scene::RenderScene;
 use std::fmt;
 use std::str::FromStr;
-
-/// Rays per five-term sample, a guess for the BVH choice: `scenes/cornell.xml` traces 4.4 with all terms.
-pub const FIVETERM_RAYS_PER_SAMPLE: u64 = 5;
-
-/// Rays per path-tracer sample, a guess for the BVH choice: about three segments of a closest-hit and a
-/// shadow ray each.
-pub const PATH_RAYS_PER_SAMPLE: u64 = 6;
 
 /// A piece of work a render leaves out when the scene cannot use it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -141,57 +131,6 @@ impl fmt::Display for Skipped {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{} ({})", self.kind.label(), self.why)
     }
-}
-
-/// The accelerator hints of a render by `integrator` through `camera` with `spp` samples per pixel
-/// (`None`: unknown, a time budget): pixels x spp x a rays-per-sample guess.
-pub fn build_hints(camera: &CameraDesc, integrator: &IntegratorDesc, spp: Option<u32>) -> BuildHints {
-    let per_sample = match integrator {
-        IntegratorDesc::FiveTerm(_) => FIVETERM_RAYS_PER_SAMPLE,
-        // The camera ray, a shadow ray per light sample and a ray per BSDF sample.
-        IntegratorDesc::Direct { emitter_samples, bsdf_samples, .. } => 1 + (*emitter_samples + *bsdf_samples) as u64,
-        IntegratorDesc::Path { .. } => PATH_RAYS_PER_SAMPLE,
-    };
-    let pixels = camera.film.crop.width as u64 * camera.film.crop.height as u64;
-    let expected_rays = spp.map(|spp| pixels.saturating_mul(spp as u64).saturating_mul(per_sample));
-    BuildHints { expected_rays, ..BuildHints::default() }
-}
-
-/// What a render of `scene` with `integrator` skipped, given the skips `no_skip` turned off; `photons` is
-/// why the five-term integrator's photon pass was skipped, if it was.
-pub fn record(
-    scene: &RenderScene,
-    integrator: &IntegratorDesc,
-    photons: Option<crate::photon::Skip>,
-    no_skip: SkipSet,
-) -> Vec<Skipped> {
-    let mut out = Vec::new();
-    if let Some(why) = photons {
-        out.push(Skipped::new(SkipKind::PhotonPass, why.reason()));
-    }
-    let specular = scene.purely_specular_shapes();
-    if specular > 0 && !no_skip.contains(SkipKind::SpecularShadowRays) {
-        let why = if specular == 1 {
-            "1 surface without a diffuse or glossy lobe".into()
-        } else {
-            format!("{specular} surfaces without a diffuse or glossy lobe")
-        };
-        out.push(Skipped::new(SkipKind::SpecularShadowRays, why));
-    }
-    if scene.lights.single().is_some() {
-        let why = if scene.lights.lights.len() == 1 { "one light" } else { "one light with power" };
-        out.push(Skipped::new(SkipKind::LightSelection, why));
-    }
-    if scene.accel.user_geometries() == Some(0) {
-        out.push(Skipped::new(SkipKind::UserGeometry, "no spheres"));
-    }
-    if let IntegratorDesc::FiveTerm(p) = integrator {
-        let off: Vec<String> = (1..=5u8).filter(|t| p.terms & (1 << (t - 1)) == 0).map(|t| t.to_string()).collect();
-        if !off.is_empty() && !no_skip.contains(SkipKind::Terms) {
-            out.push(Skipped { kind: SkipKind::Terms, why: format!("{} not asked for", off.join(", ")) });
-        }
-    }
-    out
 }
 
 #[cfg(test)]

@@ -181,7 +181,7 @@ fn cylinders() {
 /// The shapes of a scene file with each one's Mitsuba parameterisation, so that the backends are compared
 /// on texture coordinates and `dp_du` too.
 fn with_uv_maps(xml: &str) -> Geometry {
-    let desc = caustic::scene::load_scene_str(xml, std::path::Path::new("shapes.xml"), &[]).expect("scene loads");
+    let desc = caustic::loader::load_scene_str(xml, std::path::Path::new("shapes.xml"), &[]).expect("scene loads");
     let uv_maps = desc.shapes.iter().map(|s| s.uv).collect();
     Geometry { uv_maps, ..Geometry::new(desc.shapes.into_iter().map(|s| s.shape).collect()) }
 }

@@ -56,7 +56,7 @@ fn opacity_scales_the_nested_bsdf() {
         <shape type="sphere"><bsdf type="twosided"><bsdf type="diffuse"/>
             <bsdf type="diffuse"><rgb name="reflectance" value="0.1, 0.2, 0.3"/></bsdf></bsdf></shape>
     </scene>"#;
-    let desc = caustic::scene::load_scene_str(xml, std::path::Path::new("mask.xml"), &[]).expect("scene loads");
+    let desc = caustic::loader::load_scene_str(xml, std::path::Path::new("mask.xml"), &[]).expect("scene loads");
     let b = |i: usize| desc.bsdfs[desc.shapes[i].bsdf].clone();
     let (wo, wi) = (Vec3::new(0.0, 0.6, 0.8), Vec3::new(0.3, 0.0, 0.9).normalize());
     assert!(

@@ -11,7 +11,7 @@ use caustic::bsdf::{
     RoughPlastic, ShadingPoint, Textured, Transport,
 };
 use caustic::color::Rgb;
-use caustic::scene::load_scene_str;
+use caustic::loader::load_scene_str;
 use caustic::texture::Texture;
 use common::chi2::{run_seeds, seeds, sidak, Chi2Config};
 use glam::{Vec2, Vec3};

@@ -267,7 +267,7 @@ fn plugin_parameters_and_defaults() {
             <string name="material" value="none"/></bsdf></shape>
         <shape type="sphere"><bsdf type="roughconductor"><string name="material" value="Au"/></bsdf></shape>
     </scene>"#;
-    let desc = caustic::scene::load_scene_str(xml, std::path::Path::new("rough.xml"), &[]).expect("scene loads");
+    let desc = caustic::loader::load_scene_str(xml, std::path::Path::new("rough.xml"), &[]).expect("scene loads");
     let get = |i: usize| {
         let b = desc.bsdfs[desc.shapes[i].bsdf].clone();
         (b.as_ref() as &dyn std::any::Any).downcast_ref::<RoughConductor>().cloned().expect("a RoughConductor")
@@ -332,7 +332,7 @@ fn textured_indices_are_read_at_the_hit() {
             <texture type="checkerboard" name="k"><rgb name="color0" value="3.9, 2.4, 2.2"/><float name="color1" value="0.5"/></texture>
         </bsdf></shape>
     </scene>"#;
-    let desc = caustic::scene::load_scene_str(xml, std::path::Path::new("eta.xml"), &[]).expect("scene loads");
+    let desc = caustic::loader::load_scene_str(xml, std::path::Path::new("eta.xml"), &[]).expect("scene loads");
     assert!(desc.with_uv, "a textured index reads texture coordinates");
     let bsdf = |i: usize| desc.bsdfs[desc.shapes[i].bsdf].clone();
     let (eta0, k0) = (Vec3::new(0.2, 0.9, 1.1), Vec3::new(3.9, 2.4, 2.2));

@@ -95,7 +95,7 @@ fn plugin_parameters_and_defaults() {
         <shape type="sphere"><bsdf type="roughdielectric"><float name="alpha" value="0.4"/>
             <string name="int_ior" value="water"/><string name="ext_ior" value="acetone"/></bsdf></shape>
     </scene>"#;
-    let desc = caustic::scene::load_scene_str(xml, std::path::Path::new("rough.xml"), &[]).expect("scene loads");
+    let desc = caustic::loader::load_scene_str(xml, std::path::Path::new("rough.xml"), &[]).expect("scene loads");
     let get = |i: usize| {
         let b = desc.bsdfs[desc.shapes[i].bsdf].clone();
         (b.as_ref() as &dyn std::any::Any).downcast_ref::<RoughDielectric>().cloned().expect("a RoughDielectric")

@@ -143,7 +143,7 @@ fn plugin_parameters_and_defaults() {
         <shape type="sphere"><bsdf type="roughplastic"><float name="alpha_u" value="0.2"/>
             <float name="alpha_v" value="0.2"/></bsdf></shape>
     </scene>"#;
-    let desc = caustic::scene::load_scene_str(xml, std::path::Path::new("rough.xml"), &[]).expect("scene loads");
+    let desc = caustic::loader::load_scene_str(xml, std::path::Path::new("rough.xml"), &[]).expect("scene loads");
     let get = |i: usize| {
         let b = desc.bsdfs[desc.shapes[i].bsdf].clone();
         (b.as_ref() as &dyn std::any::Any).downcast_ref::<RoughPlastic>().cloned().expect("a RoughPlastic")

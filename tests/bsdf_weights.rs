@@ -667,7 +667,7 @@ fn plugins_build_what_their_parameters_describe() {
         <shape type="sphere"><bsdf type="conductor"/></shape>
         <shape type="sphere"><bsdf type="diffuse"/></shape>
     </scene>"#;
-    let desc = caustic::scene::load_scene_str(xml, std::path::Path::new("plugins.xml"), &[]).expect("scene loads");
+    let desc = caustic::loader::load_scene_str(xml, std::path::Path::new("plugins.xml"), &[]).expect("scene loads");
     let b = |i: usize| desc.bsdfs[desc.shapes[i].bsdf].clone();
     let (wo, wi) = (Vec3::Z, Vec3::new(0.0, 0.6, 0.8));
     assert_eq!(b(0).lobes(), Lobes::DIFFUSE | Lobes::SPECULAR);

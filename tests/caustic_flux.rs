@@ -3,11 +3,12 @@
 //! stored flux never exceeds the emitted, and the pass is independent of the thread count.
 
 use caustic::accel::Backend;
+use caustic::color::Rgb;
 use caustic::light::Spot;
 use caustic::light::{Directional, PointLight, SceneSphere, SpotLight};
 use caustic::photon::{plan, trace_photons_with, Casters, Photon, PhotonMap, TraceOptions};
 use caustic::scene::builtin::glass_sphere_caustic;
-use caustic::scene::desc::{EmitterDesc, Rgb};
+use caustic::scene::desc::EmitterDesc;
 use caustic::scene::render_scene::RenderScene;
 use glam::{DVec3, Mat3, Vec3};
 

@@ -4,9 +4,10 @@
 
 mod common;
 use caustic::accel::Backend;
+use caustic::film::Crop;
 use caustic::film::Film;
 use caustic::scene::builtin::glass_sphere_caustic;
-use caustic::scene::desc::{Crop, FiveTermDesc, IntegratorDesc, SceneDesc};
+use caustic::scene::desc::{FiveTermDesc, IntegratorDesc, SceneDesc};
 use common::render_desc;
 use common::stats::{mean_and_variance, render_with_photons_of, sidak, welch_p, Batches};
 use std::sync::OnceLock;

@@ -113,7 +113,7 @@ fn term_4_alone_equals_term_4_of_the_full_render() {
     // scenes/cornell.xml: the mirror sphere shows the caustic of the glass sphere, a term-4 path E S D S L.
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/cornell.xml");
     let defines = [("res_x", "16"), ("res_y", "12")].map(|(k, v)| (k.to_string(), v.to_string()));
-    let desc = caustic::scene::load_scene(&path, &defines).expect("cornell.xml");
+    let desc = caustic::loader::load_scene(&path, &defines).expect("cornell.xml");
     let IntegratorDesc::FiveTerm(base) = &desc.integrator else { panic!("a five-term scene") };
     let full = FiveTermDesc { caustic_photons: 20_000, ..base.clone() };
     let alone = FiveTermDesc { terms: 0b01000, ..full.clone() };

@@ -64,7 +64,7 @@ fn the_quality_follows_the_expected_rays() {
 fn every_build_quality_renders_the_same_image() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/cornell_suzanne.xml");
     let defines = [("res_x", "16"), ("res_y", "12")].map(|(k, v)| (k.to_string(), v.to_string()));
-    let desc = caustic::scene::load_scene(&path, &defines).expect("scene file");
+    let desc = caustic::loader::load_scene(&path, &defines).expect("scene file");
     let mut triangles = std::collections::HashSet::new();
     for s in &desc.shapes {
         if let Shape::Mesh(m) = &s.shape {
@@ -119,8 +119,9 @@ fn sphere_less_scenes_have_no_user_geometry_unless_forced() {
     println!("{hits} of {} rays hit", rays.len());
     assert!(hits > rays.len() / 10);
     // The scene-level switch: the record lists the skip only when nothing was attached.
-    let desc = caustic::scene::load_scene(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/cornell_cubes.xml"), &[])
-        .expect("scene file");
+    let desc =
+        caustic::loader::load_scene(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/cornell_cubes.xml"), &[])
+            .expect("scene file");
     let built =
         |no_skip| RenderScene::build_with(&desc, Backend::Embree, &BuildHints::default(), no_skip).expect("scene");
     assert_eq!(built(SkipSet::NONE).accel.user_geometries(), Some(0));

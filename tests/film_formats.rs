@@ -3,9 +3,9 @@
 mod common;
 use caustic::accel::Backend;
 use caustic::film::write_image;
+use caustic::loader::load_scene_str;
 use caustic::pipeline::RenderSettings;
 use caustic::scene::desc::SceneDesc;
-use caustic::scene::load_scene_str;
 use common::render_with;
 use std::collections::HashMap;
 use std::path::Path;

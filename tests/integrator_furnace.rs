@@ -3,9 +3,10 @@
 
 mod common;
 use caustic::accel::Backend;
+use caustic::color::Rgb;
 use caustic::light::{Constant, Directional, SceneSphere};
 use caustic::scene::builtin::furnace;
-use caustic::scene::desc::{EmitterDesc, FiveTermDesc, IntegratorDesc, Rgb, SceneDesc};
+use caustic::scene::desc::{EmitterDesc, FiveTermDesc, IntegratorDesc, SceneDesc};
 use common::{image_mean, render_desc};
 use glam::Vec3;
 

@@ -10,8 +10,10 @@ use caustic::bsdf::{
     Blend, ComplexIor, Conductor, Lambertian, Microfacet, MicrofacetType, RoughConductor, Roughness, Textured,
 };
 use caustic::geometry::{Quad, Shape, Sphere};
+use caustic::light::AreaEmitterDesc;
+use caustic::plugin::SourceLoc;
 use caustic::scene::builtin::{self, cornell_box};
-use caustic::scene::desc::{AreaEmitterDesc, FiveTermDesc, IntegratorDesc, SceneDesc, ShapeDesc, SourceLoc};
+use caustic::scene::desc::{FiveTermDesc, IntegratorDesc, SceneDesc, ShapeDesc};
 use caustic::texture::{Checkerboard, Texture, UvTransform};
 use common::render_desc;
 use common::stats::{compare_seeds, traces_no_photons, Batches, SeedFamily};

@@ -5,10 +5,11 @@
 mod common;
 use caustic::accel::Backend;
 use caustic::bitmap::{self, Bitmap};
+use caustic::color::Rgb;
 use caustic::geometry::Geometry;
 use caustic::light::{EnvMap, EnvTable, Light, SceneSphere};
-use caustic::scene::desc::{FiveTermDesc, IntegratorDesc, Rgb};
-use caustic::scene::load_scene_str;
+use caustic::loader::load_scene_str;
+use caustic::scene::desc::{FiveTermDesc, IntegratorDesc};
 use common::chi2::{run, sidak, Chi2Config};
 use common::stats::{
     compare_renders, image_mean_variance, mean_and_variance, render_with_photons_of, traces_no_photons, welch_p,

@@ -5,8 +5,9 @@
 //! kd-tree gathers.
 
 mod common;
+use caustic::color::Rgb;
 use caustic::photon::{CausticMap, EstimateParams, Photon, PhotonMap, ProgressiveRadius, DEEP_STRIDE};
-use caustic::scene::desc::{PhotonFilter, Rgb};
+use caustic::scene::desc::PhotonFilter;
 use glam::Vec3;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;

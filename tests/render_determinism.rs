@@ -3,12 +3,13 @@
 
 mod common;
 use caustic::accel::Backend;
+use caustic::film::Crop;
 use caustic::film::Film;
 use caustic::filter::Gaussian;
 use caustic::pipeline::RenderSettings;
 use caustic::render::PacketPolicy;
 use caustic::scene::builtin::cornell_box;
-use caustic::scene::desc::{Crop, IntegratorDesc, SceneDesc};
+use caustic::scene::desc::{IntegratorDesc, SceneDesc};
 use common::{render_range, render_with};
 
 fn assert_identical(a: &Film, b: &Film) {
@@ -80,7 +81,7 @@ fn progressive_caustic_ranges_merge_into_the_full_render() {
 fn specular_boxes() -> Vec<SceneDesc> {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/cornell.xml");
     let defines = [("res_x", "21"), ("res_y", "14")].map(|(k, v)| (k.to_string(), v.to_string()));
-    let mut five = caustic::scene::load_scene(&path, &defines).expect("cornell.xml");
+    let mut five = caustic::loader::load_scene(&path, &defines).expect("cornell.xml");
     if let IntegratorDesc::FiveTerm(p) = &mut five.integrator {
         p.caustic_photons = 2000;
     }

@@ -5,11 +5,11 @@
 mod common;
 use caustic::accel::Backend;
 use caustic::film::Film;
+use caustic::loader::load_scene_str;
 use caustic::sampler::SamplerKind;
 use caustic::scene::builtin::cornell_box;
 use caustic::scene::desc::IntegratorDesc;
 use caustic::scene::desc::SceneDesc;
-use caustic::scene::load_scene_str;
 use common::render_range;
 use common::stats::{compare_seeds, Batches, SeedFamily};
 use std::path::Path;

@@ -5,14 +5,16 @@
 mod common;
 use caustic::accel::Backend;
 use caustic::bsdf::{Conductor, Dielectric};
+use caustic::color::Rgb;
 use caustic::film::Film;
 use caustic::light::{AreaLight, AreaSampler, Light, LightSet, PointLight};
+use caustic::pipeline::skipped::record;
 use caustic::pipeline::RenderSettings;
 use caustic::render::RenderStats;
 use caustic::scene::builtin::cornell_box;
-use caustic::scene::desc::{FiveTermDesc, IntegratorDesc, Rgb, SceneDesc};
+use caustic::scene::desc::{FiveTermDesc, IntegratorDesc, SceneDesc};
 use caustic::scene::render_scene::RenderScene;
-use caustic::skip::{record, SkipKind, SkipSet};
+use caustic::skip::{SkipKind, SkipSet};
 use glam::Vec3;
 use std::sync::Arc;
 

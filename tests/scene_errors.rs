@@ -1,6 +1,7 @@
 //! Malformed scenes: each gives a located error with the expected text, at the place marked `§` in the input.
 
-use caustic::scene::{load_scene, load_scene_str, SceneError};
+use caustic::loader::{load_scene, load_scene_str};
+use caustic::plugin::SceneError;
 use std::path::{Path, PathBuf};
 
 const MARK: char = '§';

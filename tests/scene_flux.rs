@@ -1,7 +1,7 @@
 //! Area lights given by total flux (the report works in watts) emit exactly that flux.
 
 use caustic::accel::Backend;
-use caustic::scene::load_scene_str;
+use caustic::loader::load_scene_str;
 use caustic::scene::render_scene::RenderScene;
 use std::path::Path;
 

@@ -2,8 +2,8 @@
 //! written for Mitsuba before 2.0 (camelCase names, upgraded as Mitsuba 3 does).
 
 use caustic::bsdf::{Bsdf, Dielectric, Lambertian};
+use caustic::loader::load_scene_str;
 use caustic::scene::desc::{IntegratorDesc, SceneDesc};
-use caustic::scene::load_scene_str;
 use glam::Vec3;
 use std::path::{Path, PathBuf};
 
@@ -13,7 +13,7 @@ fn data(name: &str) -> PathBuf {
 
 const SENSOR: &str = r#"<sensor type="perspective"><float name="fov" value="40"/></sensor>"#;
 
-fn load(body: &str) -> Result<SceneDesc, caustic::scene::SceneError> {
+fn load(body: &str) -> Result<SceneDesc, caustic::plugin::SceneError> {
     load_scene_str(&format!("<scene version=\"3.0.0\">{SENSOR}{body}</scene>"), &data("main.xml"), &[])
 }
 

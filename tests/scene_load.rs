@@ -1,8 +1,8 @@
 //! Every scene in scenes/ loads, with the triangle counts of its meshes and its integrator.
 
 use caustic::geometry::Shape;
+use caustic::loader::load_scene;
 use caustic::scene::desc::{IntegratorDesc, SceneDesc};
-use caustic::scene::load_scene;
 use std::path::{Path, PathBuf};
 
 fn scenes_dir() -> PathBuf {
@@ -125,7 +125,7 @@ fn fiveterm_reads_how_deep_caustics_are_estimated() {
             "<scene version=\"3.0.0\"><integrator type=\"fiveterm\">{v}</integrator><sensor type=\"perspective\"/><shape type=\"sphere\"/></scene>"
         )
     };
-    let deep = |v: &str| match caustic::scene::load_scene_str(&xml(v), Path::new("s.xml"), &[]).unwrap().integrator {
+    let deep = |v: &str| match caustic::loader::load_scene_str(&xml(v), Path::new("s.xml"), &[]).unwrap().integrator {
         IntegratorDesc::FiveTerm(p) => p.deep_caustics,
         other => panic!("expected fiveterm, got {other:?}"),
     };

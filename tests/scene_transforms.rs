@@ -2,8 +2,8 @@
 //! sphere and camera conventions of Mitsuba 3.
 
 use caustic::geometry::Shape;
+use caustic::loader::load_scene_str;
 use caustic::scene::desc::SceneDesc;
-use caustic::scene::load_scene_str;
 use glam::Vec3;
 use std::path::Path;
 

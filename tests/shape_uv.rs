@@ -8,7 +8,7 @@
 mod common;
 
 use caustic::geometry::Ray;
-use caustic::scene::load_scene_str;
+use caustic::loader::load_scene_str;
 use caustic::scene::render_scene::RenderScene;
 use glam::{Vec2, Vec3};
 use std::path::Path;

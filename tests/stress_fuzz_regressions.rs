@@ -1,7 +1,7 @@
 //! The corpus the fuzzers built (tests/data/fuzz/) and hand-made nasty inputs: each is loaded or refused with a
 //! located error, never a panic.
 
-use caustic::scene::load_scene_str;
+use caustic::loader::load_scene_str;
 use std::path::{Path, PathBuf};
 
 fn fuzz_dir() -> PathBuf {

@@ -6,8 +6,8 @@ mod common;
 
 use caustic::accel::{self, Backend};
 use caustic::geometry::{Geometry, Hit, Shape, SurfacePoint};
+use caustic::loader::load_scene_str;
 use caustic::scene::desc::{IntegratorDesc, SceneDesc};
-use caustic::scene::load_scene_str;
 use common::{backends, random_dir, render_desc, rng};
 use glam::Vec3;
 use rand::Rng;

@@ -4,13 +4,16 @@
 mod common;
 
 use caustic::bsdf::{Bsdf, Dielectric, Lobes, ShadingPoint, Transport};
+use caustic::color::Rgb;
 use caustic::film::Film;
 use caustic::geometry::{intersect, Geometry, Quad, Ray, Shape, Sphere, TriangleMesh};
+use caustic::light::AreaEmitterDesc;
 use caustic::light::PointLight;
 use caustic::pipeline::{RenderSettings, Rendered};
+use caustic::plugin::SourceLoc;
 use caustic::render::RenderStats;
 use caustic::scene::builtin::{cornell_box, diffuse};
-use caustic::scene::desc::{AreaEmitterDesc, EmitterDesc, IntegratorDesc, Rgb, SceneDesc, ShapeDesc, SourceLoc};
+use caustic::scene::desc::{EmitterDesc, IntegratorDesc, SceneDesc, ShapeDesc};
 use common::stats::{compare_renders, scale_weights, sidak, traces_no_photons, Batches, Comparison, PixelNoise};
 use common::{backends, image_mean, render_with};
 use glam::{Vec2, Vec3};

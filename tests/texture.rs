@@ -4,7 +4,7 @@
 //! images are written by the tests into a temporary folder.
 
 use caustic::color::Rgb;
-use caustic::scene::load_textures_str;
+use caustic::loader::load_textures_str;
 use caustic::texture::{BitmapTexture, Texture};
 use glam::Vec2;
 use std::any::Any;

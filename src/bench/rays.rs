@@ -8,13 +8,14 @@
 //! work, is `rays / render time` of a full render.
 
 use super::{median, rate, rate_of, BenchError};
-use crate::accel::{self, Accel, Backend, BruteForce, RayQuery};
+use crate::accel;
+use crate::accel::{Accel, Backend, BruteForce, RayQuery};
 use crate::geometry::{Geometry, Hit, Ray};
 use crate::integrator::PathTracer;
+use crate::pipeline::hints::build_hints;
 use crate::render::{render, RenderOptions};
 use crate::scene::desc::{IntegratorDesc, SceneDesc};
 use crate::scene::render_scene::RenderScene;
-use crate::skip::build_hints;
 use serde::Serialize;
 use std::sync::{Arc, Mutex};
 use std::time::Instant;

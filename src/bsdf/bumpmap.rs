@@ -9,11 +9,11 @@
 //! `bitmap` (zero with `nearest` filtering, as Mitsuba's) and `rawconstant`; a `checkerboard`, which
 //! Mitsuba gives none, is refused.
 
-use super::perturbed::{self, FrameMap};
+use super::perturbed;
+use super::perturbed::FrameMap;
 use super::{Bsdf, ShadingPoint};
-use crate::scene::props::Props;
-use crate::scene::texture::build_texture;
-use crate::scene::Result;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use crate::texture::Texture;
 use glam::{Vec2, Vec3};
 use std::sync::Arc;
@@ -49,7 +49,7 @@ pub(crate) fn build<'a, 'i>(p: &Props<'_, 'a, 'i>, nested: &mut super::Nested<'_
     let [tex] = textures.as_slice() else {
         return Err(ctx.err(p.node, format!("bumpmap needs exactly one nested texture, found {}", textures.len())));
     };
-    let height = build_texture(ctx, *tex)?;
+    let height = ctx.build_texture(*tex)?;
     if let Some(why) = height.float_refusal() {
         return Err(ctx.err(tex.at, format!("the bump map's height: {why}")));
     }

@@ -8,9 +8,9 @@
 use super::conductor::reflect;
 use super::fresnel;
 use super::{Bsdf, BsdfSample, Lobes, ShadingPoint, Textured, Transport};
-use crate::scene::desc::Rgb;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::color::Rgb;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::{Vec2, Vec3};
 use std::sync::Arc;
 

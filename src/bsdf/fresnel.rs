@@ -1,6 +1,6 @@
 //! Fresnel reflectances: smooth dielectric interfaces (exact and Schlick's), conductors, and the diffuse mean.
 
-use crate::scene::desc::Rgb;
+use crate::color::Rgb;
 
 /// Schlick's approximation of the Fresnel reflectance (Schlick 1994, equation 24).
 ///

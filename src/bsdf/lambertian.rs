@@ -1,10 +1,10 @@
 //! `diffuse`: Mitsuba 3's ideal diffuse reflection, the Lambertian BRDF (`reflectance`, default 0.5).
 
 use super::{Bsdf, BsdfSample, Lobes, ShadingPoint, Textured, Transport};
+use crate::color::Rgb;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use crate::sampling::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
-use crate::scene::desc::Rgb;
-use crate::scene::props::Props;
-use crate::scene::Result;
 use glam::{Vec2, Vec3};
 use std::f32::consts::FRAC_1_PI;
 use std::sync::Arc;

@@ -4,8 +4,8 @@
 //! probability `opacity`, else straight on.
 
 use super::{Blend, Bsdf, Null};
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use std::sync::Arc;
 
 /// Reads a `<bsdf type="mask">` and its nested BSDF.

@@ -8,8 +8,8 @@
 //! else from `D(m) cos theta_m` (Walter et al. 2007).
 
 use super::{ShadingPoint, Textured};
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use crate::special::{erf, erfinv};
 use glam::{Vec2, Vec3};
 use std::f32::consts::{PI, TAU};

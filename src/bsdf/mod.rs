@@ -13,9 +13,9 @@
 //! Every query names the [`ShadingPoint`] it is made at: a parameter that Mitsuba lets be a texture is a
 //! [`Textured`] value here, evaluated at the point's texture coordinates (a constant costs one branch).
 
-use crate::scene::desc::Rgb;
-use crate::scene::props::{Obj, Props};
-use crate::scene::Result;
+use crate::color::Rgb;
+use crate::plugin::Result;
+use crate::plugin::{Obj, Props};
 pub use crate::texture::Textured;
 use glam::{Vec2, Vec3};
 use std::ops::BitOr;

@@ -6,11 +6,12 @@
 //! The texture is read with [`super::Textured::eval`], as Mitsuba's `eval_3`: a normal map in an 8-bit
 //! image needs `raw="true"`, or its texels are decoded from sRGB first, in both renderers.
 
-use super::perturbed::{self, FrameMap};
+use super::perturbed;
+use super::perturbed::FrameMap;
 use super::{Bsdf, ShadingPoint, Textured};
-use crate::scene::desc::Rgb;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::color::Rgb;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::Vec3;
 use std::sync::Arc;
 

@@ -2,9 +2,9 @@
 //! transmission lobe in `wi = -wo`, so the integrators treat it like the other specular lobes.
 
 use super::{Bsdf, BsdfSample, Lobes, ShadingPoint, Transport};
-use crate::scene::desc::Rgb;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::color::Rgb;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::{Vec2, Vec3};
 use std::sync::Arc;
 

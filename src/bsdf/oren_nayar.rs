@@ -2,9 +2,9 @@
 
 use super::lambertian::{diffuse_lobe_pdf, sample_diffuse_lobe};
 use super::{Bsdf, BsdfSample, Lobes, ShadingPoint, Textured, Transport};
-use crate::scene::desc::Rgb;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::color::Rgb;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::{Vec2, Vec3};
 use std::f32::consts::{FRAC_1_PI, FRAC_2_PI};
 use std::sync::Arc;

@@ -28,10 +28,10 @@
 //! normals face both of them), and Mitsuba, which traces no photons, has nothing to compare the rest with.
 
 use super::{Bsdf, BsdfSample, Lobes, ShadingPoint, Transport};
+use crate::color::Rgb;
 use crate::geometry::Frame;
-use crate::scene::desc::Rgb;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::{Vec2, Vec3};
 use std::fmt::Debug;
 use std::sync::Arc;

@@ -5,12 +5,13 @@
 //! `alpha_u` and `alpha_v`, `sample_visible` (default true), `specular_reflectance` (default 1), and `material`
 //! (default `none`, Fresnel 1) or `eta` and `k` (constants or textures).
 
-use super::conductor::{self, ConductorIor};
+use super::conductor;
+use super::conductor::ConductorIor;
 use super::microfacet::Roughness;
 use super::{Bsdf, BsdfSample, Lobes, ShadingPoint, Textured, Transport};
-use crate::scene::desc::Rgb;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::color::Rgb;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::{Vec2, Vec3};
 use std::sync::Arc;
 

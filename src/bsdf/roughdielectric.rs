@@ -14,9 +14,9 @@
 
 use super::microfacet::{Microfacet, Roughness};
 use super::{fresnel, Bsdf, BsdfSample, Lobes, ShadingPoint, Textured, Transport};
-use crate::scene::desc::Rgb;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::color::Rgb;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::{Vec2, Vec3};
 use std::sync::Arc;
 

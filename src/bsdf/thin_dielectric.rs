@@ -4,9 +4,9 @@
 
 use super::dielectric::{read_interface, sample_interface, INTERFACE_PARAMS};
 use super::{fresnel, Bsdf, BsdfSample, Lobes, ShadingPoint, Textured, Transport};
-use crate::scene::desc::Rgb;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::color::Rgb;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::{Vec2, Vec3};
 use std::sync::Arc;
 

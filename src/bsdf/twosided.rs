@@ -2,9 +2,9 @@
 //! sides, or two, the first on the front face and the second on the back.
 
 use super::{Bsdf, BsdfSample, Lobes, ShadingPoint, Transport};
-use crate::scene::desc::Rgb;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::color::Rgb;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::{Vec2, Vec3};
 use std::sync::Arc;
 

@@ -6,18 +6,20 @@
 
 mod orthographic;
 mod perspective;
+pub(crate) mod sensor;
 mod thinlens;
 
 pub use orthographic::Orthographic;
 pub use perspective::Perspective;
+pub use sensor::CameraDesc;
 pub use thinlens::ThinLens;
 
+use crate::film::Crop;
 use crate::film::Reconstruction;
 use crate::geometry::Ray;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use crate::sampler::SamplerKind;
-use crate::scene::desc::{CameraDesc, Crop};
-use crate::scene::props::Props;
-use crate::scene::Result;
 use glam::{Affine3A, DMat4, Vec2};
 use roxmltree::Node;
 use std::fmt::Debug;
@@ -206,7 +208,7 @@ pub struct Camera {
     /// `sample_border` and a filter wider than a pixel, Mitsuba's `ceil(radius - 1/2)`, else 0.
     pub sample_border: u32,
     /// The channels of the output image.
-    pub pixel_format: crate::scene::desc::PixelFormat,
+    pub pixel_format: crate::film::PixelFormat,
     /// Samples per pixel (the sensor's `<sampler>`).
     pub spp: u32,
     /// Sampler seed.

@@ -4,8 +4,8 @@
 
 use super::{Projection, SensorInput, View};
 use crate::geometry::Ray;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::{Vec2, Vec3};
 use std::sync::Arc;
 

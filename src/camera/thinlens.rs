@@ -3,9 +3,9 @@
 
 use super::{parse_fov, require_rigid, Projection, SensorInput, View};
 use crate::geometry::Ray;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use crate::sampling::square_to_disk;
-use crate::scene::props::Props;
-use crate::scene::Result;
 use glam::{Vec2, Vec3};
 use std::sync::Arc;
 

@@ -22,7 +22,7 @@ pub(super) struct Template {
     /// Terms rendered.
     pub terms: u8,
     /// Output channels.
-    pub pixel_format: crate::scene::desc::PixelFormat,
+    pub pixel_format: crate::film::PixelFormat,
     /// When this process started (the part's seconds run from it).
     pub started: Instant,
 }

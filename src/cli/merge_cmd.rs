@@ -2,7 +2,8 @@
 
 use super::render_cmd::check_output;
 use super::CliError;
-use crate::farm::{self, Part};
+use crate::farm;
+use crate::farm::Part;
 use crate::film::write_image_noted;
 use clap::Args;
 use serde::Serialize;

@@ -15,7 +15,7 @@ pub use summary::Summary;
 pub enum CliError {
     /// The scene could not be loaded.
     #[error("{0}")]
-    Scene(#[from] crate::scene::SceneError),
+    Scene(#[from] crate::plugin::SceneError),
     /// The accelerator could not be built.
     #[error("{0}")]
     Accel(#[from] crate::accel::AccelError),

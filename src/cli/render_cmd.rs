@@ -1,12 +1,14 @@
 //! `caustic render`: load, build, render, write, summarise.
 
-use super::checkpoint::{self, Checkpoints, Template};
+use super::checkpoint;
+use super::checkpoint::{Checkpoints, Template};
 use super::summary::{LightSummary, Summary};
 use super::CliError;
 use crate::accel::Backend;
 use crate::farm::{Part, RenderIdentity};
 use crate::film::write_image;
-use crate::pipeline::{self, RenderSettings};
+use crate::pipeline;
+use crate::pipeline::RenderSettings;
 use crate::render::{PacketPolicy, RenderOptions, DEFAULT_BATCH};
 use crate::sampler::SamplerKind;
 use crate::scene::desc::{DeepCaustics, FiveTermDesc, IntegratorDesc, PhotonFilter, SceneDesc};
@@ -307,7 +309,7 @@ fn prepare(a: &RenderArgs) -> Result<Prepared, CliError> {
     };
     let no_skip: SkipSet = a.no_skip.as_deref().map_or(Ok(SkipSet::NONE), str::parse).map_err(usage)?;
     let defines = parse_defines(&a.define)?;
-    let (mut desc, files) = crate::scene::load_scene_files(&a.scene, &defines)?;
+    let (mut desc, files) = crate::loader::load_scene_files(&a.scene, &defines)?;
     apply_overrides(&mut desc, a)?;
     let range = match &a.samples {
         Some(text) => parse_range(text, desc.camera.spp)?,
@@ -467,7 +469,7 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
         photons_stored: r.photons.stored,
         photons_wasted: r.photons.wasted,
         photon_passes: r.photons.passes,
-        skipped: crate::skip::record(&r.scene, &desc.integrator, r.photon_skip, no_skip)
+        skipped: crate::pipeline::skipped::record(&r.scene, &desc.integrator, r.photon_skip, no_skip)
             .iter()
             .map(|s| s.to_string())
             .collect(),

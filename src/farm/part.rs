@@ -13,9 +13,9 @@
 //! Version 1 files (without the seconds) are still read, with 0 seconds.
 
 use super::RenderIdentity;
+use crate::film::PixelFormat;
 use crate::film::{Film, SumsError};
 use crate::render::RenderStats;
-use crate::scene::desc::PixelFormat;
 use std::io::Write;
 use std::ops::Range;
 use std::path::{Path, PathBuf};

@@ -10,14 +10,17 @@
 //! pixel whose filter it falls under, with the filter's weight `f(dx) f(dy)`, and a pixel is the
 //! weighted mean `sum f L / sum f`; the weight sums are fixed point too.
 
+mod desc;
+pub(crate) mod hdrfilm;
 mod output;
 mod sums;
 
+pub use desc::{Crop, FilmDesc, PixelFormat};
 pub use output::{write_image, write_image_noted, OutputError};
 pub use sums::SumsError;
 
+use crate::color::Rgb;
 use crate::filter::Kernel;
-use crate::scene::desc::Rgb;
 use glam::Vec2;
 use std::sync::Arc;
 

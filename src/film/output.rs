@@ -9,7 +9,7 @@
 
 use super::{Film, TERMS};
 use crate::color::{luminance, srgb_to_xyz, Rgb};
-use crate::scene::desc::PixelFormat;
+use crate::film::PixelFormat;
 use std::path::{Path, PathBuf};
 
 /// Layer names of the five terms, in order.

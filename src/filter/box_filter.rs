@@ -1,8 +1,8 @@
 //! `box`: the one-pixel box filter (Mitsuba 3: radius 0.5, no parameters).
 
 use super::Kernel;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use std::sync::Arc;
 
 /// Constant over the pixel.

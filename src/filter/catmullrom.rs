@@ -3,8 +3,8 @@
 
 use super::mitchell::Mitchell;
 use super::Kernel;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use std::sync::Arc;
 
 /// The Catmull-Rom member of the Mitchell-Netravali family.

@@ -2,8 +2,8 @@
 //! with `r = 4 stddev` (`stddev`, default 0.5 pixel); the film's filter when none is given.
 
 use super::Kernel;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use std::sync::Arc;
 
 /// A Gaussian cut off (and shifted to reach zero) at four standard deviations.

@@ -1,8 +1,8 @@
 //! `lanczos`: the windowed sinc `sinc(x) sinc(x / lobes)` on `|x| < lobes` (Mitsuba 3: `lobes`, default 3).
 
 use super::Kernel;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use std::f32::consts::PI;
 use std::sync::Arc;
 

@@ -2,8 +2,8 @@
 //! computer graphics", eq. 8), radius 2 pixels, parameters `B` and `C` (default 1/3 each, as Mitsuba 3).
 
 use super::Kernel;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use std::sync::Arc;
 
 /// The two-parameter family of piecewise cubics; negative lobes for `C > 0`.

@@ -18,9 +18,9 @@ pub use lanczos::Lanczos;
 pub use mitchell::Mitchell;
 pub use tent::Tent;
 
-use crate::scene::props::{Obj, Props};
-use crate::scene::xml::Ctx;
-use crate::scene::Result;
+use crate::plugin::xml::Ctx;
+use crate::plugin::Result;
+use crate::plugin::{Obj, Props};
 use std::fmt::Debug;
 use std::sync::Arc;
 

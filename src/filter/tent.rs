@@ -1,8 +1,8 @@
 //! `tent`: the triangle filter `max(0, 1 - |x| / radius)` (Mitsuba 3: `radius`, default 1 pixel).
 
 use super::Kernel;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use std::sync::Arc;
 
 /// Linear fall-off to zero at `radius`.

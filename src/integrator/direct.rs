@@ -7,9 +7,9 @@ use super::nee::{found_emission, sample_light};
 use super::{Integrator, Shading, Walker, ROLE_MAIN};
 use crate::accel::RayQuery;
 use crate::bsdf::{Lobes, ShadingPoint, Transport};
+use crate::color::Rgb;
 use crate::sampler::SampleStream;
 use crate::sampling::power_heuristic;
-use crate::scene::desc::Rgb;
 use crate::scene::render_scene::Intersection;
 use glam::Vec3;
 

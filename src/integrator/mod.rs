@@ -19,8 +19,8 @@ pub use nee::{found_emission, light_pdf, sample_light, LightSample};
 pub use path::{PathState, PathTracer};
 
 use crate::accel::RayQuery;
+use crate::color::Rgb;
 use crate::sampler::SampleStream;
-use crate::scene::desc::Rgb;
 use crate::scene::render_scene::{Intersection, RenderScene};
 
 /// Packet key of the walkers and shadow rays an integrator does not otherwise tell apart.

@@ -4,13 +4,19 @@
 use super::{Aim, AreaSampler, EmissionSample, LiSample, Light, LightPoint, SceneSphere, ShadowTarget};
 use crate::color::Rgb;
 use crate::geometry::{Frame, Geometry, SurfacePoint};
+use crate::plugin::Props;
+use crate::plugin::Result;
 use crate::sampling::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
-use crate::scene::desc::AreaEmitterDesc;
-use crate::scene::props::Props;
-use crate::scene::Result;
 use glam::{Vec2, Vec3};
 use std::f32::consts::PI;
 use std::sync::Arc;
+
+/// What a shape emits.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AreaEmitterDesc {
+    /// Lambertian emitted radiance.
+    pub radiance: Rgb,
+}
 
 /// An area light on shape `shape` of the scene's geometry.
 #[derive(Clone, Debug)]

@@ -6,9 +6,9 @@
 use super::{Aim, EmissionSample, LiSample, Light, LightPoint, SceneSphere, ShadowTarget};
 use crate::color::Rgb;
 use crate::geometry::{Frame, Geometry, SurfacePoint};
+use crate::plugin::Props;
+use crate::plugin::Result;
 use crate::sampling::square_to_disk;
-use crate::scene::props::Props;
-use crate::scene::Result;
 use glam::{DMat4, DVec3, Vec2, Vec3};
 use std::sync::Arc;
 

@@ -16,9 +16,9 @@ use super::{Aim, Directional, EmissionSample, LiSample, Light, LightPoint, Scene
 use crate::bitmap::Bitmap;
 use crate::color::{luminance, Rgb};
 use crate::geometry::{Geometry, SurfacePoint};
+use crate::plugin::Props;
+use crate::plugin::Result;
 use crate::sampling::Distribution1d;
-use crate::scene::props::Props;
-use crate::scene::Result;
 use glam::{DMat3, Mat3, Vec2, Vec3};
 use std::f32::consts::{PI, TAU};
 use std::sync::Arc;

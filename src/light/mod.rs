@@ -18,7 +18,7 @@ mod point;
 mod set;
 mod spot;
 
-pub use area::AreaLight;
+pub use area::{AreaEmitterDesc, AreaLight};
 pub use area_sampler::{AreaSample, AreaSampler};
 pub use constant::Constant;
 pub use directional::Directional;
@@ -30,8 +30,8 @@ pub use spot::{Spot, SpotLight};
 
 use crate::color::Rgb;
 use crate::geometry::{Geometry, Shape, SurfacePoint};
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::{Vec2, Vec3};
 use std::fmt::Debug;
 use std::sync::Arc;

@@ -4,9 +4,9 @@
 use super::{Aim, EmissionSample, LiSample, Light, LightPoint, SceneSphere, ShadowTarget};
 use crate::color::Rgb;
 use crate::geometry::{Geometry, SurfacePoint};
+use crate::plugin::Props;
+use crate::plugin::Result;
 use crate::sampling::square_to_uniform_sphere;
-use crate::scene::props::Props;
-use crate::scene::Result;
 use glam::{DVec3, Vec2, Vec3};
 use std::f32::consts::PI;
 use std::sync::Arc;

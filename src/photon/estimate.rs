@@ -3,7 +3,8 @@
 
 use super::grid::PhotonGrid;
 use super::{Photon, PhotonMap};
-use crate::scene::desc::{PhotonFilter, Rgb};
+use crate::color::Rgb;
+use crate::scene::desc::PhotonFilter;
 use glam::Vec3;
 use std::f32::consts::FRAC_1_PI;
 

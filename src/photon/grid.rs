@@ -144,7 +144,7 @@ fn hash(c: IVec3) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::desc::Rgb;
+    use crate::color::Rgb;
 
     fn photons(n: usize) -> Vec<Photon> {
         let mut s = 0x1234_5678_u64;

@@ -6,8 +6,8 @@
 //! no node array: the tree costs nothing beyond the photons.
 
 use super::Photon;
+use crate::color::Rgb;
 use crate::geometry::Aabb;
-use crate::scene::desc::Rgb;
 use glam::{DVec3, Vec3};
 use std::mem::size_of;
 

@@ -28,7 +28,7 @@ pub use trace::{plan, plan_with, trace_caustic_photons, CausticPass, Skip, DOMAI
 #[doc(hidden)]
 pub use trace::{trace_photons_with, TraceOptions};
 
-use crate::scene::desc::Rgb;
+use crate::color::Rgb;
 use glam::{Vec2, Vec3};
 
 /// Errors of the photon-map parameters.

@@ -3,7 +3,7 @@
 //! and the per-pass estimates are averaged.
 
 use super::PhotonError;
-use crate::scene::desc::Rgb;
+use crate::color::Rgb;
 use crate::special::ln_gamma;
 
 /// The radius schedule r_i of probabilistic progressive photon mapping; passes count from 1 (r_1 = r0).

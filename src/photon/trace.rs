@@ -11,9 +11,10 @@
 use super::emit::{Casters, ConeScratch};
 use super::{Photon, PhotonMap};
 use crate::bsdf::{Lobes, ShadingPoint, Transport};
+use crate::color::Rgb;
 use crate::geometry::Ray;
 use crate::sampler::SampleStream;
-use crate::scene::desc::{FiveTermDesc, Rgb};
+use crate::scene::desc::FiveTermDesc;
 use crate::scene::render_scene::RenderScene;
 use glam::DVec3;
 use rayon::prelude::*;

@@ -5,9 +5,9 @@ pub mod wavefront;
 
 pub use wavefront::PacketPolicy;
 
+use crate::color::Rgb;
 use crate::film::{Film, FilmTile};
 use crate::integrator::Integrator;
-use crate::scene::desc::Rgb;
 use crate::scene::render_scene::RenderScene;
 use glam::Vec2;
 use rayon::prelude::*;

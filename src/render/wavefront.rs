@@ -14,11 +14,11 @@
 
 use super::{commit_sample, RenderOptions, RenderStats};
 use crate::accel::RayQuery;
+use crate::color::Rgb;
 use crate::film::FilmTile;
 use crate::geometry::Hit;
 use crate::integrator::{Integrator, Shading, ShadowRay, Walker};
 use crate::sampler::SampleStream;
-use crate::scene::desc::Rgb;
 use crate::scene::render_scene::RenderScene;
 use glam::Vec2;
 

@@ -2,10 +2,15 @@
 
 use super::desc::*;
 use crate::bsdf::{Bsdf, Dielectric, Lambertian};
+use crate::camera::CameraDesc;
 use crate::camera::Perspective;
+use crate::color::Rgb;
+use crate::film::FilmDesc;
 use crate::filter::BoxFilter;
 use crate::geometry::{Quad, Shape, Sphere};
+use crate::light::AreaEmitterDesc;
 use crate::light::PointLight;
+use crate::plugin::SourceLoc;
 use glam::{Affine3A, Vec3};
 use std::sync::Arc;
 

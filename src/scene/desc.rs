@@ -3,39 +3,11 @@
 //! Everything is already in world space (a group's shapes in the group's space) and validated: the render-ready scene is built from it without
 //! further checks on user input. Each node keeps the place in the scene file it came from.
 
-use crate::camera::Projection;
-use crate::filter::Kernel;
 use crate::geometry::{Instance, Shape};
-use glam::Affine3A;
-use std::fmt;
-use std::path::PathBuf;
-use std::sync::Arc;
 
-pub use crate::color::Rgb;
-
-/// A place in a scene file.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
-pub struct SourceLoc {
-    /// The file.
-    pub file: Arc<PathBuf>,
-    /// 1-based line.
-    pub line: u32,
-    /// 1-based column.
-    pub col: u32,
-}
-
-impl fmt::Display for SourceLoc {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}:{}:{}", self.file.display(), self.line, self.col)
-    }
-}
-
-/// What a shape emits.
-#[derive(Clone, Debug, PartialEq)]
-pub struct AreaEmitterDesc {
-    /// Lambertian emitted radiance.
-    pub radiance: Rgb,
-}
+use crate::camera::CameraDesc;
+use crate::light::AreaEmitterDesc;
+use crate::plugin::SourceLoc;
 
 /// One shape with its material.
 #[derive(Clone, Debug)]
@@ -88,90 +60,6 @@ impl EmitterDesc {
     pub fn new(light: impl crate::light::Light + 'static) -> Self {
         Self { light: std::sync::Arc::new(light), loc: SourceLoc::default() }
     }
-}
-
-/// The window of the film that is rendered (Mitsuba's `crop_offset_x/y`, `crop_width/height`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Crop {
-    /// Left column.
-    pub x: u32,
-    /// Top row.
-    pub y: u32,
-    /// Width in pixels.
-    pub width: u32,
-    /// Height in pixels.
-    pub height: u32,
-}
-
-/// The channels of the output image (Mitsuba's `pixel_format`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum PixelFormat {
-    /// Luminance (Rec. 709 weights).
-    Luminance,
-    /// Luminance and alpha.
-    LuminanceAlpha,
-    /// Linear sRGB.
-    #[default]
-    Rgb,
-    /// Linear sRGB and alpha.
-    Rgba,
-    /// CIE XYZ.
-    Xyz,
-    /// CIE XYZ and alpha.
-    Xyza,
-}
-
-impl PixelFormat {
-    /// Whether the format has an alpha channel.
-    pub fn has_alpha(self) -> bool {
-        matches!(self, PixelFormat::LuminanceAlpha | PixelFormat::Rgba | PixelFormat::Xyza)
-    }
-}
-
-/// The `hdrfilm` of a sensor.
-#[derive(Clone, Debug)]
-pub struct FilmDesc {
-    /// Full width in pixels.
-    pub width: u32,
-    /// Full height in pixels.
-    pub height: u32,
-    /// The window that is rendered and written.
-    pub crop: Crop,
-    /// The reconstruction filter.
-    pub filter: Arc<dyn Kernel>,
-    /// Whether samples are also taken outside the window, so its edge pixels see the whole filter.
-    pub sample_border: bool,
-    /// The channels written.
-    pub pixel_format: PixelFormat,
-}
-
-impl FilmDesc {
-    /// A `width` x `height` film without crop window, with `filter` and RGB output.
-    pub fn new(width: u32, height: u32, filter: Arc<dyn Kernel>) -> Self {
-        let crop = Crop { x: 0, y: 0, width, height };
-        Self { width, height, crop, filter, sample_border: false, pixel_format: PixelFormat::Rgb }
-    }
-}
-
-/// A projective sensor with its film and sampler.
-#[derive(Clone, Debug)]
-pub struct CameraDesc {
-    /// Camera to world; the camera looks along local +z with +y up (Mitsuba's convention).
-    pub to_world: Affine3A,
-    /// The sensor plugin's projection.
-    pub projection: Arc<dyn Projection>,
-    /// Near clip distance.
-    pub near_clip: f32,
-    /// Far clip distance.
-    pub far_clip: f32,
-    /// The film.
-    pub film: FilmDesc,
-    /// Samples per pixel.
-    pub spp: u32,
-    /// Sampler seed.
-    pub seed: u64,
-    /// How a pixel's samples are placed.
-    pub sampler: crate::sampler::SamplerKind,
 }
 
 /// Pixel filter kernel for the photon radiance estimate.

@@ -1,9 +1,11 @@
 //! The render-ready scene: built once from a [`SceneDesc`], immutable, shared by all threads.
 
-use super::desc::{Rgb, SceneDesc};
-use crate::accel::{self, Accel, AccelError, Backend, BuildHints, BuildQuality};
+use super::desc::SceneDesc;
+use crate::accel;
+use crate::accel::{Accel, AccelError, Backend, BuildHints, BuildQuality};
 use crate::bsdf::{Bsdf, Lobes};
 use crate::camera::Camera;
+use crate::color::Rgb;
 use crate::geometry::{Aabb, Geometry, Group, Hit, Ray, Shape, SurfacePoint};
 use crate::light::{AreaLight, AreaSampler, Light, LightSet, SceneSphere};
 use crate::skip::{SkipKind, SkipSet};

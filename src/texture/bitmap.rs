@@ -12,8 +12,8 @@
 use super::{Texture, UvTransform};
 use crate::bitmap::Texels;
 use crate::color::{luminance, Rgb};
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::Vec2;
 use std::sync::Arc;
 
@@ -222,11 +222,4 @@ pub(crate) fn build(p: &Props) -> Result<Arc<dyn Texture>> {
     let image = ctx.textures.image(&ctx.resolve(&file), raw).map_err(|m| ctx.attr_err(fnode, "value", m))?;
     p.finish(&["filename", "raw", "filter_type", "wrap_mode", "to_uv", "accel", "format"])?;
     Ok(Arc::new(BitmapTexture::new(image, filter, wrap, to_uv)))
-}
-
-/// The first texel of `t` that is not finite, as `(x, y)` from the top-left corner.
-pub(crate) fn first_bad_texel(t: &Texels) -> Option<(u32, u32)> {
-    let i = t.data.iter().position(|v| !v.is_finite())? / t.channels.max(1);
-    let w = t.width.max(1) as usize;
-    Some(((i % w) as u32, (i / w) as u32))
 }

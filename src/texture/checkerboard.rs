@@ -3,8 +3,8 @@
 
 use super::{Texture, Textured, UvTransform};
 use crate::color::Rgb;
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::Vec2;
 use std::sync::Arc;
 

@@ -4,7 +4,7 @@
 #![allow(dead_code)]
 
 use caustic::bsdf::{Bsdf, BsdfSample, Lobes, ShadingPoint, Transport};
-use caustic::scene::desc::Rgb;
+use caustic::color::Rgb;
 use glam::{Vec2, Vec3};
 use std::sync::Arc;
 

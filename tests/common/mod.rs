@@ -175,5 +175,5 @@ pub fn room_scene(body: &str, integrator: &str, name: &str) -> SceneDesc {
 </scene>"#
     );
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes").join(name);
-    caustic::scene::load_scene_str(&xml, &path, &[]).unwrap_or_else(|e| panic!("{e}"))
+    caustic::loader::load_scene_str(&xml, &path, &[]).unwrap_or_else(|e| panic!("{e}"))
 }

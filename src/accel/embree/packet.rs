@@ -6,7 +6,8 @@
 //! Embree's raw `instID[0]` in [`Hit::instance`], which the scene turns into the instance's index.
 
 use super::scene::embree_valid;
-use super::sys::{self, RTC_INVALID_GEOMETRY_ID};
+use super::sys;
+use super::sys::RTC_INVALID_GEOMETRY_ID;
 use crate::accel::RayQuery;
 use crate::geometry::Hit;
 

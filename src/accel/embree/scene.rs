@@ -1,7 +1,8 @@
 //! Embree scenes: an editable [`Scene`] that a commit turns into the queryable [`CommittedScene`].
 
 use super::device::Device;
-use super::sys::{self, RTC_INVALID_GEOMETRY_ID};
+use super::sys;
+use super::sys::RTC_INVALID_GEOMETRY_ID;
 use super::{empty, filter, sphere};
 use crate::accel::{AccelError, BuildQuality, RayQuery};
 use crate::geometry::{Aabb, Hit, Quad, Ray, Sphere, TriangleMesh, NO_INSTANCE};

@@ -2,8 +2,8 @@
 
 use super::{Placed, Placement};
 use crate::geometry::{Quad, Shape, UvMap};
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::DVec3;
 
 /// Reads a `<shape type="rectangle">`.

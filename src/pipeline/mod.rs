@@ -3,11 +3,15 @@
 //! `caustic render`, the benchmarks and the tests all render through [`render`]; the command line only
 //! parses and checks its arguments into a [`SceneDesc`] and [`RenderSettings`].
 
+pub mod hints;
+pub mod skipped;
+
 use crate::accel::{AccelError, Backend, BuildHints, BuildQuality};
 use crate::film::Film;
 use crate::integrator::{DirectLighting, FiveTerm, PathTracer};
 use crate::photon::{CausticTotals, ProgressiveCaustics, Skip};
-use crate::render::{self, Progress, RenderOptions, RenderStats};
+use crate::render;
+use crate::render::{Progress, RenderOptions, RenderStats};
 use crate::scene::desc::{FiveTermDesc, IntegratorDesc, SceneDesc};
 use crate::scene::render_scene::RenderScene;
 use crate::skip::{SkipKind, SkipSet};
@@ -144,10 +148,8 @@ fn render_here(
     let opts = &settings.render;
     let spp = opts.spp.unwrap_or(desc.camera.spp);
     let known_spp = settings.whole_spp.or((spp > 0 || opts.time_limit.is_none()).then_some(spp));
-    let hints = BuildHints {
-        quality: settings.bvh_quality,
-        ..crate::skip::build_hints(&desc.camera, &desc.integrator, known_spp)
-    };
+    let hints =
+        BuildHints { quality: settings.bvh_quality, ..hints::build_hints(&desc.camera, &desc.integrator, known_spp) };
     let scene = RenderScene::build_with(desc, settings.backend, &hints, settings.no_skip)?;
     let no_skip = settings.no_skip;
     let mut photons = CausticTotals::default();

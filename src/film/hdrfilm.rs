@@ -2,11 +2,11 @@
 //! with Mitsuba 3's defaults. The file format is chosen by the output name (`-o`), so `file_format` and
 //! `component_format` are checked and otherwise do not change the image.
 
-use super::desc::{Crop, FilmDesc, PixelFormat};
-use super::error::Result;
-use super::props::{Obj, Props};
-use super::xml::Ctx;
+use crate::film::{Crop, FilmDesc, PixelFormat};
 use crate::filter::{build_filter, default_filter};
+use crate::plugin::xml::Ctx;
+use crate::plugin::Result;
+use crate::plugin::{Obj, Props};
 
 /// Builds `<film type="hdrfilm">`.
 pub(crate) fn build_film<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<FilmDesc> {

@@ -1,9 +1,9 @@
 //! Reading a `<bsdf>`: the plugin named by its `type`, from `bsdf::PLUGINS`, with its nested BSDFs.
 
-use super::error::Result;
-use super::props::{Obj, Props};
-use super::xml::Ctx;
 use crate::bsdf::{Bsdf, PLUGINS};
+use crate::plugin::xml::Ctx;
+use crate::plugin::Result;
+use crate::plugin::{Obj, Props};
 use std::sync::Arc;
 
 /// Builds the BSDF `obj` (nested BSDFs included), as Mitsuba 3 would read it.

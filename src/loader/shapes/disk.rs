@@ -2,9 +2,9 @@
 
 use super::{Placed, Placement};
 use crate::geometry::{ObjectMap, Shape, UvMap};
-use crate::scene::mesh::{disk, flip, transform_mesh};
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::loader::mesh::{disk, flip, transform_mesh};
+use crate::plugin::Props;
+use crate::plugin::Result;
 
 /// Reads a `<shape type="disk">`.
 pub(crate) fn build(_: &Props, pl: &Placement) -> Result<Placed> {

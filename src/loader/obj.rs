@@ -1,7 +1,7 @@
 //! Wavefront OBJ files through `tobj`, after a scan that names the line of any bad index or number.
 
-use super::values::parse_f32;
 use crate::geometry::TriangleMesh;
+use crate::plugin::values::parse_f32;
 use glam::{Vec2, Vec3};
 use std::path::Path;
 

@@ -1,15 +1,38 @@
 //! `<sensor>`: what every projective sensor shares (`to_world`, `near_clip`, `far_clip`, its film and its
 //! sampler), then the sensor plugin itself (see [`crate::camera`]).
 
-use super::desc::CameraDesc;
-use super::error::Result;
-use super::film::build_film;
-use super::props::{Obj, Props};
-use super::xml::Ctx;
+use super::Projection;
 use crate::camera::{build_projection, SensorInput};
+use crate::film::hdrfilm::build_film;
+use crate::film::FilmDesc;
 use crate::filter::default_filter;
+use crate::plugin::xml::Ctx;
+use crate::plugin::Result;
+use crate::plugin::{Obj, Props};
 use crate::sampler::SamplerKind;
 use glam::{Affine3A, DMat4};
+use std::sync::Arc;
+
+/// A projective sensor with its film and sampler.
+#[derive(Clone, Debug)]
+pub struct CameraDesc {
+    /// Camera to world; the camera looks along local +z with +y up (Mitsuba's convention).
+    pub to_world: Affine3A,
+    /// The sensor plugin's projection.
+    pub projection: Arc<dyn Projection>,
+    /// Near clip distance.
+    pub near_clip: f32,
+    /// Far clip distance.
+    pub far_clip: f32,
+    /// The film.
+    pub film: FilmDesc,
+    /// Samples per pixel.
+    pub spp: u32,
+    /// Sampler seed.
+    pub seed: u64,
+    /// How a pixel's samples are placed.
+    pub sampler: crate::sampler::SamplerKind,
+}
 
 /// Builds a `<sensor>`.
 pub(crate) fn build_camera<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<CameraDesc> {
@@ -26,7 +49,7 @@ pub(crate) fn build_camera<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Resul
     let film = match p.object("film")? {
         Some(f) => build_film(ctx, f)?,
         // Mitsuba 3: hdrfilm 768 x 576 with a Gaussian filter.
-        None => super::desc::FilmDesc::new(768, 576, default_filter()),
+        None => crate::film::FilmDesc::new(768, 576, default_filter()),
     };
     let (spp, seed, sampler) = match p.object("sampler")? {
         Some(s) => sampler(ctx, s)?,

@@ -1,13 +1,12 @@
 //! The parameters and nested objects of one plugin element, with Mitsuba's "unused parameter" check.
 
-use super::desc::Rgb;
-use super::error::Result;
-use super::texture::build_texture;
 use super::transform::parse_transform;
 use super::values::{parse_bool, parse_f32, parse_int, parse_list};
 use super::xml::Ctx;
+use crate::color::Rgb;
 use crate::color::{spectrum_to_srgb, SpectrumKind};
-use crate::texture::{Texture, Textured};
+use crate::plugin::Result;
+use crate::plugin::{Texture, Textured};
 use glam::{DMat4, Vec3};
 use roxmltree::Node;
 use std::cell::Cell;
@@ -272,7 +271,7 @@ impl<'c, 'a, 'i> Props<'c, 'a, 'i> {
             return Err(self.ctx.attr_err(*n, "name", format!("`{name}` is given twice: as a value and as a texture")));
         }
         self.ctx.textures.need_uv();
-        build_texture(self.ctx, o).map(Some)
+        self.ctx.build_texture(o).map(Some)
     }
 
     /// Where the parameter called `name` is given, as a value or as a texture, if it is (without marking

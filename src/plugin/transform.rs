@@ -1,8 +1,8 @@
 //! `<transform>`: translate, rotate, scale, matrix and lookat, applied first to last as in Mitsuba 3.
 
-use super::error::Result;
 use super::values::{parse_f32, parse_list, parse_vec3};
 use super::xml::Ctx;
+use crate::plugin::Result;
 use glam::{DMat3, DMat4, DVec3, DVec4, Vec3};
 use roxmltree::Node;
 

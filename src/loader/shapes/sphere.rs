@@ -3,8 +3,8 @@
 
 use super::{Placed, Placement};
 use crate::geometry::{ObjectMap, Shape, Sphere, UvMap};
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::{DMat3, DMat4, DVec3, Vec3};
 
 /// Reads a `<shape type="sphere">`.

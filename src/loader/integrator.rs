@@ -2,10 +2,10 @@
 //! moment images are not made), `volpath` and `volpathmis` (which are `path` in a scene without media, and
 //! caustic refuses every `<medium>`), and the project's own `fiveterm`.
 
-use super::desc::{DeepCaustics, FiveTermDesc, IntegratorDesc, PhotonFilter};
-use super::error::Result;
-use super::props::{Obj, Props};
-use super::xml::Ctx;
+use crate::plugin::xml::Ctx;
+use crate::plugin::Result;
+use crate::plugin::{Obj, Props};
+use crate::scene::desc::{DeepCaustics, FiveTermDesc, IntegratorDesc, PhotonFilter};
 
 /// Builds an `<integrator>`.
 pub(crate) fn build_integrator<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<IntegratorDesc> {

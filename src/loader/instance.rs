@@ -6,13 +6,13 @@
 //! shape group, by `<ref>` to a group declared in the scene (Mitsuba 3 fails on one written inside the
 //! instance, so that is refused too).
 
-use super::desc::{GroupDesc, InstanceDesc};
-use super::error::Result;
-use super::loader::Builder;
-use super::props::{Obj, Props};
 use super::shapes::build_shape;
-use super::xml::{key, Ctx};
 use crate::geometry::Instance;
+use crate::loader::builder::Builder;
+use crate::plugin::xml::{key, Ctx};
+use crate::plugin::Result;
+use crate::plugin::{Obj, Props};
+use crate::scene::desc::{GroupDesc, InstanceDesc};
 use glam::DMat4;
 use roxmltree::Node;
 

@@ -3,9 +3,9 @@
 
 use super::{Placed, Placement};
 use crate::geometry::{ObjectMap, Shape, UvMap};
-use crate::scene::mesh::{cylinder, cylinder_tessellation, flip, transform_mesh};
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::loader::mesh::{cylinder, cylinder_tessellation, flip, transform_mesh};
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::{DMat4, DVec3, Vec3};
 
 /// Reads a `<shape type="cylinder">`.

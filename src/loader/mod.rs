@@ -1,72 +1,31 @@
-//! Reading a whole Mitsuba 3 scene file: parameters, ids, top-level objects and the integrator default.
+//! Reading a Mitsuba 3 scene file into a [`SceneDesc`]: the documents, the top-level objects through each
+//! kind's plugin table, the integrator default. The loader sits above every plugin kind and every
+//! integrator, whose tables it reads; the plugins read their parameters through [`crate::plugin`].
 
-use super::bsdf::build_bsdf;
-use super::desc::{EmitterDesc, GroupDesc, InstanceDesc, SceneDesc, ShapeDesc, SourceLoc};
-use super::error::{Result, SceneError};
-use super::instance::{build_instance, group_index};
-use super::integrator::build_integrator;
-use super::props::{Obj, Props};
-use super::sensor::build_camera;
-use super::shapes::build_shape;
-use super::xml::{key, Arenas, Ctx, Key};
-use crate::bsdf::{Bsdf, Lambertian};
-use glam::Vec3;
+mod bsdf;
+pub(crate) mod builder;
+mod instance;
+mod integrator;
+mod mesh;
+mod obj;
+mod ply;
+mod serialized;
+mod shapes;
+pub(crate) mod texture;
+
+pub use crate::plugin::SceneError;
+
+use crate::camera::sensor::build_camera;
+use crate::loader::instance::{build_instance, group_index};
+use crate::loader::integrator::build_integrator;
+use crate::loader::shapes::build_shape;
+use crate::plugin::xml::{key, Arenas, Ctx};
+use crate::plugin::{Obj, Props, Result, SourceLoc};
+use crate::scene::desc::{EmitterDesc, SceneDesc};
+use builder::Builder;
 use roxmltree::Node;
-use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-
-/// Collects BSDFs and shape groups so that one declared with an `id` is stored once however often it is
-/// referenced, and the shapes, groups and instances of the scene.
-pub(crate) struct Builder<'c, 'a, 'i> {
-    /// The document.
-    pub ctx: &'c Ctx<'a, 'i>,
-    bsdfs: Vec<Arc<dyn Bsdf>>,
-    by_node: HashMap<Key, usize>,
-    default: Option<usize>,
-    /// Every shape: those outside groups and those of the groups.
-    pub shapes: Vec<ShapeDesc>,
-    /// The shape groups.
-    pub groups: Vec<GroupDesc>,
-    /// Index in `groups` of each group element built.
-    pub groups_by_node: HashMap<Key, usize>,
-    /// The instances.
-    pub instances: Vec<InstanceDesc>,
-    /// Area emitters that shapes carry, nested or by `<ref>`.
-    pub area_emitters_used: std::collections::HashSet<Key>,
-}
-
-impl<'a, 'i> Builder<'_, 'a, 'i> {
-    /// A top-level `<shape>`: a shape plugin, a shape group (rendered only through its instances) or an
-    /// instance of one.
-    pub fn add_shape(&mut self, obj: Obj<'a, 'i>) -> Result<()> {
-        match self.ctx.attr(obj.node, "type")?.as_deref() {
-            Some("shapegroup") => group_index(self, obj).map(drop),
-            Some("instance") => build_instance(self, obj).map(|i| self.instances.push(i)),
-            _ => build_shape(self, obj).map(|s| self.shapes.push(s)),
-        }
-    }
-
-    /// Index of the BSDF `obj` in [`SceneDesc::bsdfs`].
-    pub fn bsdf_index(&mut self, obj: Obj<'a, 'i>) -> Result<usize> {
-        if let Some(&i) = self.by_node.get(&key(obj.node)) {
-            return Ok(i);
-        }
-        let b = build_bsdf(self.ctx, obj)?;
-        self.bsdfs.push(b);
-        let i = self.bsdfs.len() - 1;
-        self.by_node.insert(key(obj.node), i);
-        Ok(i)
-    }
-
-    /// Mitsuba's BSDF for a shape without one: `diffuse` with reflectance 0.5.
-    pub fn default_bsdf(&mut self) -> usize {
-        *self.default.get_or_insert_with(|| {
-            self.bsdfs.push(Arc::new(Lambertian::new(Vec3::splat(0.5))));
-            self.bsdfs.len() - 1
-        })
-    }
-}
 
 /// Loads a Mitsuba 3 XML scene and the files it includes; `defines` are `-D name=value` overrides of its
 /// `<default>`s.
@@ -84,7 +43,7 @@ pub fn load_scene_files(path: &Path, defines: &[(String, String)]) -> Result<(Sc
         SceneError::new(at_start(), msg)
     })?;
     let arenas = Arenas::new();
-    let (ctx, root) = Ctx::read(&arenas, text, path, defines)?;
+    let (ctx, root) = read_documents(&arenas, text, path, defines)?;
     let desc = build_scene(&ctx, root)?;
     Ok((desc, ctx.resolved.take()))
 }
@@ -102,32 +61,45 @@ pub type NamedTexture = (Option<String>, Arc<dyn crate::texture::Texture>);
 /// evaluates yet.
 pub fn load_textures_str(xml: &str, virtual_path: &Path, defines: &[(String, String)]) -> Result<Vec<NamedTexture>> {
     let arenas = Arenas::new();
-    let (ctx, root) = Ctx::read(&arenas, xml.to_string(), virtual_path, defines)?;
+    let (ctx, root) = read_documents(&arenas, xml.to_string(), virtual_path, defines)?;
     let mut out = Vec::new();
     for c in ctx.children(root).into_iter().filter(|c| c.has_tag_name("texture")) {
-        out.push((ctx.attr(c, "id")?, super::texture::build_texture(&ctx, Obj { node: c, at: c })?));
+        out.push((ctx.attr(c, "id")?, ctx.build_texture(Obj { node: c, at: c })?));
     }
     Ok(out)
 }
 
+/// The documents of a scene, with the loader's hooks installed.
+pub(crate) fn read_documents<'a>(
+    arenas: &'a Arenas<'a>,
+    text: String,
+    path: &Path,
+    defines: &[(String, String)],
+) -> Result<(Ctx<'a, 'a>, Node<'a, 'a>)> {
+    let (mut ctx, root) = Ctx::read(arenas, text, path, defines)?;
+    ctx.texture_builder = Some(texture::build_texture);
+    Ok((ctx, root))
+}
+
 fn load(text: String, path: &Path, defines: &[(String, String)]) -> Result<SceneDesc> {
     let arenas = Arenas::new();
-    let (ctx, root) = Ctx::read(&arenas, text, path, defines)?;
+    let (ctx, root) = read_documents(&arenas, text, path, defines)?;
     build_scene(&ctx, root)
 }
 
+/// placeholder
+/// A top-level `<shape>`: a shape plugin, a shape group (rendered only through its instances) or an
+/// instance of one.
+fn add_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>) -> Result<()> {
+    match b.ctx.attr(obj.node, "type")?.as_deref() {
+        Some("shapegroup") => group_index(b, obj).map(drop),
+        Some("instance") => build_instance(b, obj).map(|i| b.instances.push(i)),
+        _ => build_shape(b, obj).map(|s| b.shapes.push(s)),
+    }
+}
+
 fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
-    let mut b = Builder {
-        ctx,
-        bsdfs: Vec::new(),
-        by_node: HashMap::new(),
-        default: None,
-        shapes: Vec::new(),
-        groups: Vec::new(),
-        groups_by_node: HashMap::new(),
-        instances: Vec::new(),
-        area_emitters_used: Default::default(),
-    };
+    let mut b = Builder::new(ctx);
     let mut emitters = Vec::<EmitterDesc>::new();
     // Top-level area emitters, declared for shapes to reference by id.
     let mut area_declarations = Vec::new();
@@ -142,13 +114,13 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
         let obj = Obj { node: c, at: c };
         match c.tag_name().name() {
             "alias" => {}
-            "shape" => b.add_shape(obj)?,
+            "shape" => add_shape(&mut b, obj)?,
             "bsdf" => {
                 b.bsdf_index(obj)?;
             }
             // Built (and checked) now, and by every reference through the same element.
             "texture" => {
-                super::texture::build_texture(ctx, obj)?;
+                ctx.build_texture(obj)?;
             }
             "emitter" if ctx.attr(c, "type")?.as_deref() == Some("area") => area_declarations.push(c),
             "emitter" => {

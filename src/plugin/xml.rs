@@ -6,8 +6,8 @@
 //! [`Ctx::children`] lists an element's children with each include replaced by the included scene's
 //! children, as Mitsuba 3's parser splices them in.
 
-use super::desc::SourceLoc;
-use super::error::{Result, SceneError};
+use crate::plugin::SourceLoc;
+use crate::plugin::{Obj, Result, SceneError, Texture};
 use roxmltree::{Document, Node, NodeId};
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -72,10 +72,16 @@ pub(crate) struct Ctx<'a, 'i> {
     children: HashMap<Key, Vec<Node<'a, 'i>>>,
     stack: RefCell<Vec<Key>>,
     /// The scene's textures and decoded images, each built once.
-    pub textures: super::texture::TextureCache,
+    pub textures: crate::plugin::texture::TextureCache,
+    /// How a nested `<texture>` is built: the hook the loader installs (it reads `crate::texture`'s plugin
+    /// table, which sits above this floor). Without it, a texture parameter is refused.
+    pub texture_builder: Option<TextureBuilder>,
     /// Every file name resolved so far (includes, meshes, spectra, images), in order.
     pub resolved: RefCell<Vec<PathBuf>>,
 }
+
+/// Builds the texture element `obj` (see [`Ctx::texture_builder`]).
+pub type TextureBuilder = for<'c, 'a, 'i> fn(&'c Ctx<'a, 'i>, Obj<'a, 'i>) -> Result<Arc<dyn Texture>>;
 
 /// Pops the nesting stack when an object has been built.
 pub(crate) struct Guard<'s> {
@@ -122,6 +128,7 @@ impl<'a> Ctx<'a, 'a> {
             children: HashMap::new(),
             stack: RefCell::new(Vec::new()),
             textures: Default::default(),
+            texture_builder: None,
             resolved: RefCell::new(Vec::new()),
         };
         let root = ctx.parse(text, path)?;
@@ -462,6 +469,14 @@ impl<'a, 'i> Ctx<'a, 'i> {
         }
         out.push_str(rest);
         Ok(out)
+    }
+
+    /// The texture `obj`, built by the installed [`Ctx::texture_builder`].
+    pub fn build_texture(&self, obj: Obj<'a, 'i>) -> Result<Arc<dyn Texture>> {
+        match self.texture_builder {
+            Some(build) => build(self, obj),
+            None => Err(self.err(obj.at, "textures are not read here")),
+        }
     }
 
     /// The object a `<ref id=".."/>` names.

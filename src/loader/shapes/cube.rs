@@ -2,9 +2,9 @@
 
 use super::{Placed, Placement};
 use crate::geometry::{Shape, UvMap};
-use crate::scene::mesh::{cube, flip, transform_mesh};
-use crate::scene::props::Props;
-use crate::scene::Result;
+use crate::loader::mesh::{cube, flip, transform_mesh};
+use crate::plugin::Props;
+use crate::plugin::Result;
 
 /// Reads a `<shape type="cube">`.
 pub(crate) fn build(_: &Props, pl: &Placement) -> Result<Placed> {

@@ -9,11 +9,12 @@ mod mesh_file;
 mod rectangle;
 mod sphere;
 
-use super::desc::{AreaEmitterDesc, ShapeDesc};
-use super::error::Result;
-use super::loader::Builder;
-use super::props::{Obj, Props};
 use crate::geometry::{Shape, UvMap};
+use crate::light::AreaEmitterDesc;
+use crate::loader::builder::Builder;
+use crate::plugin::Result;
+use crate::plugin::{Obj, Props};
+use crate::scene::desc::ShapeDesc;
 use glam::{DMat3, DMat4};
 use roxmltree::Node;
 
@@ -80,7 +81,7 @@ pub(crate) fn build_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>)
         None => None,
         Some(e) => {
             // Mitsuba 3 endpoint.cpp: an emitter "can only be attached to a single shape".
-            if !b.area_emitters_used.insert(crate::scene::xml::key(e.node)) {
+            if !b.area_emitters_used.insert(crate::plugin::xml::key(e.node)) {
                 return Err(
                     ctx.err(e.at, "this area emitter is already attached to another shape; give each shape its own")
                 );

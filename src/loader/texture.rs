@@ -1,55 +1,11 @@
 //! Reading a `<texture>`: the plugin named by its `type`, from `texture::PLUGINS`; each texture element is
 //! built once however often it is referenced, and each image file decoded once per `raw` setting.
 
-use super::error::Result;
-use super::props::{Obj, Props};
-use super::xml::{key, Ctx, Key};
-use crate::bitmap::{read_texels, Texels};
+use crate::plugin::xml::{key, Ctx};
+use crate::plugin::Result;
+use crate::plugin::{Obj, Props};
 use crate::texture::{Texture, PLUGINS};
-use std::cell::RefCell;
-use std::collections::HashMap;
-use std::path::{Path, PathBuf};
 use std::sync::Arc;
-
-/// The textures and images of one scene being read.
-#[derive(Default)]
-pub(crate) struct TextureCache {
-    /// Decoded images, by canonical path and `raw`.
-    images: RefCell<HashMap<(PathBuf, bool), Arc<Texels>>>,
-    /// Built textures, by element.
-    built: RefCell<HashMap<Key, Arc<dyn Texture>>>,
-    /// A plugin reads texture coordinates or the tangent.
-    uv_read: std::cell::Cell<bool>,
-}
-
-impl TextureCache {
-    /// Records that a plugin reads texture coordinates or the tangent (a parameter is a texture, or a
-    /// roughness is anisotropic).
-    pub fn need_uv(&self) {
-        self.uv_read.set(true);
-    }
-
-    /// Whether a plugin reads texture coordinates or the tangent.
-    pub fn uv_read(&self) -> bool {
-        self.uv_read.get()
-    }
-
-    /// The texels of the image at `path` (decoded from sRGB unless `raw`), read on first use; an image
-    /// with a texel that is not finite is refused with that texel's position.
-    pub fn image(&self, path: &Path, raw: bool) -> std::result::Result<Arc<Texels>, String> {
-        let k = (std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf()), raw);
-        if let Some(t) = self.images.borrow().get(&k) {
-            return Ok(t.clone());
-        }
-        let t = read_texels(path, raw)?;
-        if let Some((x, y)) = crate::texture::first_bad_texel(&t) {
-            return Err(format!("image \"{}\" has a texel that is not finite at pixel ({x}, {y})", path.display()));
-        }
-        let t = Arc::new(t);
-        self.images.borrow_mut().insert(k, t.clone());
-        Ok(t)
-    }
-}
 
 /// Builds the texture `obj` (its nested textures included), as Mitsuba 3 would read it.
 pub(crate) fn build_texture<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<Arc<dyn Texture>> {
@@ -67,15 +23,16 @@ pub(crate) fn build_texture<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Resu
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::xml::Arenas;
+    use crate::plugin::xml::Arenas;
     use crate::texture::Textured;
     use glam::{Vec2, Vec3};
+    use std::path::Path;
 
     /// Reads parameter `name` of the first `<bsdf>` of `body` as a float and as a colour, as a BSDF will.
     fn read(body: &str, name: &str) -> (Result<Textured<f32>>, Result<Textured<Vec3>>) {
         let xml = format!("<scene version=\"3.0.0\">{body}</scene>");
         let arenas = Arenas::new();
-        let (ctx, root) = Ctx::read(&arenas, xml, Path::new("probe.xml"), &[]).expect("document");
+        let (ctx, root) = crate::loader::read_documents(&arenas, xml, Path::new("probe.xml"), &[]).expect("document");
         let node = ctx.children(root).into_iter().find(|c| c.has_tag_name("bsdf")).expect("a <bsdf>");
         let p = Props::new(&ctx, node).expect("props");
         (
@@ -113,7 +70,8 @@ mod tests {
         let xml = r#"<scene version="3.0.0"><texture type="checkerboard" id="t"/>
             <bsdf type="a"><ref id="t" name="x"/></bsdf><bsdf type="b"><ref id="t" name="x"/></bsdf></scene>"#;
         let arenas = Arenas::new();
-        let (ctx, root) = Ctx::read(&arenas, xml.to_string(), Path::new("probe.xml"), &[]).expect("document");
+        let (ctx, root) =
+            crate::loader::read_documents(&arenas, xml.to_string(), Path::new("probe.xml"), &[]).expect("document");
         let bsdfs: Vec<_> = ctx.children(root).into_iter().filter(|c| c.has_tag_name("bsdf")).collect();
         let get = |n| match Props::new(&ctx, n).expect("props").texture_color("x", Vec3::ZERO, |_| true, "any") {
             Ok(Textured::Texture(t)) => t,

@@ -4,12 +4,12 @@
 
 use super::{Placed, Placement};
 use crate::geometry::{Shape, TriangleMesh, UvMap};
-use crate::scene::mesh::{flip, transform_mesh, vertex_normals};
-use crate::scene::obj::read_obj;
-use crate::scene::ply::read_ply;
-use crate::scene::props::Props;
-use crate::scene::serialized::read_serialized;
-use crate::scene::Result;
+use crate::loader::mesh::{flip, transform_mesh, vertex_normals};
+use crate::loader::obj::read_obj;
+use crate::loader::ply::read_ply;
+use crate::loader::serialized::read_serialized;
+use crate::plugin::Props;
+use crate::plugin::Result;
 use glam::{DMat4, Vec3};
 
 /// Reads a `<shape type="obj">`, `"ply"` or `"serialized"`.
