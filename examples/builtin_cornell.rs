@@ -1,9 +1,10 @@
 //! Renders the built-in Cornell box with the brute-force backend (a smoke test without scene files):
 //! `cargo run --example builtin_cornell -- [fiveterm|path] [SPP]` writes /tmp/builtin_*.png and .exr.
 use caustic::accel::Backend;
+use caustic::builtin::cornell_box;
 use caustic::film::write_image;
+use caustic::integrator::PathParams;
 use caustic::pipeline::{render, RenderSettings};
-use caustic::scene::builtin::cornell_box;
 use caustic::scene::desc::IntegratorDesc;
 
 fn main() {
@@ -13,7 +14,7 @@ fn main() {
     let mut desc = cornell_box(128, 128, spp);
     desc.camera.seed = 1;
     if which == "path" {
-        desc.integrator = IntegratorDesc::path(-1, 5);
+        desc.integrator = IntegratorDesc::new(PathParams::default());
     }
     let t = std::time::Instant::now();
     let r = render(&desc, &RenderSettings::on(Backend::Brute), None).expect("render");

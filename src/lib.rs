@@ -13,6 +13,7 @@ pub mod accel;
 pub mod bench;
 pub mod bitmap;
 pub mod bsdf;
+pub mod builtin;
 pub mod camera;
 pub mod cli;
 pub mod color;

@@ -4,12 +4,12 @@
 
 use caustic::accel::Backend;
 use caustic::bsdf::ShadingPoint;
+use caustic::builtin::point_over_plane;
 use caustic::color::Rgb;
 use caustic::geometry::Ray;
-use caustic::integrator::CausticLookup;
+use caustic::photon::CausticLookup;
+use caustic::photon::PhotonFilter;
 use caustic::photon::{trace_photons_with, Casters, CausticMap, EstimateParams, TraceOptions};
-use caustic::scene::builtin::point_over_plane;
-use caustic::scene::desc::PhotonFilter;
 use caustic::scene::render_scene::RenderScene;
 use glam::Vec3;
 use std::f64::consts::PI;

@@ -3,11 +3,11 @@
 //! stored flux never exceeds the emitted, and the pass is independent of the thread count.
 
 use caustic::accel::Backend;
+use caustic::builtin::glass_sphere_caustic;
 use caustic::color::Rgb;
 use caustic::light::Spot;
 use caustic::light::{Directional, PointLight, SceneSphere, SpotLight};
 use caustic::photon::{plan, trace_photons_with, Casters, Photon, PhotonMap, TraceOptions};
-use caustic::scene::builtin::glass_sphere_caustic;
 use caustic::scene::desc::EmitterDesc;
 use caustic::scene::render_scene::RenderScene;
 use glam::{DVec3, Mat3, Vec3};
@@ -92,8 +92,8 @@ fn aiming_keeps_the_caustic_flux_and_stored_flux_stays_below_emitted() {
 }
 
 fn aiming_keeps_the_caustic_flux(scene: RenderScene) {
-    let params = caustic::scene::desc::FiveTermDesc::default();
-    let casters = plan(&scene, &params, 1).expect("the sphere is a caster");
+    let params = caustic::integrator::FiveTermDesc::default();
+    let casters = plan(&scene, &params.caustics(), 1).expect("the sphere is a caster");
     let (na, nu) = (200_000, 2_000_000);
     let aimed = trace_photons_with(&scene, &casters, na, 0, 3, TraceOptions::default());
     let plain = trace_photons_with(&scene, &casters, nu, 0, 4, UNAIMED);
@@ -118,7 +118,7 @@ fn aiming_keeps_the_caustic_flux(scene: RenderScene) {
 #[test]
 fn photon_pass_is_independent_of_the_thread_count() {
     let scene = scene_with_point_light();
-    let casters = plan(&scene, &caustic::scene::desc::FiveTermDesc::default(), 1).expect("caster");
+    let casters = plan(&scene, &caustic::integrator::FiveTermDesc::default().caustics(), 1).expect("caster");
     let run = |threads| {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");
         pool.install(|| trace_photons_with(&scene, &casters, 30_000, 2, 9, TraceOptions::default()))

@@ -4,10 +4,12 @@
 
 mod common;
 use caustic::accel::Backend;
+use caustic::builtin::glass_sphere_caustic;
 use caustic::film::Crop;
 use caustic::film::Film;
-use caustic::scene::builtin::glass_sphere_caustic;
-use caustic::scene::desc::{FiveTermDesc, IntegratorDesc, SceneDesc};
+use caustic::integrator::FiveTermDesc;
+use caustic::integrator::PathParams;
+use caustic::scene::desc::{IntegratorDesc, SceneDesc};
 use common::render_desc;
 use common::stats::{mean_and_variance, render_with_photons_of, sidak, welch_p, Batches};
 use std::sync::OnceLock;
@@ -40,7 +42,7 @@ fn five_term_range(params: Option<&FiveTermDesc>, pass: u32, seed: u64) -> Film 
 fn five_term_desc(params: Option<&FiveTermDesc>) -> SceneDesc {
     let mut d = desc();
     let no_caustic = FiveTermDesc { terms: 0b01111, ..FiveTermDesc::default() };
-    d.integrator = IntegratorDesc::FiveTerm(params.cloned().unwrap_or(no_caustic));
+    d.integrator = IntegratorDesc::new(params.cloned().unwrap_or(no_caustic));
     d
 }
 
@@ -68,7 +70,7 @@ fn reference() -> &'static (Batches, (u32, u32)) {
         let (x0, y0) = (r.iter().map(|p| p.0).min().expect("a region"), r.iter().map(|p| p.1).min().expect("a region"));
         let (x1, y1) = (r.iter().map(|p| p.0).max().expect("a region"), r.iter().map(|p| p.1).max().expect("a region"));
         let mut path = desc();
-        path.integrator = IntegratorDesc::path(-1, 5);
+        path.integrator = IntegratorDesc::new(PathParams::default());
         path.camera.film.crop = Crop { x: x0, y: y0, width: x1 - x0 + 1, height: y1 - y0 + 1 };
         (Batches::render(&path, Backend::Brute, REFERENCE_BATCHES, REFERENCE_SPP, 100), (x0, y0))
     })
@@ -142,7 +144,7 @@ const PASSES: u32 = 32;
 fn five_terms_with_photon_map_match_the_path_tracer_on_the_caustic() {
     assert!(region().len() >= 8, "the caustic covers too few pixels");
     let mut five = desc();
-    five.integrator = IntegratorDesc::FiveTerm(FiveTermDesc { caustic_photons: 100_000, ..Default::default() });
+    five.integrator = IntegratorDesc::new(FiveTermDesc { caustic_photons: 100_000, ..Default::default() });
     let batches = |photons: &SceneDesc| Batches {
         films: (0..PASSES).map(|k| render_with_photons_of(&five, photons, k * PASS_SPP, PASS_SPP, 1)).collect(),
     };

@@ -4,11 +4,12 @@
 
 mod common;
 use caustic::accel::Backend;
+use caustic::builtin::{cornell_box, glass_sphere_caustic};
 use caustic::geometry::{Quad, Shape};
+use caustic::integrator::{DeepCaustics, FiveTermDesc};
 use caustic::photon::{plan, plan_with, trace_caustic_photons, ProgressiveCaustics, Skip};
 use caustic::pipeline::RenderSettings;
-use caustic::scene::builtin::{cornell_box, glass_sphere_caustic};
-use caustic::scene::desc::{DeepCaustics, FiveTermDesc, IntegratorDesc, SceneDesc, ShapeDesc};
+use caustic::scene::desc::{IntegratorDesc, SceneDesc, ShapeDesc};
 use caustic::scene::render_scene::RenderScene;
 use caustic::skip::{SkipKind, SkipSet};
 use glam::Vec3;
@@ -16,12 +17,12 @@ use std::path::Path;
 
 fn skip_of(desc: &SceneDesc, params: &FiveTermDesc) -> Option<Skip> {
     let scene = RenderScene::build(desc, Backend::Brute).expect("scene");
-    let pass = trace_caustic_photons(&scene, params, 0, 1);
-    let skip = plan(&scene, params, 1).err();
+    let pass = trace_caustic_photons(&scene, &params.caustics(), 0, 1);
+    let skip = plan(&scene, &params.caustics(), 1).err();
     if skip.is_some() {
         assert_eq!((pass.emitted, pass.stored, pass.map.len()), (0, 0, 0), "{skip:?} but photons were traced");
         assert_eq!(pass.time, std::time::Duration::ZERO);
-        assert_eq!(ProgressiveCaustics::new(&scene, params, 1).err(), skip);
+        assert_eq!(ProgressiveCaustics::new(&scene, &params.caustics(), 1).err(), skip);
     } else {
         assert!(pass.emitted > 0 && pass.stored > 0);
     }
@@ -66,7 +67,7 @@ fn a_forced_photon_pass_is_traced_where_it_can_be() {
     let glass = glass_sphere_caustic(8, 8, 1);
     let plan_of = |desc: &SceneDesc, p: &FiveTermDesc| {
         let scene = RenderScene::build(desc, Backend::Brute).expect("scene");
-        plan_with(&scene, p, 1, true)
+        plan_with(&scene, &p.caustics(), 1, true)
             .map(|(casters, aim)| (casters.shapes.iter().map(|c| c.shape).collect::<Vec<_>>(), aim))
     };
     assert_eq!(plan_of(&cornell_box(8, 8, 1), &params), Ok((vec![], false)), "no caster: the whole lobe");
@@ -75,7 +76,7 @@ fn a_forced_photon_pass_is_traced_where_it_can_be() {
     assert_eq!(plan_of(&glass, &FiveTermDesc { caustic_photons: 0, ..params.clone() }), Err(Skip::NoPhotons));
     // Without a caster the forced pass emits photons and stores none.
     let scene = RenderScene::build(&cornell_box(8, 8, 1), Backend::Brute).expect("scene");
-    let forced = ProgressiveCaustics::with_force(&scene, &params, 1, true).expect("forced");
+    let forced = ProgressiveCaustics::with_force(&scene, &params.caustics(), 1, true).expect("forced");
     let (map, traced) = forced.pass(&scene, 0);
     assert_eq!((traced.emitted, traced.stored, map.map.len()), (4_000, 0, 0));
 }
@@ -83,7 +84,7 @@ fn a_forced_photon_pass_is_traced_where_it_can_be() {
 /// Renders `spp` samples of `desc` with the five-term `params`, the photon pass forced when `force`.
 fn render_caustics(desc: &SceneDesc, params: &FiveTermDesc, force: bool, spp: u32) -> caustic::film::Film {
     let mut desc = desc.clone();
-    desc.integrator = IntegratorDesc::FiveTerm(params.clone());
+    desc.integrator = IntegratorDesc::new(params.clone());
     desc.camera.seed = 5;
     let no_skip = if force { SkipSet::NONE.with(SkipKind::PhotonPass) } else { SkipSet::NONE };
     let settings = RenderSettings::on(Backend::Brute).spp(spp).no_skip(no_skip);
@@ -95,8 +96,8 @@ fn a_forced_photon_pass_without_casters_leaves_the_image_bit_identical() {
     let desc = cornell_box(12, 12, 1);
     let params = FiveTermDesc { caustic_photons: 4_000, ..Default::default() };
     let scene = RenderScene::build(&desc, Backend::Brute).expect("scene");
-    assert_eq!(ProgressiveCaustics::new(&scene, &params, 5).err(), Some(Skip::NoSpecular));
-    assert!(ProgressiveCaustics::with_force(&scene, &params, 5, true).is_ok(), "the forced pass runs");
+    assert_eq!(ProgressiveCaustics::new(&scene, &params.caustics(), 5).err(), Some(Skip::NoSpecular));
+    assert!(ProgressiveCaustics::with_force(&scene, &params.caustics(), 5, true).is_ok(), "the forced pass runs");
     let skipped = render_caustics(&desc, &params, false, 20);
     let forced = render_caustics(&desc, &params, true, 20);
     for y in 0..12 {
@@ -114,7 +115,7 @@ fn term_4_alone_equals_term_4_of_the_full_render() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/cornell.xml");
     let defines = [("res_x", "16"), ("res_y", "12")].map(|(k, v)| (k.to_string(), v.to_string()));
     let desc = caustic::loader::load_scene(&path, &defines).expect("cornell.xml");
-    let IntegratorDesc::FiveTerm(base) = &desc.integrator else { panic!("a five-term scene") };
+    let Some(base) = desc.integrator.get::<FiveTermDesc>() else { panic!("a five-term scene") };
     let full = FiveTermDesc { caustic_photons: 20_000, ..base.clone() };
     let alone = FiveTermDesc { terms: 0b01000, ..full.clone() };
     let a = render_caustics(&desc, &full, false, 16);
@@ -140,7 +141,7 @@ fn photons_on_black_surfaces_are_not_stored() {
     black.bsdfs[0] = std::sync::Arc::new(caustic::bsdf::Lambertian::new(Vec3::ZERO));
     let pass = |desc: &SceneDesc| {
         let scene = RenderScene::build(desc, Backend::Brute).expect("scene");
-        trace_caustic_photons(&scene, &params, 0, 1)
+        trace_caustic_photons(&scene, &params.caustics(), 0, 1)
     };
     let (g, b) = (pass(&grey), pass(&black));
     assert!(g.stored > 1000, "grey floor: {} stored", g.stored);

@@ -47,7 +47,7 @@ fn the_quality_follows_the_expected_rays() {
     assert_eq!(built(Some(1000 * n)), BuildQuality::Medium);
     assert_eq!(built(Some(200_000 * n)), BuildQuality::High);
     // `--no-skip bvh-quality` keeps Embree's default whatever the ray count.
-    let desc = caustic::scene::builtin::cornell_box(8, 8, 1);
+    let desc = caustic::builtin::cornell_box(8, 8, 1);
     let hints = BuildHints { expected_rays: Some(u64::MAX), ..Default::default() };
     let chosen = RenderScene::build_with(&desc, Backend::Embree, &hints, SkipSet::NONE).expect("scene");
     assert_eq!(chosen.accel.build_quality(), Some(BuildQuality::High));

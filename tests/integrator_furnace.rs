@@ -3,10 +3,12 @@
 
 mod common;
 use caustic::accel::Backend;
+use caustic::builtin::furnace;
 use caustic::color::Rgb;
+use caustic::integrator::FiveTermDesc;
+use caustic::integrator::{DirectLighting, PathParams};
 use caustic::light::{Constant, Directional, SceneSphere};
-use caustic::scene::builtin::furnace;
-use caustic::scene::desc::{EmitterDesc, FiveTermDesc, IntegratorDesc, SceneDesc};
+use caustic::scene::desc::{EmitterDesc, IntegratorDesc, SceneDesc};
 use common::{image_mean, render_desc};
 use glam::Vec3;
 
@@ -58,7 +60,7 @@ fn check(label: &str, integrator: IntegratorDesc, expected: f32) {
 /// A light 2% too bright is rejected: the furnace's emission 0.51 makes the radiance 1.02.
 #[test]
 fn a_light_two_percent_too_bright_is_rejected() {
-    for integrator in [IntegratorDesc::path(-1, 5), IntegratorDesc::FiveTerm(FiveTermDesc::default())] {
+    for integrator in [IntegratorDesc::new(PathParams::default()), IntegratorDesc::new(FiveTermDesc::default())] {
         let mut desc = furnace(0.5, 0.5 * 1.02, 16, 16);
         desc.integrator = integrator.clone();
         assert!(furnace_verdict(&desc, 1.0).is_err(), "{integrator:?}: a 2% brighter furnace passes");
@@ -67,24 +69,28 @@ fn a_light_two_percent_too_bright_is_rejected() {
 
 #[test]
 fn path_tracer_converges_to_one() {
-    check("path", IntegratorDesc::path(-1, 5), 1.0);
+    check("path", IntegratorDesc::new(PathParams::default()), 1.0);
 }
 
 #[test]
 fn five_terms_sum_to_one() {
-    check("fiveterm", IntegratorDesc::FiveTerm(FiveTermDesc::default()), 1.0);
+    check("fiveterm", IntegratorDesc::new(FiveTermDesc::default()), 1.0);
 }
 
 #[test]
 fn fixed_depth_gives_geometric_partial_sums() {
     // Path with max_depth d counts d segments: sum_{k<d} 0.5^(k+1) = 1 - 0.5^d.
     for d in 1..=4 {
-        check(&format!("path depth {d}"), IntegratorDesc::path(d, 100), 1.0 - 0.5f32.powi(d));
+        check(
+            &format!("path depth {d}"),
+            IntegratorDesc::new(PathParams { max_depth: d, rr_depth: 100, hide_emitters: false }),
+            1.0 - 0.5f32.powi(d),
+        );
     }
     // Five-term with n diffuse vertices: emission plus n reflections, 1 - 0.5^(n+1).
     for n in 1..=4u32 {
         let p = FiveTermDesc { max_bounces: Some(n), ..FiveTermDesc::default() };
-        check(&format!("fiveterm bounces {n}"), IntegratorDesc::FiveTerm(p), 1.0 - 0.5f32.powi(n as i32 + 1));
+        check(&format!("fiveterm bounces {n}"), IntegratorDesc::new(p), 1.0 - 0.5f32.powi(n as i32 + 1));
     }
 }
 
@@ -93,7 +99,7 @@ fn each_term_matches_its_share() {
     // Term 1 sees the emission 0.5, term 2 one reflection of it (0.25), term 3 the rest (0.25).
     for (term, expected) in [(1u8, 0.5f32), (2, 0.25), (3, 0.25)] {
         let p = FiveTermDesc { terms: 1 << (term - 1), ..FiveTermDesc::default() };
-        check(&format!("term {term}"), IntegratorDesc::FiveTerm(p), expected);
+        check(&format!("term {term}"), IntegratorDesc::new(p), expected);
     }
 }
 
@@ -101,12 +107,13 @@ fn each_term_matches_its_share() {
 fn direct_lighting_sees_the_emission_and_one_reflection_of_it() {
     // Mitsuba's `direct`: 0.5 seen plus 0.5 * 0.5 reflected once, by light samples, BSDF samples or both.
     for (lights, bsdfs) in [(1, 1), (1, 0), (0, 1), (2, 3)] {
-        let d = IntegratorDesc::Direct { emitter_samples: lights, bsdf_samples: bsdfs, hide_emitters: false };
+        let d =
+            IntegratorDesc::new(DirectLighting { emitter_samples: lights, bsdf_samples: bsdfs, hide_emitters: false });
         check(&format!("direct {lights}/{bsdfs}"), d, 0.75);
     }
-    let hidden = IntegratorDesc::Direct { emitter_samples: 1, bsdf_samples: 1, hide_emitters: true };
+    let hidden = IntegratorDesc::new(DirectLighting { emitter_samples: 1, bsdf_samples: 1, hide_emitters: true });
     check("direct, emitters hidden", hidden, 0.25);
-    let hidden = IntegratorDesc::Path { max_depth: -1, rr_depth: 5, hide_emitters: true };
+    let hidden = IntegratorDesc::new(PathParams { max_depth: -1, rr_depth: 5, hide_emitters: true });
     check("path, emitters hidden", hidden, 0.5);
 }
 
@@ -114,7 +121,7 @@ fn direct_lighting_sees_the_emission_and_one_reflection_of_it() {
 /// every integrator sees the radiance `0.5 E cos(theta) / pi` on the plane.
 #[test]
 fn a_distant_light_lights_a_plane_by_lamberts_law() {
-    let mut desc = caustic::scene::builtin::point_over_plane(1.0, Rgb::ZERO, 50.0);
+    let mut desc = caustic::builtin::point_over_plane(1.0, Rgb::ZERO, 50.0);
     let direction = Vec3::new(0.6, 0.0, -0.8);
     desc.emitters = vec![EmitterDesc::new(Directional::new(direction, Rgb::splat(2.0), SceneSphere::default()))];
     let expected = 0.5 * 2.0 * 0.8 / std::f32::consts::PI;
@@ -131,7 +138,7 @@ fn a_distant_light_lights_a_plane_by_lamberts_law() {
 /// its whole hemisphere, so every integrator finds `0.5 L` on it (and L where the camera sees the sky).
 #[test]
 fn a_constant_environment_lights_a_plane_with_its_albedo() {
-    let mut desc = caustic::scene::builtin::point_over_plane(1.0, Rgb::ZERO, 50.0);
+    let mut desc = caustic::builtin::point_over_plane(1.0, Rgb::ZERO, 50.0);
     desc.emitters = vec![EmitterDesc::new(Constant { radiance: Rgb::splat(0.8), sphere: SceneSphere::default() })];
     for integrator in common::light_integrators() {
         desc.integrator = integrator.clone();

@@ -9,11 +9,13 @@ use caustic::accel::Backend;
 use caustic::bsdf::{
     Blend, ComplexIor, Conductor, Lambertian, Microfacet, MicrofacetType, RoughConductor, Roughness, Textured,
 };
+use caustic::builtin::{self, cornell_box};
 use caustic::geometry::{Quad, Shape, Sphere};
+use caustic::integrator::FiveTermDesc;
+use caustic::integrator::PathParams;
 use caustic::light::AreaEmitterDesc;
 use caustic::plugin::SourceLoc;
-use caustic::scene::builtin::{self, cornell_box};
-use caustic::scene::desc::{FiveTermDesc, IntegratorDesc, SceneDesc, ShapeDesc};
+use caustic::scene::desc::{IntegratorDesc, SceneDesc, ShapeDesc};
 use caustic::texture::{Checkerboard, Texture, UvTransform};
 use common::render_desc;
 use common::stats::{compare_seeds, traces_no_photons, Batches, SeedFamily};
@@ -111,7 +113,7 @@ fn glossy_highlight(width: u32, height: u32) -> SceneDesc {
         with_uv: false,
         emitters: Vec::new(),
         camera: builtin::camera(Vec3::new(0.0, 1.5, 3.0), Vec3::new(0.0, 0.0, 1.0), 40.0, width, height, 0),
-        integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+        integrator: IntegratorDesc::new(FiveTermDesc::default()),
     }
 }
 
@@ -153,9 +155,9 @@ fn rejected(verdict: &SeedFamily) -> bool {
 /// the light: at these samples its combined scale Z-score for 2% is about 2, below the level's 4.1).
 fn five_term_sum_matches_path_tracer(five: SceneDesc, spp: u32, has_power: bool) {
     let mut five = five;
-    five.integrator = IntegratorDesc::FiveTerm(FiveTermDesc::default());
+    five.integrator = IntegratorDesc::new(FiveTermDesc::default());
     let mut path = five.clone();
-    path.integrator = IntegratorDesc::path(-1, 5);
+    path.integrator = IntegratorDesc::new(PathParams::default());
     assert!(traces_no_photons(&five));
     let (real, reference) = (render_seeds_at(&five, 1, spp), render_seeds_at(&path, 2, spp));
     let verdict = partition_verdict(&real, &reference, (&real, &reference));
@@ -189,8 +191,11 @@ fn five_term_sum_matches_path_tracer_textured() {
 #[test]
 fn glossy_partition_holds_under_every_termination() {
     let five = glossy_highlight(12, 12);
-    let path = |max_depth| SceneDesc { integrator: IntegratorDesc::path(max_depth, 5), ..five.clone() };
-    let with = |p: FiveTermDesc| SceneDesc { integrator: IntegratorDesc::FiveTerm(p), ..five.clone() };
+    let path = |max_depth| SceneDesc {
+        integrator: IntegratorDesc::new(PathParams { max_depth, rr_depth: 5, hide_emitters: false }),
+        ..five.clone()
+    };
+    let with = |p: FiveTermDesc| SceneDesc { integrator: IntegratorDesc::new(p), ..five.clone() };
     assert!(traces_no_photons(&five));
     // `max_bounces` N counts non-delta vertices; without Dirac lobes that is path length N + 1 (segments).
     let mut one_bounce = None;
@@ -226,8 +231,7 @@ fn terms_are_disjoint_and_sum_to_the_whole(desc: SceneDesc) {
     let (w, h) = (full.width, full.height);
     for term in 1..=5u8 {
         let mut single = desc.clone();
-        single.integrator =
-            IntegratorDesc::FiveTerm(FiveTermDesc { terms: 1 << (term - 1), ..FiveTermDesc::default() });
+        single.integrator = IntegratorDesc::new(FiveTermDesc { terms: 1 << (term - 1), ..FiveTermDesc::default() });
         let alone = render_desc(&single, Backend::Brute, 8, 5);
         for y in 0..h {
             for x in 0..w {

@@ -7,9 +7,11 @@ use caustic::accel::Backend;
 use caustic::bitmap::{self, Bitmap};
 use caustic::color::Rgb;
 use caustic::geometry::Geometry;
+use caustic::integrator::FiveTermDesc;
+use caustic::integrator::PathParams;
 use caustic::light::{EnvMap, EnvTable, Light, SceneSphere};
 use caustic::loader::load_scene_str;
-use caustic::scene::desc::{FiveTermDesc, IntegratorDesc};
+use caustic::scene::desc::IntegratorDesc;
 use common::chi2::{run, sidak, Chi2Config};
 use common::stats::{
     compare_renders, image_mean_variance, mean_and_variance, render_with_photons_of, traces_no_photons, welch_p,
@@ -128,7 +130,7 @@ fn a_black_map_has_no_power_and_no_samples() {
         file.display()
     );
     let mut desc = load_scene_str(&xml, &file, &[]).expect("scene loads");
-    for integrator in [IntegratorDesc::path(-1, 5), IntegratorDesc::FiveTerm(FiveTermDesc::default())] {
+    for integrator in [IntegratorDesc::new(PathParams::default()), IntegratorDesc::new(FiveTermDesc::default())] {
         desc.integrator = integrator;
         assert!(render_desc(&desc, Backend::Octree, 4, 1).beauty().iter().all(|p| *p == Rgb::ZERO));
     }
@@ -308,14 +310,15 @@ fn a_glass_sphere_under_a_map_casts_its_caustic_from_photons() {
             Rgb::splat(0.05)
         }
     });
-    let five_term = || IntegratorDesc::FiveTerm(FiveTermDesc::default());
+    let five_term = || IntegratorDesc::new(FiveTermDesc::default());
     let five = sun_scene(&file, 1.0, five_term());
-    let path = Batches::render(&sun_scene(&file, 1.0, IntegratorDesc::path(-1, 5)), Backend::Octree, 16, 64, 2);
+    let path =
+        Batches::render(&sun_scene(&file, 1.0, IntegratorDesc::new(PathParams::default())), Backend::Octree, 16, 64, 2);
     // The caustic region, from an independent render of term 5 alone (its own seed): the pixels where the
     // map's photons give more than a tenth of the peak.
     let region: Vec<(u32, u32)> = {
         let only = FiveTermDesc { terms: 0b10000, ..FiveTermDesc::default() };
-        let t5 = render_desc(&sun_scene(&file, 1.0, IntegratorDesc::FiveTerm(only)), Backend::Octree, 32, 3);
+        let t5 = render_desc(&sun_scene(&file, 1.0, IntegratorDesc::new(only)), Backend::Octree, 32, 3);
         let px: Vec<(u32, u32)> = (0..20).flat_map(|y| (0..20).map(move |x| (x, y))).collect();
         let peak = px.iter().map(|&(x, y)| t5.mean(x, y).x).fold(0.0, f32::max);
         assert!(peak > 1.0, "no caustic from the map's photons: brightest {peak}");

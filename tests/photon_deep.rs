@@ -6,8 +6,8 @@
 
 mod common;
 use caustic::color::Rgb;
+use caustic::photon::PhotonFilter;
 use caustic::photon::{CausticMap, EstimateParams, Photon, PhotonMap, ProgressiveRadius, DEEP_STRIDE};
-use caustic::scene::desc::PhotonFilter;
 use glam::Vec3;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;

@@ -1,9 +1,9 @@
 //! The photon density estimate against analytic irradiance: a point light of intensity I at height h above
 //! the diffuse plane z = 0, photons traced analytically, E(x) = I cos(theta) / d^2.
 
+use caustic::photon::PhotonFilter;
 use caustic::photon::{kernel, EstimateParams, Photon, PhotonMap};
 use caustic::sampling::square_to_uniform_sphere;
-use caustic::scene::desc::PhotonFilter;
 use glam::{Vec2, Vec3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;

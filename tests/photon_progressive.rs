@@ -1,9 +1,9 @@
 //! Progressive radius reduction (Knaus and Zwicker 2011): the schedule against its closed form and the
 //! PPM convergence conditions, and the averaged estimate converging where a fixed radius stays biased.
 
+use caustic::photon::PhotonFilter;
 use caustic::photon::{EstimateParams, Photon, PhotonError, PhotonMap, ProgressiveAverage, ProgressiveRadius};
 use caustic::sampling::square_to_uniform_sphere;
-use caustic::scene::desc::PhotonFilter;
 use glam::{Vec2, Vec3};
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;

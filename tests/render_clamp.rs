@@ -2,9 +2,9 @@
 
 mod common;
 use caustic::accel::Backend;
+use caustic::builtin::cornell_box;
 use caustic::pipeline::RenderSettings;
 use caustic::render::RenderOptions;
-use caustic::scene::builtin::cornell_box;
 
 #[test]
 fn clamp_bounds_samples_only_when_asked() {

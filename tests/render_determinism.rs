@@ -3,12 +3,14 @@
 
 mod common;
 use caustic::accel::Backend;
+use caustic::builtin::cornell_box;
 use caustic::film::Crop;
 use caustic::film::Film;
 use caustic::filter::Gaussian;
+use caustic::integrator::FiveTermDesc;
+use caustic::integrator::PathParams;
 use caustic::pipeline::RenderSettings;
 use caustic::render::PacketPolicy;
-use caustic::scene::builtin::cornell_box;
 use caustic::scene::desc::{IntegratorDesc, SceneDesc};
 use common::{render_range, render_with};
 
@@ -27,7 +29,7 @@ fn assert_identical(a: &Film, b: &Film) {
 
 #[test]
 fn thread_count_does_not_change_the_image() {
-    for integrator in [None, Some(IntegratorDesc::path(-1, 5))] {
+    for integrator in [None, Some(IntegratorDesc::new(PathParams::default()))] {
         let mut desc = cornell_box(24, 20, 0);
         if let Some(i) = integrator {
             desc.integrator = i;
@@ -58,8 +60,8 @@ fn different_seeds_give_different_images() {
 
 #[test]
 fn progressive_caustic_ranges_merge_into_the_full_render() {
-    let mut desc = caustic::scene::builtin::glass_sphere_caustic(12, 12, 0);
-    let IntegratorDesc::FiveTerm(params) = &mut desc.integrator else { panic!("five-term scene") };
+    let mut desc = caustic::builtin::glass_sphere_caustic(12, 12, 0);
+    let Some(params) = desc.integrator.get_mut::<FiveTermDesc>() else { panic!("five-term scene") };
     params.caustic_photons = 4000;
     desc.camera.seed = 9;
     let run = |first: u32, spp: u32| {
@@ -82,11 +84,11 @@ fn specular_boxes() -> Vec<SceneDesc> {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/cornell.xml");
     let defines = [("res_x", "21"), ("res_y", "14")].map(|(k, v)| (k.to_string(), v.to_string()));
     let mut five = caustic::loader::load_scene(&path, &defines).expect("cornell.xml");
-    if let IntegratorDesc::FiveTerm(p) = &mut five.integrator {
+    if let Some(p) = five.integrator.get_mut::<FiveTermDesc>() {
         p.caustic_photons = 2000;
     }
     let mut path_traced = five.clone();
-    path_traced.integrator = IntegratorDesc::path(-1, 5);
+    path_traced.integrator = IntegratorDesc::new(PathParams::default());
     vec![five, path_traced]
 }
 
@@ -155,7 +157,7 @@ fn splatting_films_do_not_depend_on_threads_batches_or_ranges() {
 /// The box path-traced, with a crop window.
 fn path_box(crop: Option<Crop>) -> SceneDesc {
     let mut desc = cornell_box(24, 20, 0);
-    desc.integrator = IntegratorDesc::path(-1, 5);
+    desc.integrator = IntegratorDesc::new(PathParams::default());
     if let Some(c) = crop {
         desc.camera.film.crop = c;
     }

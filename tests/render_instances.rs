@@ -9,8 +9,9 @@
 mod common;
 
 use caustic::accel::Backend;
+use caustic::integrator::FiveTermDesc;
 use caustic::photon::plan;
-use caustic::scene::desc::{FiveTermDesc, IntegratorDesc, SceneDesc};
+use caustic::scene::desc::{IntegratorDesc, SceneDesc};
 use caustic::scene::render_scene::RenderScene;
 use common::{render_desc, z_test};
 
@@ -104,14 +105,14 @@ fn five_term_caustics_through_instances_match_the_flattened_twin() {
     let backend = common::backends().pop().expect("a backend");
     // Every mirror and glass sphere of the instances is a caster, aimed at in world space.
     let params = FiveTermDesc::default();
-    let casters = |d: &SceneDesc| plan(&RenderScene::build(d, backend).expect("scene"), &params, 1).expect("casters");
+    let casters =
+        |d: &SceneDesc| plan(&RenderScene::build(d, backend).expect("scene"), &params.caustics(), 1).expect("casters");
     let (ci, cf) = (casters(&inst), casters(&flat));
     assert_eq!((ci.shapes.len(), cf.shapes.len()), (6, 6));
     assert!(ci.shapes.iter().all(|c| c.instance != caustic::geometry::NO_INSTANCE));
     let caustics = |d: &SceneDesc| {
         let mut d = d.clone();
-        d.integrator =
-            IntegratorDesc::FiveTerm(FiveTermDesc { terms: 0b10000, caustic_photons: 20_000, ..params.clone() });
+        d.integrator = IntegratorDesc::new(FiveTermDesc { terms: 0b10000, caustic_photons: 20_000, ..params.clone() });
         d
     };
     let close = |a: &caustic::film::Film, b: &caustic::film::Film, what: &str| {

@@ -4,8 +4,9 @@
 
 mod common;
 use caustic::accel::Backend;
-use caustic::scene::builtin::glass_sphere_caustic;
-use caustic::scene::desc::{FiveTermDesc, IntegratorDesc};
+use caustic::builtin::glass_sphere_caustic;
+use caustic::integrator::FiveTermDesc;
+use caustic::scene::desc::IntegratorDesc;
 use common::stats::{beta_inc, render_with_photons_of, sidak, student_t_p, welch_p};
 
 #[test]
@@ -71,7 +72,7 @@ fn welch_test_rejects_at_its_level_and_no_more() {
 #[test]
 fn the_photon_mutants_renderer_is_the_pipelines_with_the_scenes_own_photons() {
     let mut desc = glass_sphere_caustic(12, 12, 1);
-    desc.integrator = IntegratorDesc::FiveTerm(FiveTermDesc { caustic_photons: 20_000, ..Default::default() });
+    desc.integrator = IntegratorDesc::new(FiveTermDesc { caustic_photons: 20_000, ..Default::default() });
     for (first, spp) in [(0, 16), (32, 32)] {
         let pipeline = common::render_range(&desc, Backend::Brute, first, spp, 3, 2);
         let replica = render_with_photons_of(&desc, &desc, first, spp, 3);

@@ -4,10 +4,11 @@
 
 mod common;
 use caustic::accel::Backend;
+use caustic::builtin::cornell_box;
 use caustic::film::Film;
+use caustic::integrator::PathParams;
 use caustic::loader::load_scene_str;
 use caustic::sampler::SamplerKind;
-use caustic::scene::builtin::cornell_box;
 use caustic::scene::desc::IntegratorDesc;
 use caustic::scene::desc::SceneDesc;
 use common::render_range;
@@ -51,7 +52,7 @@ fn squared_error(f: &Film, reference: &Film) -> f64 {
 fn direct_light_box(sampler: SamplerKind) -> SceneDesc {
     let mut desc = cornell_box(24, 18, 0);
     // Direct light only: the dimensions the sampler stratifies best (pixel, light point).
-    desc.integrator = IntegratorDesc::path(2, 5);
+    desc.integrator = IntegratorDesc::new(PathParams { max_depth: 2, rr_depth: 5, hide_emitters: false });
     desc.camera.sampler = sampler;
     desc
 }

@@ -5,14 +5,16 @@
 mod common;
 use caustic::accel::Backend;
 use caustic::bsdf::{Conductor, Dielectric};
+use caustic::builtin::cornell_box;
 use caustic::color::Rgb;
 use caustic::film::Film;
+use caustic::integrator::FiveTermDesc;
+use caustic::integrator::PathParams;
 use caustic::light::{AreaLight, AreaSampler, Light, LightSet, PointLight};
 use caustic::pipeline::skipped::record;
 use caustic::pipeline::RenderSettings;
 use caustic::render::RenderStats;
-use caustic::scene::builtin::cornell_box;
-use caustic::scene::desc::{FiveTermDesc, IntegratorDesc, SceneDesc};
+use caustic::scene::desc::{IntegratorDesc, SceneDesc};
 use caustic::scene::render_scene::RenderScene;
 use caustic::skip::{SkipKind, SkipSet};
 use glam::Vec3;
@@ -34,7 +36,7 @@ fn specular_box() -> SceneDesc {
 fn render_with(desc: &SceneDesc, no_skip: SkipSet, spp: u32) -> (Film, RenderStats) {
     let mut desc = desc.clone();
     desc.camera.seed = 17;
-    if let IntegratorDesc::FiveTerm(p) = &mut desc.integrator {
+    if let Some(p) = desc.integrator.get_mut::<FiveTermDesc>() {
         p.caustic_photons = 5_000;
     }
     let settings = RenderSettings::on(Backend::Brute).spp(spp).no_skip(no_skip);
@@ -70,8 +72,8 @@ fn kinds(desc: &SceneDesc, no_skip: SkipSet) -> Vec<SkipKind> {
 
 #[test]
 fn specular_shadow_rays_are_skipped_without_changing_the_image() {
-    let path = IntegratorDesc::path(-1, 5);
-    for integrator in [IntegratorDesc::FiveTerm(FiveTermDesc::default()), path] {
+    let path = IntegratorDesc::new(PathParams::default());
+    for integrator in [IntegratorDesc::new(FiveTermDesc::default()), path] {
         let mut desc = specular_box();
         desc.integrator = integrator.clone();
         let (skipped, forced) = rays_with_and_without(&desc, SkipKind::SpecularShadowRays);
@@ -91,14 +93,14 @@ fn specular_shadow_rays_are_skipped_without_changing_the_image() {
 #[test]
 fn terms_not_asked_for_are_not_computed() {
     let mut desc = specular_box();
-    desc.integrator = IntegratorDesc::FiveTerm(FiveTermDesc { terms: 0b00011, ..FiveTermDesc::default() });
+    desc.integrator = IntegratorDesc::new(FiveTermDesc { terms: 0b00011, ..FiveTermDesc::default() });
     let (skipped, forced) = rays_with_and_without(&desc, SkipKind::Terms);
     println!("terms 1, 2: {skipped} rays; all five computed: {forced}");
     assert!(forced > skipped, "computing terms 3-5 traced no extra ray");
     assert!(kinds(&desc, SkipSet::NONE).contains(&SkipKind::Terms));
     // All five asked for: nothing to skip.
     let mut all = specular_box();
-    all.integrator = IntegratorDesc::FiveTerm(FiveTermDesc::default());
+    all.integrator = IntegratorDesc::new(FiveTermDesc::default());
     let (a, b) = rays_with_and_without(&all, SkipKind::Terms);
     assert_eq!(a, b);
     assert!(!kinds(&all, SkipSet::NONE).contains(&SkipKind::Terms));
@@ -152,7 +154,7 @@ fn single_light_shortcut_returns_what_the_cdf_returns() {
 #[test]
 fn forced_skips_all_at_once_keep_the_image() {
     let mut desc = specular_box();
-    desc.integrator = IntegratorDesc::FiveTerm(FiveTermDesc { terms: 0b10101, ..FiveTermDesc::default() });
+    desc.integrator = IntegratorDesc::new(FiveTermDesc { terms: 0b10101, ..FiveTermDesc::default() });
     let (a, _) = render_with(&desc, SkipSet::NONE, 4);
     let (b, _) = render_with(&desc, SkipSet::ALL, 4);
     assert_identical(&a, &b, "all");

@@ -2,6 +2,7 @@
 //! written for Mitsuba before 2.0 (camelCase names, upgraded as Mitsuba 3 does).
 
 use caustic::bsdf::{Bsdf, Dielectric, Lambertian};
+use caustic::integrator::{DirectLighting, PathParams};
 use caustic::loader::load_scene_str;
 use caustic::scene::desc::{IntegratorDesc, SceneDesc};
 use glam::Vec3;
@@ -120,11 +121,14 @@ fn integrators_read_mitsubas_parameters() {
     let d = integrator(
         r#"<integrator type="direct"><integer name="shading_samples" value="4"/><integer name="bsdf_samples" value="2"/></integrator>"#,
     );
-    assert_eq!(d.unwrap(), IntegratorDesc::Direct { emitter_samples: 4, bsdf_samples: 2, hide_emitters: false });
+    assert_eq!(
+        d.unwrap(),
+        IntegratorDesc::new(DirectLighting { emitter_samples: 4, bsdf_samples: 2, hide_emitters: false })
+    );
     let m = integrator(
         r#"<integrator type="moment"><integrator type="path"><boolean name="hide_emitters" value="true"/></integrator></integrator>"#,
     );
-    assert_eq!(m.unwrap(), IntegratorDesc::Path { max_depth: -1, rr_depth: 5, hide_emitters: true });
+    assert_eq!(m.unwrap(), IntegratorDesc::new(PathParams { max_depth: -1, rr_depth: 5, hide_emitters: true }));
     let two =
         integrator(r#"<integrator type="moment"><integrator type="path"/><integrator type="direct"/></integrator>"#);
     assert!(two.unwrap_err().to_string().contains("exactly one nested integrator"));
@@ -145,9 +149,9 @@ fn referenced_area_emitters_volpath_and_shutters_read_as_in_mitsuba() {
     .unwrap();
     let radiance: Vec<Option<Vec3>> = s.shapes.iter().map(|x| x.emitter.as_ref().map(|e| e.radiance)).collect();
     assert_eq!(radiance, vec![Some(Vec3::new(2.0, 3.0, 4.0)), Some(Vec3::splat(0.5)), None]);
-    assert_eq!(s.integrator, IntegratorDesc::Path { max_depth: 7, rr_depth: 5, hide_emitters: true });
+    assert_eq!(s.integrator, IntegratorDesc::new(PathParams { max_depth: 7, rr_depth: 5, hide_emitters: true }));
     let s = load(r#"<integrator type="volpathmis"/>"#).unwrap();
-    assert_eq!(s.integrator, IntegratorDesc::path(-1, 5));
+    assert_eq!(s.integrator, IntegratorDesc::new(PathParams::default()));
     let xml = r#"<scene version="3.0.0"><sensor type="perspective"><float name="shutter_open" value="0.2"/><float name="shutter_close" value="0.5"/></sensor></scene>"#;
     assert!(load_scene_str(xml, &data("main.xml"), &[]).is_ok());
 }

@@ -1,6 +1,7 @@
 //! Every scene in scenes/ loads, with the triangle counts of its meshes and its integrator.
 
 use caustic::geometry::Shape;
+use caustic::integrator::PathParams;
 use caustic::loader::load_scene;
 use caustic::scene::desc::{IntegratorDesc, SceneDesc};
 use std::path::{Path, PathBuf};
@@ -65,10 +66,10 @@ fn defines_override_defaults() {
     let d = |k: &str, v: &str| (k.to_string(), v.to_string());
     let s = load_scene(&path, &[d("spp", "7"), d("res_x", "40"), d("res_y", "30"), d("integrator", "path")]).unwrap();
     assert_eq!((s.camera.spp, s.camera.film.width, s.camera.film.height), (7, 40, 30));
-    assert_eq!(s.integrator, IntegratorDesc::path(-1, 5));
+    assert_eq!(s.integrator, IntegratorDesc::new(PathParams::default()));
     let s = load("cornell.xml");
     assert_eq!((s.camera.spp, s.camera.film.width, s.camera.film.height), (400, 256, 192));
-    assert!(matches!(s.integrator, IntegratorDesc::FiveTerm(_)));
+    assert!(s.integrator.plugin() == "fiveterm");
 }
 
 #[test]
@@ -125,11 +126,14 @@ fn fiveterm_reads_how_deep_caustics_are_estimated() {
             "<scene version=\"3.0.0\"><integrator type=\"fiveterm\">{v}</integrator><sensor type=\"perspective\"/><shape type=\"sphere\"/></scene>"
         )
     };
-    let deep = |v: &str| match caustic::loader::load_scene_str(&xml(v), Path::new("s.xml"), &[]).unwrap().integrator {
-        IntegratorDesc::FiveTerm(p) => p.deep_caustics,
-        other => panic!("expected fiveterm, got {other:?}"),
+    use caustic::integrator::{DeepCaustics, FiveTermDesc};
+    let deep = |v: &str| {
+        let integrator = caustic::loader::load_scene_str(&xml(v), Path::new("s.xml"), &[]).unwrap().integrator;
+        match integrator.get::<FiveTermDesc>() {
+            Some(p) => p.deep_caustics,
+            None => panic!("expected fiveterm, got {integrator:?}"),
+        }
     };
-    use caustic::scene::desc::DeepCaustics;
     assert_eq!(deep(""), DeepCaustics::Photons);
     assert_eq!(deep("<string name=\"deep_caustics\" value=\"traced\"/>"), DeepCaustics::Traced);
     assert_eq!(deep("<string name=\"deep_caustics\" value=\"photons\"/>"), DeepCaustics::Photons);

@@ -5,8 +5,8 @@ mod common;
 use common::cli_backend;
 
 use caustic::accel;
+use caustic::builtin::cornell_box;
 use caustic::geometry::{Geometry, Ray};
-use caustic::scene::builtin::cornell_box;
 use common::backends;
 use glam::Vec3;
 use std::path::PathBuf;

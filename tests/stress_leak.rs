@@ -7,7 +7,7 @@ mod common;
 use caustic::accel::{self, Backend};
 use caustic::geometry::{Geometry, Hit, Shape, SurfacePoint};
 use caustic::loader::load_scene_str;
-use caustic::scene::desc::{IntegratorDesc, SceneDesc};
+use caustic::scene::desc::SceneDesc;
 use common::{backends, random_dir, render_desc, rng};
 use glam::Vec3;
 use rand::Rng;
@@ -75,10 +75,7 @@ fn closed_box_with_the_light_outside_is_black_inside() {
     println!("at most {} pixels from the edge case", edge_case_bound());
     for integrator in ["path", "fiveterm"] {
         let desc = closed_box(integrator);
-        assert!(matches!(
-            (&desc.integrator, integrator),
-            (IntegratorDesc::Path { .. }, "path") | (IntegratorDesc::FiveTerm(_), "fiveterm")
-        ));
+        assert_eq!(desc.integrator.plugin(), integrator);
         for backend in backends() {
             let v = leak_verdict(&desc, backend);
             assert!(v.is_ok(), "{backend}, {integrator}: {v:?} pixels see light through the closed box");

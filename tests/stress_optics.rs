@@ -4,15 +4,17 @@
 mod common;
 
 use caustic::bsdf::{Bsdf, Dielectric, Lobes, ShadingPoint, Transport};
+use caustic::builtin::{cornell_box, diffuse};
 use caustic::color::Rgb;
 use caustic::film::Film;
 use caustic::geometry::{intersect, Geometry, Quad, Ray, Shape, Sphere, TriangleMesh};
+use caustic::integrator::FiveTermDesc;
+use caustic::integrator::PathParams;
 use caustic::light::AreaEmitterDesc;
 use caustic::light::PointLight;
 use caustic::pipeline::{RenderSettings, Rendered};
 use caustic::plugin::SourceLoc;
 use caustic::render::RenderStats;
-use caustic::scene::builtin::{cornell_box, diffuse};
 use caustic::scene::desc::{EmitterDesc, IntegratorDesc, SceneDesc, ShapeDesc};
 use common::stats::{compare_renders, scale_weights, sidak, traces_no_photons, Batches, Comparison, PixelNoise};
 use common::{backends, image_mean, render_with};
@@ -22,7 +24,7 @@ use std::sync::Arc;
 const RES: u32 = 16;
 
 fn path(desc: &mut SceneDesc) {
-    desc.integrator = IntegratorDesc::path(-1, 5);
+    desc.integrator = IntegratorDesc::new(PathParams::default());
 }
 
 fn glass(int_ior: f32, ext_ior: f32) -> Arc<dyn Bsdf> {
@@ -56,7 +58,7 @@ fn render_checked(
 ) -> (Film, RenderStats) {
     let mut desc = desc.clone();
     desc.camera.seed = seed;
-    if let IntegratorDesc::FiveTerm(p) = &mut desc.integrator {
+    if let Some(p) = desc.integrator.get_mut::<FiveTermDesc>() {
         p.caustic_photons = p.caustic_photons.min(5_000);
     }
     let mut settings = RenderSettings::on(backend).spp(spp);

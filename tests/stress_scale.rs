@@ -4,8 +4,8 @@
 mod common;
 
 use caustic::accel::Backend;
+use caustic::builtin::cornell_box;
 use caustic::film::Film;
-use caustic::scene::builtin::cornell_box;
 use common::backends;
 use common::stats::{compare_renders, scale_weights, sidak, traces_no_photons, Batches, Comparison, PixelNoise};
 use common::stress::scale;

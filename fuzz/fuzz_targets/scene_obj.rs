@@ -11,5 +11,5 @@ fuzz_target!(|data: &[u8]| {
     if std::fs::create_dir_all(&dir).is_err() || std::fs::write(dir.join("mesh.obj"), data).is_err() {
         return;
     }
-    let _ = caustic::scene::load_scene_str(SCENE, &dir.join("scene.xml"), &[]);
+    let _ = caustic::loader::load_scene_str(SCENE, &dir.join("scene.xml"), &[]);
 });

@@ -6,6 +6,6 @@ use std::path::Path;
 
 fuzz_target!(|data: &[u8]| {
     if let Ok(text) = std::str::from_utf8(data) {
-        let _ = caustic::scene::load_scene_str(text, Path::new("/nonexistent/fuzz.xml"), &[]);
+        let _ = caustic::loader::load_scene_str(text, Path::new("/nonexistent/fuzz.xml"), &[]);
     }
 });

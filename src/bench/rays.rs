@@ -11,10 +11,10 @@ use super::{median, rate, rate_of, BenchError};
 use crate::accel;
 use crate::accel::{Accel, Backend, BruteForce, RayQuery};
 use crate::geometry::{Geometry, Hit, Ray};
-use crate::integrator::PathTracer;
+use crate::integrator::{PathParams, PathTracer};
 use crate::pipeline::hints::build_hints;
 use crate::render::{render, RenderOptions};
-use crate::scene::desc::{IntegratorDesc, SceneDesc};
+use crate::scene::desc::SceneDesc;
 use crate::scene::render_scene::RenderScene;
 use serde::Serialize;
 use std::sync::{Arc, Mutex};
@@ -148,7 +148,7 @@ fn native_width() -> usize {
 pub fn ray_bench(desc: &SceneDesc, opts: &RayBenchOptions) -> Result<RayBenchReport, BenchError> {
     let mut desc = desc.clone();
     desc.camera.seed = 1;
-    desc.integrator = IntegratorDesc::path(-1, 5);
+    desc.integrator = PathParams::default().into();
     let width = native_width();
     // The scene's own octree answers the recorded queries; an empty placeholder stands in while it moves.
     let mut scene = RenderScene::build(&desc, Backend::Octree)?;

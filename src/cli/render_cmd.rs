@@ -7,11 +7,13 @@ use super::CliError;
 use crate::accel::Backend;
 use crate::farm::{Part, RenderIdentity};
 use crate::film::write_image;
+use crate::integrator::{plugin_of, DeepCaustics, Overrides};
+use crate::photon::PhotonFilter;
 use crate::pipeline;
 use crate::pipeline::RenderSettings;
 use crate::render::{PacketPolicy, RenderOptions, DEFAULT_BATCH};
 use crate::sampler::SamplerKind;
-use crate::scene::desc::{DeepCaustics, FiveTermDesc, IntegratorDesc, PhotonFilter, SceneDesc};
+use crate::scene::desc::SceneDesc;
 use crate::scene::render_scene::RenderScene;
 use crate::skip::SkipSet;
 use clap::Args;
@@ -155,86 +157,23 @@ fn apply_overrides(desc: &mut SceneDesc, a: &RenderArgs) -> Result<(), CliError>
     if let Some(seed) = a.seed {
         desc.camera.seed = seed;
     }
-    match (a.integrator.as_deref(), &desc.integrator) {
-        (Some("path"), IntegratorDesc::FiveTerm(_) | IntegratorDesc::Direct { .. }) => {
-            desc.integrator = IntegratorDesc::default()
-        }
-        (Some("fiveterm"), IntegratorDesc::Path { .. } | IntegratorDesc::Direct { .. }) => {
-            desc.integrator = IntegratorDesc::FiveTerm(FiveTermDesc::default())
-        }
-        _ => {}
-    }
-    match &mut desc.integrator {
-        IntegratorDesc::Path { max_depth, .. } => {
-            if let Some(d) = a.depth {
-                *max_depth = d as i32;
-            }
-            if a.terms.is_some() || a.rr.is_some() || a.photons.is_some() || a.deep_caustics.is_some() {
-                return Err(usage(
-                    "--terms, --rr, --photons and --deep-caustics apply to the fiveterm integrator only",
-                ));
-            }
-        }
-        IntegratorDesc::Direct { .. } => {
-            if a.depth.is_some() || a.terms.is_some() || a.rr.is_some() || a.photons.is_some() {
-                return Err(usage(
-                    "--depth, --terms, --rr and --photons do not apply to the scene's direct integrator",
-                ));
-            }
-        }
-        IntegratorDesc::FiveTerm(p) => {
-            if let Some(terms) = &a.terms {
-                let mut mask = 0u8;
-                for &t in terms {
-                    if !(1..=5).contains(&t) {
-                        return Err(usage(format!("--terms: {t} is not a term (1 to 5)")));
-                    }
-                    mask |= 1 << (t - 1);
-                }
-                p.terms = mask;
-            }
-            if let Some(d) = a.depth {
-                if d == 0 {
-                    return Err(usage("--depth must be at least 1"));
-                }
-                p.max_bounces = Some(d);
-            }
-            if let Some(rr) = a.rr {
-                if !(rr > 0.0 && rr < 1.0) {
-                    return Err(usage(format!("--rr {rr}: the termination probability must lie in (0, 1)")));
-                }
-                p.rr_termination = Some(rr);
-                p.max_bounces = None;
-            }
-            if let Some(n) = a.photons {
-                p.caustic_photons = n;
-            }
-            if let Some(r) = a.radius {
-                if !(r > 0.0 && r.is_finite()) {
-                    return Err(usage(format!("--radius {r}: must be positive")));
-                }
-                p.radius = Some(r);
-            }
-            if let Some(k) = a.k_nearest {
-                if k == 0 {
-                    return Err(usage("--k-nearest must be at least 1"));
-                }
-                p.k_nearest = k;
-            }
-            if let Some(al) = a.alpha {
-                if !(al > 0.0 && al <= 1.0) {
-                    return Err(usage(format!("--alpha {al}: must lie in (0, 1]")));
-                }
-                p.alpha = al;
-            }
-            if let Some(d) = a.deep_caustics.as_deref().and_then(DeepCaustics::from_name) {
-                p.deep_caustics = d;
-            }
-            if let Some(f) = a.photon_filter.as_deref().and_then(PhotonFilter::from_name) {
-                p.filter = f;
-            }
+    if let Some(name) = a.integrator.as_deref() {
+        if desc.integrator.plugin() != name {
+            desc.integrator = crate::loader::default_integrator(name).map_err(|e| usage(e.to_string()))?;
         }
     }
+    let overrides = Overrides {
+        depth: a.depth,
+        terms: a.terms.clone(),
+        rr: a.rr,
+        photons: a.photons,
+        radius: a.radius,
+        k_nearest: a.k_nearest,
+        alpha: a.alpha,
+        photon_filter: a.photon_filter.clone(),
+        deep_caustics: a.deep_caustics.clone(),
+    };
+    plugin_of(&desc.integrator).apply(&mut desc.integrator, &overrides).map_err(usage)?;
     Ok(())
 }
 
@@ -349,10 +288,7 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
     if !(a.checkpoint_every >= 0.0 && a.checkpoint_every.is_finite()) {
         return Err(usage(format!("--checkpoint-every {}: must be a number of seconds", a.checkpoint_every)));
     }
-    let terms = match &desc.integrator {
-        IntegratorDesc::FiveTerm(p) => p.terms,
-        _ => 0,
-    };
+    let terms = plugin_of(&desc.integrator).terms(&desc.integrator);
     let pixel_format = desc.camera.film.pixel_format;
     let mut identity = None;
     let mut base = None;
@@ -437,11 +373,7 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
     let summary = Summary {
         scene: a.scene.display().to_string(),
         output: output.display().to_string(),
-        integrator: match desc.integrator {
-            IntegratorDesc::Path { .. } => "path".into(),
-            IntegratorDesc::Direct { .. } => "direct".into(),
-            IntegratorDesc::FiveTerm(_) => "fiveterm".into(),
-        },
+        integrator: desc.integrator.plugin().into(),
         backend: r.scene.accel.name().into(),
         width: r.film.width,
         height: r.film.height,
@@ -459,11 +391,12 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
         saturated_samples: film.saturated,
         threads: r.threads,
         lights: light_summary(&r.scene),
-        photons: match (&desc.integrator, r.photon_skip) {
-            (IntegratorDesc::Path { .. }, _) => "not used by the path integrator".into(),
-            (IntegratorDesc::Direct { .. }, _) => "not used by the direct integrator".into(),
-            (_, Some(skip)) => skip.to_string(),
-            (_, None) => r.photons.note(),
+        photons: match r.photon_skip {
+            _ if !plugin_of(&desc.integrator).uses_photons() => {
+                format!("not used by the {} integrator", desc.integrator.plugin())
+            }
+            Some(skip) => skip.to_string(),
+            None => r.photons.note(),
         },
         photons_emitted: r.photons.emitted,
         photons_stored: r.photons.stored,

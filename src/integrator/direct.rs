@@ -4,17 +4,21 @@
 //! Emitters seen by the camera ray count as they are (unless hidden).
 
 use super::nee::{found_emission, sample_light};
-use super::{Integrator, Shading, Walker, ROLE_MAIN};
+use super::params::Overrides;
+use super::{Integrator, IntegratorPlugin, Nested, RenderJob, Rendering, Shading, Walker, ROLE_MAIN};
 use crate::accel::RayQuery;
 use crate::bsdf::{Lobes, ShadingPoint, Transport};
 use crate::color::Rgb;
+use crate::plugin::{Props, Result};
 use crate::sampler::SampleStream;
 use crate::sampling::power_heuristic;
+use crate::scene::desc::{IntegratorDesc, IntegratorParams};
 use crate::scene::render_scene::Intersection;
 use glam::Vec3;
+use std::sync::Arc;
 
-/// Mitsuba's `direct` with its sample counts.
-#[derive(Clone, Debug)]
+/// Mitsuba's `direct` with its sample counts (its parameters too).
+#[derive(Clone, Debug, PartialEq)]
 pub struct DirectLighting {
     /// Light samples at the first vertex.
     pub emitter_samples: u32,
@@ -22,6 +26,54 @@ pub struct DirectLighting {
     pub bsdf_samples: u32,
     /// Emitters hit by camera rays are not seen.
     pub hide_emitters: bool,
+}
+
+impl Default for DirectLighting {
+    /// Mitsuba 3's defaults (direct.cpp): one light and one BSDF sample, emitters visible.
+    fn default() -> Self {
+        Self { emitter_samples: 1, bsdf_samples: 1, hide_emitters: false }
+    }
+}
+
+impl IntegratorParams for DirectLighting {
+    const PLUGIN: &'static str = "direct";
+}
+
+/// Reads `<integrator type="direct">`: Mitsuba 3's `shading_samples` sets both counts unless they are given.
+pub(super) fn read<'a, 'i>(p: &Props<'_, 'a, 'i>, _nested: &mut Nested<'_, 'a, 'i>) -> Result<IntegratorDesc> {
+    let d = DirectLighting::default();
+    let shading = p.int_in("shading_samples", d.emitter_samples as i64, 0, 1 << 20)?;
+    let emitter_samples = p.int_in("emitter_samples", shading, 0, 1 << 20)? as u32;
+    let bsdf_samples = p.int_in("bsdf_samples", shading, 0, 1 << 20)? as u32;
+    let hide_emitters = p.bool_or("hide_emitters", d.hide_emitters)?;
+    p.finish(&["shading_samples", "emitter_samples", "bsdf_samples", "hide_emitters"])?;
+    Ok(DirectLighting { emitter_samples, bsdf_samples, hide_emitters }.into())
+}
+
+/// What renders with [`DirectLighting`]'s parameters.
+pub(super) struct Plugin;
+
+/// The row of `super::PLUGINS`.
+pub(super) const PLUGIN: Plugin = Plugin;
+
+impl IntegratorPlugin for Plugin {
+    fn apply(&self, _desc: &mut IntegratorDesc, o: &Overrides) -> std::result::Result<(), String> {
+        if o.depth.is_some() || o.terms.is_some() || o.rr.is_some() || o.photons.is_some() {
+            return Err("--depth, --terms, --rr and --photons do not apply to the scene's direct integrator".into());
+        }
+        Ok(())
+    }
+
+    fn rays_per_sample(&self, desc: &IntegratorDesc) -> u64 {
+        // The camera ray, a shadow ray per light sample and a ray per BSDF sample.
+        let d: &DirectLighting = desc.get().expect("the direct plugin renders DirectLighting");
+        1 + (d.emitter_samples + d.bsdf_samples) as u64
+    }
+
+    fn render(&self, desc: &IntegratorDesc, job: &RenderJob) -> Rendering {
+        let it = Arc::new(desc.get::<DirectLighting>().expect("the direct plugin renders DirectLighting").clone());
+        Rendering::without_photons(crate::render::render(job.scene, &mut |_| it.clone(), job.opts, job.progress))
+    }
 }
 
 /// A camera ray, or one BSDF sample's ray from the first vertex.

@@ -1,115 +1,128 @@
-//! Integrators: the report's five-term split and the reference path tracer, written as stages over path
-//! vertices so that a batch of paths advances together (pbrt-v4's wavefront integrator).
+//! Integrator plugins: Mitsuba's `path` (which also reads `volpath` and `volpathmis`), `direct` and
+//! `moment`, and the project's own `fiveterm`, one file (or folder) each, registered in [`PLUGINS`].
 //!
-//! An integrator turns a camera sample into a [`Walker`] ([`Integrator::start`]) and, each time a walker's
-//! closest-hit query comes back, shades the hit ([`Integrator::shade`]): it adds what it can to the sample's
-//! values, asks for shadow rays whose contribution counts only if they arrive, may start new walkers (the
-//! branches of a path), and sets the walker's next ray or ends it. The render loop
-//! (`render::wavefront`) traces all the queries of a batch together. Nothing in an integrator depends on
-//! which other paths share its batch, so the image is the same for any batch size.
+//! Each plugin owns its parameters (an [`IntegratorParams`] type that [`IntegratorDesc`] carries), their
+//! defaults and checks, which the scene file and the command line's overrides both go through
+//! ([`params`]), and the render of a built scene with them ([`IntegratorPlugin::render`]). The
+//! estimators themselves are written against [`crate::render::integrator::Integrator`], the interface the
+//! sample loop drives. Adding an integrator is its file plus its row in [`PLUGINS`].
 
 mod direct;
 mod fiveterm;
+mod moment;
 mod nee;
+pub mod params;
 mod path;
 
+pub use crate::render::integrator::{Integrator, Shading, ShadowRay, Walker, ROLE_MAIN};
 pub use direct::DirectLighting;
-pub use fiveterm::{CausticLookup, FiveTerm, FiveTermState};
+pub use fiveterm::{DeepCaustics, FiveTerm, FiveTermDesc, FiveTermState};
 pub use nee::{found_emission, light_pdf, sample_light, LightSample};
-pub use path::{PathState, PathTracer};
+pub use params::Overrides;
+pub use path::{PathParams, PathState, PathTracer};
 
-use crate::accel::RayQuery;
-use crate::color::Rgb;
-use crate::sampler::SampleStream;
-use crate::scene::render_scene::{Intersection, RenderScene};
+use crate::film::Film;
+use crate::photon::{CausticTotals, Skip};
+use crate::plugin::{Obj, Props, Result};
+use crate::render::{Progress, RenderOptions, RenderStats};
+use crate::scene::desc::IntegratorDesc;
+use crate::scene::render_scene::RenderScene;
+use crate::skip::{SkipSet, Skipped};
 
-/// Packet key of the walkers and shadow rays an integrator does not otherwise tell apart.
-pub const ROLE_MAIN: u8 = 0;
+/// Reads an integrator nested in the element being read (for `moment`), through the loader.
+pub(crate) type Nested<'n, 'a, 'i> = dyn FnMut(Obj<'a, 'i>) -> Result<IntegratorDesc> + 'n;
 
-/// One path, or one branch of a path, in flight: the query it waits for and the integrator's state.
-///
-/// `role` keys the packets: queries of one sample group are bundled per role, so the rays a term traces
-/// meet the same packets whether or not the other terms are rendered.
-#[derive(Clone, Debug)]
-pub struct Walker<S> {
-    /// The closest-hit query to trace next.
-    pub query: RayQuery,
-    /// Which packets the query joins.
-    pub role: u8,
-    /// The integrator's state.
-    pub state: S,
+/// Reads one `<integrator>` element.
+pub(crate) type ReadFn =
+    for<'p, 'c, 'a, 'i, 'n> fn(&'p Props<'c, 'a, 'i>, &mut Nested<'n, 'a, 'i>) -> Result<IntegratorDesc>;
+
+/// What renders with an integrator's parameters: one per plugin whose parameters a scene can carry.
+pub trait IntegratorPlugin: Sync {
+    /// The command line's overrides applied to `desc` (this plugin's parameters), checked as the scene
+    /// file's values are; a message naming the flag when one is refused or does not apply.
+    fn apply(&self, desc: &mut IntegratorDesc, overrides: &Overrides) -> std::result::Result<(), String>;
+
+    /// Rays a sample traces, a guess for the BVH build quality.
+    fn rays_per_sample(&self, desc: &IntegratorDesc) -> u64;
+
+    /// The terms an output image has layers for (bit `i`: term `i + 1`); 0 for one RGB image.
+    fn terms(&self, _desc: &IntegratorDesc) -> u8 {
+        0
+    }
+
+    /// Whether the integrator traces photons (the summary says so otherwise).
+    fn uses_photons(&self) -> bool {
+        false
+    }
+
+    /// Work its parameters leave out, for the summary (given the skips `no_skip` turned off).
+    fn skipped(&self, _desc: &IntegratorDesc, _no_skip: SkipSet) -> Option<Skipped> {
+        None
+    }
+
+    /// Renders `job` with the parameters `desc`.
+    fn render(&self, desc: &IntegratorDesc, job: &RenderJob) -> Rendering;
 }
 
-/// A shadow ray and what it adds to its sample's output `group` if nothing blocks it.
-#[derive(Clone, Copy, Debug)]
-pub struct ShadowRay {
-    /// The query (origin offset off the surface, `t_max` short of the light).
-    pub query: RayQuery,
-    /// Which packets the query joins.
-    pub role: u8,
-    /// Output group the contribution goes to.
-    pub group: u8,
-    /// The contribution.
-    pub value: Rgb,
+/// One row of [`PLUGINS`]: how the element is read and, unless the plugin stands for another one (as
+/// `moment` for its nested integrator), what renders with what it reads.
+#[derive(Clone, Copy)]
+pub(crate) struct Plugin {
+    /// Reads the element.
+    pub read: ReadFn,
+    /// Renders with the parameters read.
+    pub renderer: Option<&'static dyn IntegratorPlugin>,
 }
 
-/// Where shading one walker puts its results: its sample's values, the batch's shadow rays and the
-/// walkers it starts. The render loop adds a sample's contributions in the order its walkers made them.
-pub struct Shading<'a, S> {
+/// The integrator plugins, by Mitsuba name.
+pub(crate) const PLUGINS: &[(&str, Plugin)] = &[
+    ("path", Plugin { read: path::read, renderer: Some(&path::PLUGIN) }),
+    // Mitsuba's volumetric path tracers are `path` in a scene without media (caustic refuses `<medium>`).
+    ("volpath", Plugin { read: path::read, renderer: None }),
+    ("volpathmis", Plugin { read: path::read, renderer: None }),
+    ("direct", Plugin { read: direct::read, renderer: Some(&direct::PLUGIN) }),
+    ("moment", Plugin { read: moment::read, renderer: None }),
+    ("fiveterm", Plugin { read: fiveterm::read, renderer: Some(&fiveterm::PLUGIN) }),
+];
+
+/// What renders with `desc`.
+pub fn plugin_of(desc: &IntegratorDesc) -> &'static dyn IntegratorPlugin {
+    PLUGINS
+        .iter()
+        .find(|(name, _)| *name == desc.plugin())
+        .and_then(|(_, p)| p.renderer)
+        .expect("every IntegratorParams::PLUGIN names a row of PLUGINS with a renderer")
+}
+
+/// A built scene to render, and how.
+pub struct RenderJob<'a> {
     /// The scene.
     pub scene: &'a RenderScene,
-    values: &'a mut [Rgb],
-    shadows: &'a mut Vec<ShadowRay>,
-    spawned: &'a mut Vec<Walker<S>>,
+    /// The sample loop's options.
+    pub opts: &'a RenderOptions,
+    /// Progress in pixel-samples.
+    pub progress: Option<Progress<'a>>,
+    /// Skips turned off.
+    pub no_skip: SkipSet,
+    /// The sampler seed (the photon passes draw from it too).
+    pub seed: u64,
 }
 
-impl<'a, S> Shading<'a, S> {
-    /// Output for one walker of the sample whose values (one RGB per group) are `values`.
-    pub fn new(
-        scene: &'a RenderScene,
-        values: &'a mut [Rgb],
-        shadows: &'a mut Vec<ShadowRay>,
-        spawned: &'a mut Vec<Walker<S>>,
-    ) -> Self {
-        Self { scene, values, shadows, spawned }
-    }
-
-    /// Adds `value` to output group `group` of the sample.
-    #[inline]
-    pub fn add(&mut self, group: usize, value: Rgb) {
-        self.values[group] += value;
-    }
-
-    /// Asks for a shadow ray; `value` is added to `group` if the ray arrives.
-    #[inline]
-    pub fn shadow(&mut self, query: RayQuery, role: u8, group: usize, value: Rgb) {
-        self.shadows.push(ShadowRay { query, role, group: group as u8, value });
-    }
-
-    /// Starts another walker of the same sample, traced from the next wave on.
-    #[inline]
-    pub fn spawn(&mut self, walker: Walker<S>) {
-        self.spawned.push(walker);
-    }
+/// What an integrator's render gives back.
+pub struct Rendering {
+    /// The image.
+    pub film: Film,
+    /// The sample loop's counters and time (photon passes inside the loop excluded).
+    pub stats: RenderStats,
+    /// Photon work over all passes.
+    pub photons: CausticTotals,
+    /// Why no photon pass ran, when the integrator traces photons and none did.
+    pub photon_skip: Option<Skip>,
 }
 
-/// An estimator of the radiance along camera rays, as stages over path vertices.
-pub trait Integrator: Send + Sync {
-    /// What a walker carries from one vertex to the next.
-    type State: Send;
-
-    /// Number of separately accumulated outputs: 1, or 5 for the five terms.
-    fn groups(&self) -> usize;
-
-    /// The walker of a camera ray; `rng` is the sample's own random stream.
-    fn start(&self, camera: RayQuery, rng: SampleStream) -> Walker<Self::State>;
-
-    /// Shades the closest hit of `walker`'s query (`None`: it left the scene). Returns true when the
-    /// walker goes on with the next query it has set, false when it ends.
-    fn shade(
-        &self,
-        walker: &mut Walker<Self::State>,
-        hit: Option<Intersection>,
-        out: &mut Shading<Self::State>,
-    ) -> bool;
+impl Rendering {
+    /// A render without photons.
+    pub fn without_photons((film, stats): (Film, RenderStats)) -> Self {
+        Self { film, stats, photons: CausticTotals::default(), photon_skip: None }
+    }
 }

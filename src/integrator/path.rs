@@ -4,15 +4,91 @@
 //! direction).
 
 use super::nee::{found_emission, sample_light, FORCED_SHADOW};
-use super::{Integrator, Shading, Walker, ROLE_MAIN};
+use super::params::{IntParam, Overrides};
+use super::{Integrator, IntegratorPlugin, Nested, RenderJob, Rendering, Shading, Walker, ROLE_MAIN};
 use crate::accel::RayQuery;
 use crate::bsdf::{Lobes, ShadingPoint, Transport};
 use crate::color::Rgb;
+use crate::plugin::{Props, Result};
 use crate::sampler::SampleStream;
 use crate::sampling::power_heuristic;
+use crate::scene::desc::{IntegratorDesc, IntegratorParams};
 use crate::scene::render_scene::Intersection;
 use crate::skip::{SkipKind, SkipSet};
 use glam::Vec3;
+use std::sync::Arc;
+
+/// The parameters of Mitsuba 3's `path` (path.cpp), which also reads `volpath` and `volpathmis`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PathParams {
+    /// Longest path in segments; -1 is unlimited.
+    pub max_depth: i32,
+    /// Depth at which Russian roulette starts.
+    pub rr_depth: i32,
+    /// Emitters hit by camera rays are not seen (Mitsuba's `hide_emitters`).
+    pub hide_emitters: bool,
+}
+
+impl Default for PathParams {
+    /// Mitsuba 3's defaults: unlimited depth, roulette from depth 5, emitters visible.
+    fn default() -> Self {
+        Self { max_depth: -1, rr_depth: 5, hide_emitters: false }
+    }
+}
+
+impl IntegratorParams for PathParams {
+    const PLUGIN: &'static str = "path";
+}
+
+const MAX_DEPTH: IntParam = IntParam { name: "max_depth", flag: "--depth", lo: -1, hi: i32::MAX as i64 };
+
+/// Reads `<integrator type="path">` (or `volpath`, `volpathmis`).
+pub(super) fn read<'a, 'i>(p: &Props<'_, 'a, 'i>, _nested: &mut Nested<'_, 'a, 'i>) -> Result<IntegratorDesc> {
+    let d = PathParams::default();
+    let max_depth = MAX_DEPTH.read(p, d.max_depth as i64)? as i32;
+    let rr_depth = p.int_in("rr_depth", d.rr_depth as i64, 1, i32::MAX as i64)? as i32;
+    let hide_emitters = p.bool_or("hide_emitters", d.hide_emitters)?;
+    p.finish(&["max_depth", "rr_depth", "hide_emitters"])?;
+    Ok(PathParams { max_depth, rr_depth, hide_emitters }.into())
+}
+
+/// What renders with [`PathParams`].
+pub(super) struct Plugin;
+
+/// The row of `super::PLUGINS`.
+pub(super) const PLUGIN: Plugin = Plugin;
+
+fn params(desc: &IntegratorDesc) -> &PathParams {
+    desc.get().expect("the path plugin renders PathParams")
+}
+
+impl IntegratorPlugin for Plugin {
+    fn apply(&self, desc: &mut IntegratorDesc, o: &Overrides) -> std::result::Result<(), String> {
+        if o.terms.is_some() || o.rr.is_some() || o.photons.is_some() || o.deep_caustics.is_some() {
+            return Err("--terms, --rr, --photons and --deep-caustics apply to the fiveterm integrator only".into());
+        }
+        let p = desc.get_mut::<PathParams>().expect("the path plugin renders PathParams");
+        if let Some(d) = o.depth {
+            p.max_depth = MAX_DEPTH.check(d as i64)? as i32;
+        }
+        Ok(())
+    }
+
+    fn rays_per_sample(&self, _desc: &IntegratorDesc) -> u64 {
+        // About three segments of a closest-hit and a shadow ray each.
+        6
+    }
+
+    fn render(&self, desc: &IntegratorDesc, job: &RenderJob) -> Rendering {
+        let p = params(desc);
+        let it = Arc::new(PathTracer {
+            no_skip: job.no_skip,
+            hide_emitters: p.hide_emitters,
+            ..PathTracer::new(p.max_depth, p.rr_depth)
+        });
+        Rendering::without_photons(crate::render::render(job.scene, &mut |_| it.clone(), job.opts, job.progress))
+    }
+}
 
 /// Packet key of the shadow rays forced at specular vertices (`--no-skip specular-shadow`), apart from
 /// the ones that count.

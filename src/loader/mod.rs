@@ -21,7 +21,7 @@ use crate::loader::integrator::build_integrator;
 use crate::loader::shapes::build_shape;
 use crate::plugin::xml::{key, Arenas, Ctx};
 use crate::plugin::{Obj, Props, Result, SourceLoc};
-use crate::scene::desc::{EmitterDesc, SceneDesc};
+use crate::scene::desc::{EmitterDesc, IntegratorDesc, SceneDesc};
 use builder::Builder;
 use roxmltree::Node;
 use std::path::{Path, PathBuf};
@@ -67,6 +67,16 @@ pub fn load_textures_str(xml: &str, virtual_path: &Path, defines: &[(String, Str
         out.push((ctx.attr(c, "id")?, ctx.build_texture(Obj { node: c, at: c })?));
     }
     Ok(out)
+}
+
+/// The integrator plugin `name` with its defaults, read as a scene's `<integrator type="NAME"/>` is (what
+/// `--integrator NAME` switches to).
+pub fn default_integrator(name: &str) -> Result<IntegratorDesc> {
+    let xml = format!("<scene version=\"3.0.0\"><integrator type=\"{name}\"/></scene>");
+    let arenas = Arenas::new();
+    let (ctx, root) = read_documents(&arenas, xml, Path::new("--integrator"), &[])?;
+    let node = ctx.children(root).into_iter().find(|c| c.is_element()).ok_or_else(|| ctx.err(root, "no integrator"))?;
+    build_integrator(&ctx, Obj { node, at: node })
 }
 
 /// The documents of a scene, with the loader's hooks installed.
@@ -151,7 +161,10 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
         return Err(ctx.err(root, "the scene has no <sensor>; expected one <sensor type=\"perspective\">"));
     };
     // Mitsuba 3 scene.cpp: a scene without an integrator uses "path" with its defaults.
-    let integrator = integrator.unwrap_or_default();
+    let integrator = match integrator {
+        Some(i) => i,
+        None => default_integrator("path")?,
+    };
     Ok(SceneDesc {
         shapes: b.shapes,
         groups: b.groups,

@@ -2,9 +2,9 @@
 //! with an optional normalised filter kernel and a leak guard.
 
 use super::grid::PhotonGrid;
+use super::PhotonFilter;
 use super::{Photon, PhotonMap};
 use crate::color::Rgb;
-use crate::scene::desc::PhotonFilter;
 use glam::Vec3;
 use std::f32::consts::FRAC_1_PI;
 

@@ -3,12 +3,11 @@
 
 use super::emit::Casters;
 use super::trace::{plan_with, trace_photons_with, CausticPass, Skip, TraceOptions};
+use super::CausticParams;
 use super::{EstimateParams, Gather, Photon, PhotonGrid, PhotonMap, ProgressiveRadius};
 use crate::bsdf::{Bsdf, Lobes, ShadingPoint};
 use crate::color::Rgb;
 use crate::geometry::Frame;
-use crate::integrator::CausticLookup;
-use crate::scene::desc::FiveTermDesc;
 use crate::scene::render_scene::{Intersection, RenderScene};
 use glam::Vec3;
 use std::cell::RefCell;
@@ -32,6 +31,24 @@ pub const DEEP_K: usize = 16;
 
 thread_local! {
     static SCRATCH: RefCell<Vec<(f32, u32)>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Caustic radiance at a diffuse point (term 5), from a photon map.
+pub trait CausticLookup: Send + Sync {
+    /// Outgoing caustic radiance towards `wo` (local) at `its` (whose shading point is `at`), through the
+    /// non-delta lobes of `bsdf`.
+    fn radiance(&self, its: &Intersection, frame: &Frame, at: &ShadingPoint, wo: Vec3, bsdf: &dyn Bsdf) -> Rgb;
+
+    /// The same at a non-delta vertex behind the first, by a cheaper and coarser estimate; `None` where
+    /// there is none for this vertex, whose caustic light is then traced.
+    fn deep_radiance(
+        &self,
+        its: &Intersection,
+        frame: &Frame,
+        at: &ShadingPoint,
+        wo: Vec3,
+        bsdf: &dyn Bsdf,
+    ) -> Option<Rgb>;
 }
 
 /// A photon map with its gather parameters, as term 5 queries it.
@@ -148,7 +165,7 @@ pub struct ProgressiveCaustics {
     casters: Casters,
     /// Aim the photons at the casters (false for a forced pass without casters).
     aim: bool,
-    params: FiveTermDesc,
+    params: CausticParams,
     r0: f32,
     seed: u64,
 }
@@ -159,13 +176,13 @@ impl ProgressiveCaustics {
     /// The initial radius is `params.radius`, or when `None` [`AUTO_RADIUS_CASTERS`] of the diagonal of the
     /// casters' bounds (a caustic has the scale of its caster), capped at [`AUTO_RADIUS_SCENE`] of the
     /// scene's diagonal.
-    pub fn new(scene: &RenderScene, params: &FiveTermDesc, seed: u64) -> Result<Self, Skip> {
+    pub fn new(scene: &RenderScene, params: &CausticParams, seed: u64) -> Result<Self, Skip> {
         Self::with_force(scene, params, seed, false)
     }
 
     /// [`ProgressiveCaustics::new`], with `force` even where the scene needs no photons (see
     /// [`super::plan_with`]).
-    pub fn with_force(scene: &RenderScene, params: &FiveTermDesc, seed: u64, force: bool) -> Result<Self, Skip> {
+    pub fn with_force(scene: &RenderScene, params: &CausticParams, seed: u64, force: bool) -> Result<Self, Skip> {
         let (casters, aim) = plan_with(scene, params, seed, force)?;
         let r0 = params.radius.filter(|r| *r > 0.0 && r.is_finite()).unwrap_or_else(|| {
             let b = casters
@@ -207,7 +224,7 @@ impl ProgressiveCaustics {
         let opts = TraceOptions { aim: self.aim, ..TraceOptions::default() };
         let mut traced = trace_photons_with(scene, &self.casters, n, pass, self.seed, opts);
         let mut map = CausticMap::new(std::mem::take(&mut traced.map), self.gather(pass));
-        if self.params.deep_lookup() {
+        if self.params.deep_lookup {
             map = map.with_deep();
         }
         traced.map = PhotonMap::default();

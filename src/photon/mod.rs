@@ -12,6 +12,7 @@ mod estimate;
 mod grid;
 mod kdtree;
 mod lookup;
+mod params;
 mod progressive;
 mod trace;
 
@@ -20,9 +21,10 @@ pub use estimate::{kernel, EstimateParams, Gather, GRID_CANDIDATES};
 pub use grid::PhotonGrid;
 pub use kdtree::{PhotonMap, PhotonMapStats};
 pub use lookup::{
-    CausticMap, CausticTotals, ProgressiveCaustics, AUTO_RADIUS_CASTERS, AUTO_RADIUS_SCENE, DEEP_K, DEEP_RADIUS,
-    DEEP_STRIDE,
+    CausticLookup, CausticMap, CausticTotals, ProgressiveCaustics, AUTO_RADIUS_CASTERS, AUTO_RADIUS_SCENE, DEEP_K,
+    DEEP_RADIUS, DEEP_STRIDE,
 };
+pub use params::{CausticParams, PhotonFilter};
 pub use progressive::{ProgressiveAverage, ProgressiveRadius};
 pub use trace::{plan, plan_with, trace_caustic_photons, CausticPass, Skip, DOMAIN_CAUSTIC, REACH_TRIES};
 #[doc(hidden)]

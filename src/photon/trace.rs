@@ -9,12 +9,12 @@
 //! light paths, so nothing is counted twice.
 
 use super::emit::{Casters, ConeScratch};
+use super::CausticParams;
 use super::{Photon, PhotonMap};
 use crate::bsdf::{Lobes, ShadingPoint, Transport};
 use crate::color::Rgb;
 use crate::geometry::Ray;
 use crate::sampler::SampleStream;
-use crate::scene::desc::FiveTermDesc;
 use crate::scene::render_scene::RenderScene;
 use glam::DVec3;
 use rayon::prelude::*;
@@ -53,7 +53,7 @@ pub struct CausticPass {
 /// Why a scene builds no caustic photon map.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Skip {
-    /// No term rendered reads the photons (see [`FiveTermDesc::needs_photons`]).
+    /// No term rendered reads the photons (see [`CausticParams::needed`]).
     TermOff,
     /// The photon count is zero.
     NoPhotons,
@@ -101,7 +101,7 @@ impl Default for TraceOptions {
 }
 
 /// Decides whether the scene needs caustic photons and finds the casters to aim at.
-pub fn plan(scene: &RenderScene, params: &FiveTermDesc, seed: u64) -> Result<Casters, Skip> {
+pub fn plan(scene: &RenderScene, params: &CausticParams, seed: u64) -> Result<Casters, Skip> {
     plan_with(scene, params, seed, false).map(|(casters, _)| casters)
 }
 
@@ -110,8 +110,8 @@ pub fn plan(scene: &RenderScene, params: &FiveTermDesc, seed: u64) -> Result<Cas
 /// the whole emission lobe. Zero photons and no light still skip: there is nothing to trace.
 ///
 /// Returns the casters and whether to aim at them (see [`TraceOptions::aim`]).
-pub fn plan_with(scene: &RenderScene, params: &FiveTermDesc, seed: u64, force: bool) -> Result<(Casters, bool), Skip> {
-    if !params.needs_photons() && !force {
+pub fn plan_with(scene: &RenderScene, params: &CausticParams, seed: u64, force: bool) -> Result<(Casters, bool), Skip> {
+    if !params.needed && !force {
         return Err(Skip::TermOff);
     }
     if params.caustic_photons == 0 {
@@ -133,7 +133,7 @@ pub fn plan_with(scene: &RenderScene, params: &FiveTermDesc, seed: u64, force: b
 
 /// One caustic photon pass of `params.caustic_photons` photons for render pass `pass`; an empty pass when
 /// [`plan`] skips the scene.
-pub fn trace_caustic_photons(scene: &RenderScene, params: &FiveTermDesc, pass: u32, seed: u64) -> CausticPass {
+pub fn trace_caustic_photons(scene: &RenderScene, params: &CausticParams, pass: u32, seed: u64) -> CausticPass {
     let start = Instant::now();
     let Ok(casters) = plan(scene, params, seed) else { return CausticPass::default() };
     let mut out =

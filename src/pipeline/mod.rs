@@ -8,16 +8,12 @@ pub mod skipped;
 
 use crate::accel::{AccelError, Backend, BuildHints, BuildQuality};
 use crate::film::Film;
-use crate::integrator::{DirectLighting, FiveTerm, PathTracer};
-use crate::photon::{CausticTotals, ProgressiveCaustics, Skip};
-use crate::render;
+use crate::integrator::{plugin_of, RenderJob, Rendering};
+use crate::photon::{CausticTotals, Skip};
 use crate::render::{Progress, RenderOptions, RenderStats};
-use crate::scene::desc::{FiveTermDesc, IntegratorDesc, SceneDesc};
+use crate::scene::desc::SceneDesc;
 use crate::scene::render_scene::RenderScene;
-use crate::skip::{SkipKind, SkipSet};
-use std::cell::{Cell, RefCell};
-use std::sync::Arc;
-use std::time::{Duration, Instant};
+use crate::skip::SkipSet;
 
 /// How to render a scene, besides what its description says (samples, seed, sampler, integrator).
 #[derive(Clone, Debug)]
@@ -151,61 +147,7 @@ fn render_here(
     let hints =
         BuildHints { quality: settings.bvh_quality, ..hints::build_hints(&desc.camera, &desc.integrator, known_spp) };
     let scene = RenderScene::build_with(desc, settings.backend, &hints, settings.no_skip)?;
-    let no_skip = settings.no_skip;
-    let mut photons = CausticTotals::default();
-    let mut photon_skip = None;
-    let (film, stats) = match &desc.integrator {
-        IntegratorDesc::Path { max_depth, rr_depth, hide_emitters } => {
-            let it = Arc::new(PathTracer {
-                no_skip,
-                hide_emitters: *hide_emitters,
-                ..PathTracer::new(*max_depth, *rr_depth)
-            });
-            render::render(&scene, &mut |_| it.clone(), opts, progress)
-        }
-        IntegratorDesc::Direct { emitter_samples, bsdf_samples, hide_emitters } => {
-            let it = Arc::new(DirectLighting {
-                emitter_samples: *emitter_samples,
-                bsdf_samples: *bsdf_samples,
-                hide_emitters: *hide_emitters,
-            });
-            render::render(&scene, &mut |_| it.clone(), opts, progress)
-        }
-        IntegratorDesc::FiveTerm(p) => {
-            let start = Instant::now();
-            // Terms computed despite not being asked for need the photon map too.
-            let computed = if no_skip.contains(SkipKind::Terms) {
-                FiveTermDesc { terms: 0b11111, ..p.clone() }
-            } else {
-                p.clone()
-            };
-            let force = no_skip.contains(SkipKind::PhotonPass);
-            match ProgressiveCaustics::with_force(&scene, &computed, desc.camera.seed, force) {
-                Err(skip) => {
-                    photon_skip = Some(skip);
-                    let it = Arc::new(FiveTerm { no_skip, ..FiveTerm::new(p.clone(), None) });
-                    render::render(&scene, &mut |_| it.clone(), opts, progress)
-                }
-                Ok(caustics) => {
-                    photons.time += start.elapsed();
-                    let totals = RefCell::new(photons);
-                    // Photon time spent inside the render loop (passes after the first), which its clock counts.
-                    let in_loop = Cell::new(Duration::ZERO);
-                    let mut make = |pass: u32| {
-                        let (map, traced) = caustics.pass(&scene, pass);
-                        totals.borrow_mut().add(&traced, &map, caustics.radius(pass));
-                        if pass > opts.first_sample / render::PASS_SAMPLES {
-                            in_loop.set(in_loop.get() + traced.time);
-                        }
-                        Arc::new(FiveTerm { no_skip, ..FiveTerm::new(p.clone(), Some(Arc::new(map))) })
-                    };
-                    let (film, mut stats) = render::render(&scene, &mut make, opts, progress);
-                    stats.render_time = stats.render_time.saturating_sub(in_loop.get());
-                    photons = totals.into_inner();
-                    (film, stats)
-                }
-            }
-        }
-    };
+    let job = RenderJob { scene: &scene, opts, progress, no_skip: settings.no_skip, seed: desc.camera.seed };
+    let Rendering { film, stats, photons, photon_skip } = plugin_of(&desc.integrator).render(&desc.integrator, &job);
     Ok(Rendered { film, stats, scene, hints, photons, photon_skip, threads: rayon::current_num_threads() })
 }

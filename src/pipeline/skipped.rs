@@ -1,5 +1,6 @@
 //! The record of what a render skipped, for the summary.
 
+use crate::integrator::plugin_of;
 use crate::scene::desc::IntegratorDesc;
 use crate::scene::render_scene::RenderScene;
 use crate::skip::{SkipKind, SkipSet, Skipped};
@@ -32,11 +33,6 @@ pub fn record(
     if scene.accel.user_geometries() == Some(0) {
         out.push(Skipped::new(SkipKind::UserGeometry, "no spheres"));
     }
-    if let IntegratorDesc::FiveTerm(p) = integrator {
-        let off: Vec<String> = (1..=5u8).filter(|t| p.terms & (1 << (t - 1)) == 0).map(|t| t.to_string()).collect();
-        if !off.is_empty() && !no_skip.contains(SkipKind::Terms) {
-            out.push(Skipped { kind: SkipKind::Terms, why: format!("{} not asked for", off.join(", ")) });
-        }
-    }
+    out.extend(plugin_of(integrator).skipped(integrator, no_skip));
     out
 }

@@ -1,15 +1,16 @@
 //! The render loop: passes of samples over small tiles in parallel, each tile traced in batches of paths
 //! ([`wavefront`]), merged exactly into the film.
 
+pub mod integrator;
 pub mod wavefront;
 
 pub use wavefront::PacketPolicy;
 
 use crate::color::Rgb;
 use crate::film::{Film, FilmTile};
-use crate::integrator::Integrator;
 use crate::scene::render_scene::RenderScene;
 use glam::Vec2;
+use integrator::Integrator;
 use rayon::prelude::*;
 use std::ops::ControlFlow;
 use std::sync::Arc;

@@ -17,7 +17,7 @@ use crate::accel::RayQuery;
 use crate::color::Rgb;
 use crate::film::FilmTile;
 use crate::geometry::Hit;
-use crate::integrator::{Integrator, Shading, ShadowRay, Walker};
+use crate::render::integrator::{Integrator, Shading, ShadowRay, Walker};
 use crate::sampler::SampleStream;
 use crate::scene::render_scene::RenderScene;
 use glam::Vec2;

@@ -8,6 +8,8 @@ use crate::geometry::{Instance, Shape};
 use crate::camera::CameraDesc;
 use crate::light::AreaEmitterDesc;
 use crate::plugin::SourceLoc;
+use std::any::Any;
+use std::fmt::Debug;
 
 /// One shape with its material.
 #[derive(Clone, Debug)]
@@ -62,153 +64,87 @@ impl EmitterDesc {
     }
 }
 
-/// Pixel filter kernel for the photon radiance estimate.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum PhotonFilter {
-    /// Constant kernel (the report's equation 16).
-    #[default]
-    Box,
-    /// Jensen's cone filter, k = 1.
-    Cone,
-    /// Epanechnikov kernel.
-    Epanechnikov,
+/// The parameters of one integrator plugin, which its file in [`crate::integrator`] reads, checks and
+/// renders with. [`IntegratorDesc`] holds them without knowing the plugin.
+pub trait IntegratorParams: Any + Clone + Debug + PartialEq + Send + Sync {
+    /// The plugin's name in `crate::integrator::PLUGINS` (the `type` Mitsuba writes, e.g. `path`).
+    const PLUGIN: &'static str;
 }
 
-impl PhotonFilter {
-    /// The names the scene file's `photon_filter` and `--photon-filter` take.
-    pub const NAMES: [&'static str; 3] = ["box", "cone", "epanechnikov"];
+/// [`IntegratorParams`] as an object.
+trait DynParams: Any + Debug + Send + Sync {
+    fn plugin(&self) -> &'static str;
+    fn as_any(&self) -> &dyn Any;
+    fn as_any_mut(&mut self) -> &mut dyn Any;
+    fn clone_box(&self) -> Box<dyn DynParams>;
+    fn eq_dyn(&self, other: &dyn DynParams) -> bool;
+}
 
-    /// The kernel called `name`.
-    pub fn from_name(name: &str) -> Option<Self> {
-        match name {
-            "box" => Some(Self::Box),
-            "cone" => Some(Self::Cone),
-            "epanechnikov" => Some(Self::Epanechnikov),
-            _ => None,
-        }
+impl<T: IntegratorParams> DynParams for T {
+    fn plugin(&self) -> &'static str {
+        T::PLUGIN
+    }
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+    fn as_any_mut(&mut self) -> &mut dyn Any {
+        self
+    }
+    fn clone_box(&self) -> Box<dyn DynParams> {
+        Box::new(self.clone())
+    }
+    fn eq_dyn(&self, other: &dyn DynParams) -> bool {
+        other.as_any().downcast_ref::<T>() == Some(self)
     }
 }
 
-/// Parameters of the five-term integrator (`<integrator type="fiveterm">`).
-#[derive(Clone, Debug, PartialEq)]
-pub struct FiveTermDesc {
-    /// Fixed number of diffuse bounces; `None` uses Russian roulette.
-    pub max_bounces: Option<u32>,
-    /// Russian roulette: a fixed termination probability at every diffuse vertex (the report's 0.2), or
-    /// `None` for roulette on the path throughput from the third diffuse vertex on (pbrt's and Mitsuba's
-    /// rule), which spends fewer rays on paths that carry little.
-    pub rr_termination: Option<f32>,
-    /// Which of the five terms to render (bit `i` is term `i + 1`).
-    pub terms: u8,
-    /// Shadow rays per diffuse hit.
-    pub shadow_rays: u32,
-    /// Caustic photons per pass.
-    pub caustic_photons: u32,
-    /// Initial gather radius; `None` picks one from the scene size.
-    pub radius: Option<f32>,
-    /// Photons per k-nearest query.
-    pub k_nearest: u32,
-    /// Progressive radius reduction alpha (Knaus and Zwicker).
-    pub alpha: f32,
-    /// Density-estimation kernel.
-    pub filter: PhotonFilter,
-    /// How caustic light reaches the diffuse vertices behind the first.
-    pub deep_caustics: DeepCaustics,
-}
-
-impl FiveTermDesc {
-    /// True when the terms asked for look caustic light up behind the first vertex (terms 3 and 4 with
-    /// [`DeepCaustics::Photons`]).
-    pub fn deep_lookup(&self) -> bool {
-        self.deep_caustics == DeepCaustics::Photons && self.terms & 0b01100 != 0
-    }
-
-    /// True when the terms asked for read a photon map: term 5, term 4 (at the first vertex it sees through
-    /// specular ones) or, with [`FiveTermDesc::deep_lookup`], term 3.
-    pub fn needs_photons(&self) -> bool {
-        self.terms & 0b11000 != 0 || self.deep_lookup()
-    }
-}
-
-/// How the five-term integrator estimates caustic light (`N S+ L`) at the non-delta vertices behind the
-/// first, where term 5's gather does not serve.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum DeepCaustics {
-    /// From a coarse gather over a thinned copy of the photon map (see
-    /// [`crate::photon::CausticMap::with_deep`]).
-    #[default]
-    Photons,
-    /// By the specular chain of the vertex's BSDF sample reaching an emitter.
-    Traced,
-}
-
-impl DeepCaustics {
-    /// The names the scene file's `deep_caustics` and `--deep-caustics` take.
-    pub const NAMES: [&'static str; 2] = ["photons", "traced"];
-
-    /// The estimator called `name`.
-    pub fn from_name(name: &str) -> Option<Self> {
-        match name {
-            "photons" => Some(Self::Photons),
-            "traced" => Some(Self::Traced),
-            _ => None,
-        }
-    }
-}
-
-impl Default for FiveTermDesc {
-    fn default() -> Self {
-        Self {
-            max_bounces: None,
-            rr_termination: None,
-            terms: 0b11111,
-            shadow_rays: 1,
-            caustic_photons: 200_000,
-            radius: None,
-            k_nearest: 64,
-            alpha: 2.0 / 3.0,
-            filter: PhotonFilter::Box,
-            deep_caustics: DeepCaustics::Photons,
-        }
-    }
-}
-
-/// The integrator the scene asks for.
-#[derive(Clone, Debug, PartialEq)]
-pub enum IntegratorDesc {
-    /// Mitsuba's `path`: unbiased path tracing with NEE and MIS.
-    Path {
-        /// Longest path in segments; -1 is unlimited (Mitsuba's meaning).
-        max_depth: i32,
-        /// Depth at which Russian roulette starts.
-        rr_depth: i32,
-        /// Emitters hit by camera rays are not seen (Mitsuba's `hide_emitters`).
-        hide_emitters: bool,
-    },
-    /// Mitsuba's `direct`: light from emitters at the first vertex only, by light and BSDF samples weighted
-    /// by multiple importance sampling.
-    Direct {
-        /// Light samples per camera sample.
-        emitter_samples: u32,
-        /// BSDF samples per camera sample.
-        bsdf_samples: u32,
-        /// Emitters hit by camera rays are not seen.
-        hide_emitters: bool,
-    },
-    /// The report's five-term split.
-    FiveTerm(FiveTermDesc),
-}
+/// The integrator the scene asks for: a plugin's parameters (Mitsuba 3's default, `path`, unless the
+/// scene names another).
+pub struct IntegratorDesc(Box<dyn DynParams>);
 
 impl IntegratorDesc {
-    /// Mitsuba's `path` with these depths, emitters visible.
-    pub fn path(max_depth: i32, rr_depth: i32) -> Self {
-        IntegratorDesc::Path { max_depth, rr_depth, hide_emitters: false }
+    /// The integrator with parameters `params`.
+    pub fn new<T: IntegratorParams>(params: T) -> Self {
+        Self(Box::new(params))
+    }
+
+    /// The plugin's name.
+    pub fn plugin(&self) -> &'static str {
+        self.0.plugin()
+    }
+
+    /// The parameters, if they are a `T`'s.
+    pub fn get<T: IntegratorParams>(&self) -> Option<&T> {
+        self.0.as_any().downcast_ref()
+    }
+
+    /// The parameters to change, if they are a `T`'s.
+    pub fn get_mut<T: IntegratorParams>(&mut self) -> Option<&mut T> {
+        self.0.as_any_mut().downcast_mut()
     }
 }
 
-impl Default for IntegratorDesc {
-    fn default() -> Self {
-        IntegratorDesc::path(-1, 5)
+impl<T: IntegratorParams> From<T> for IntegratorDesc {
+    fn from(params: T) -> Self {
+        Self::new(params)
+    }
+}
+
+impl Clone for IntegratorDesc {
+    fn clone(&self) -> Self {
+        Self(self.0.clone_box())
+    }
+}
+
+impl PartialEq for IntegratorDesc {
+    fn eq(&self, other: &Self) -> bool {
+        self.0.eq_dyn(&*other.0)
+    }
+}
+
+impl Debug for IntegratorDesc {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.0.fmt(f)
     }
 }
 

@@ -138,11 +138,12 @@ pub fn z_test(a: &Film, b: &Film, alpha: f64) -> ZTest {
 /// The integrators that sample lights, with their defaults: `path`, Mitsuba's `direct` with one emitter and
 /// one BSDF sample, and the five-term split.
 pub fn light_integrators() -> [caustic::scene::desc::IntegratorDesc; 3] {
-    use caustic::scene::desc::{FiveTermDesc, IntegratorDesc};
+    use caustic::integrator::{DirectLighting, FiveTermDesc, PathParams};
+    use caustic::scene::desc::IntegratorDesc;
     [
-        IntegratorDesc::path(-1, 5),
-        IntegratorDesc::Direct { emitter_samples: 1, bsdf_samples: 1, hide_emitters: false },
-        IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+        IntegratorDesc::new(PathParams::default()),
+        IntegratorDesc::new(DirectLighting::default()),
+        IntegratorDesc::new(FiveTermDesc::default()),
     ]
 }
 

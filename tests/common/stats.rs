@@ -300,9 +300,9 @@ pub fn image_mean_variance(f: &Film) -> [f64; 3] {
 /// as the pipeline skips it): then no sample shares anything with another and [`PixelNoise::Samples`] is
 /// honest.
 pub fn traces_no_photons(desc: &SceneDesc) -> bool {
-    let caustic::scene::desc::IntegratorDesc::FiveTerm(params) = &desc.integrator else { return true };
+    let Some(params) = desc.integrator.get::<caustic::integrator::FiveTermDesc>() else { return true };
     let scene = caustic::scene::render_scene::RenderScene::build(desc, Backend::Brute).expect("scene builds");
-    caustic::photon::ProgressiveCaustics::new(&scene, params, desc.camera.seed).is_err()
+    caustic::photon::ProgressiveCaustics::new(&scene, &params.caustics(), desc.camera.seed).is_err()
 }
 
 /// Renders samples `[first, first + spp)` of the five-term `desc` as the pipeline does, except that every
@@ -313,13 +313,14 @@ pub fn render_with_photons_of(desc: &SceneDesc, photons: &SceneDesc, first: u32,
     use caustic::integrator::FiveTerm;
     use caustic::scene::render_scene::RenderScene;
     use std::sync::Arc;
-    let caustic::scene::desc::IntegratorDesc::FiveTerm(params) = &desc.integrator else { panic!("a five-term scene") };
+    let Some(params) = desc.integrator.get::<caustic::integrator::FiveTermDesc>() else { panic!("a five-term scene") };
     let (mut d, mut ph) = (desc.clone(), photons.clone());
     d.camera.seed = seed;
     ph.camera.seed = seed;
     let scene = RenderScene::build(&d, Backend::Brute).expect("scene builds");
     let photon_scene = RenderScene::build(&ph, Backend::Brute).expect("scene builds");
-    let caustics = caustic::photon::ProgressiveCaustics::new(&scene, params, seed).expect("the scene has casters");
+    let caustics =
+        caustic::photon::ProgressiveCaustics::new(&scene, &params.caustics(), seed).expect("the scene has casters");
     let mut make = |pass: u32| {
         let (map, _) = caustics.pass(&photon_scene, pass);
         Arc::new(FiveTerm::new(params.clone(), Some(Arc::new(map))))

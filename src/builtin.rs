@@ -1,6 +1,5 @@
 //! Small scenes built in code, for tests that need a scene without a file.
 
-use super::desc::*;
 use crate::bsdf::{Bsdf, Dielectric, Lambertian};
 use crate::camera::CameraDesc;
 use crate::camera::Perspective;
@@ -8,9 +7,11 @@ use crate::color::Rgb;
 use crate::film::FilmDesc;
 use crate::filter::BoxFilter;
 use crate::geometry::{Quad, Shape, Sphere};
+use crate::integrator::FiveTermDesc;
 use crate::light::AreaEmitterDesc;
 use crate::light::PointLight;
 use crate::plugin::SourceLoc;
+use crate::scene::desc::*;
 use glam::{Affine3A, Vec3};
 use std::sync::Arc;
 
@@ -87,7 +88,7 @@ pub fn cornell_box(width: u32, height: u32, spp: u32) -> SceneDesc {
         instances: Vec::new(),
         emitters: Vec::new(),
         camera: camera(Vec3::new(0.0, 0.0, 3.9), Vec3::ZERO, 39.3, width, height, spp),
-        integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+        integrator: FiveTermDesc::default().into(),
         with_uv: false,
     }
 }
@@ -104,7 +105,7 @@ pub fn furnace(albedo: f32, emission: f32, width: u32, height: u32) -> SceneDesc
         bsdfs: vec![diffuse(Rgb::splat(albedo))],
         emitters: Vec::new(),
         camera: camera(Vec3::ZERO, Vec3::new(0.0, 0.0, -1.0), 90.0, width, height, 16),
-        integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+        integrator: FiveTermDesc::default().into(),
         with_uv: false,
     }
 }
@@ -131,7 +132,7 @@ pub fn glass_sphere_caustic(width: u32, height: u32, spp: u32) -> SceneDesc {
         instances: Vec::new(),
         emitters: Vec::new(),
         camera: camera(Vec3::new(0.4, 2.6, 2.4), Vec3::new(0.4, 0.0, 0.0), 32.0, width, height, spp),
-        integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+        integrator: FiveTermDesc::default().into(),
         with_uv: false,
     }
 }
@@ -151,7 +152,7 @@ pub fn point_over_plane(h: f32, intensity: Rgb, size: f32) -> SceneDesc {
         bsdfs: vec![diffuse(Rgb::splat(0.5))],
         emitters: vec![EmitterDesc::new(PointLight { position: Vec3::new(0.0, 0.0, h), intensity })],
         camera: camera(Vec3::new(0.0, -2.0, 2.0), Vec3::ZERO, 60.0, 8, 8, 1),
-        integrator: IntegratorDesc::FiveTerm(FiveTermDesc::default()),
+        integrator: FiveTermDesc::default().into(),
         with_uv: false,
     }
 }

@@ -48,15 +48,16 @@
 //! Work the scene cannot use is skipped (see [`crate::skip`]): the estimators of terms not asked for, with
 //! the rays only they trace, and shadow rays from vertices without a non-delta lobe. `no_skip` forces both.
 
-use super::nee::{found_emission, sample_light, FORCED_SHADOW};
-use super::{Integrator, Shading, Walker, ROLE_MAIN};
+use super::FiveTermDesc;
 use crate::accel::RayQuery;
 use crate::bsdf::{Bsdf, Lobes, ShadingPoint, Transport};
 use crate::color::Rgb;
 use crate::geometry::{Frame, Ray};
+use crate::integrator::nee::{found_emission, sample_light, FORCED_SHADOW};
+use crate::photon::CausticLookup;
+use crate::render::integrator::{Integrator, Shading, Walker, ROLE_MAIN};
 use crate::sampler::SampleStream;
 use crate::sampling::power_heuristic;
-use crate::scene::desc::FiveTermDesc;
 use crate::scene::render_scene::Intersection;
 use crate::skip::{SkipKind, SkipSet};
 use glam::Vec3;
@@ -78,24 +79,6 @@ const ROLE_FORCED: u8 = 7;
 /// serves several, is [`ROLE_MAIN`]).
 fn role(group: usize) -> u8 {
     1 + group as u8
-}
-
-/// Caustic radiance at a diffuse point (term 5), from a photon map.
-pub trait CausticLookup: Send + Sync {
-    /// Outgoing caustic radiance towards `wo` (local) at `its` (whose shading point is `at`), through the
-    /// non-delta lobes of `bsdf`.
-    fn radiance(&self, its: &Intersection, frame: &Frame, at: &ShadingPoint, wo: Vec3, bsdf: &dyn Bsdf) -> Rgb;
-
-    /// The same at a non-delta vertex behind the first, by a cheaper and coarser estimate; `None` where
-    /// there is none for this vertex, whose caustic light is then traced.
-    fn deep_radiance(
-        &self,
-        its: &Intersection,
-        frame: &Frame,
-        at: &ShadingPoint,
-        wo: Vec3,
-        bsdf: &dyn Bsdf,
-    ) -> Option<Rgb>;
 }
 
 /// The five-term integrator.
