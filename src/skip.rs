@@ -80,7 +80,7 @@ impl FromStr for SkipKind {
 }
 
 /// A set of skip kinds: the ones `--no-skip` turns off.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
 pub struct SkipSet(u8);
 
 impl SkipSet {

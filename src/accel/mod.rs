@@ -79,7 +79,8 @@ pub trait Accel: Send + Sync {
 }
 
 /// Which accelerator to build.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Backend {
     /// Debian's Embree (needs the `embree` feature).
     #[default]

@@ -85,6 +85,9 @@ pub enum BenchError {
     /// A thread pool could not be created.
     #[error("thread pool: {0}")]
     Pool(#[from] rayon::ThreadPoolBuildError),
+    /// The recording render failed.
+    #[error(transparent)]
+    Render(#[from] crate::pipeline::RenderError),
 }
 
 fn load_mesh(path: &PathBuf) -> Result<TriangleMesh, BenchError> {

@@ -1,6 +1,5 @@
 //! What identifies a render: two parts merge only when every line of their identities agrees.
 
-use crate::accel::Backend;
 use crate::pipeline::RenderSettings;
 use crate::scene::desc::SceneDesc;
 use sha2::{Digest, Sha256};
@@ -51,7 +50,6 @@ impl RenderIdentity {
         all.extend(files.iter().cloned());
         let cam = &desc.camera;
         let crop = cam.film.crop;
-        let o = &settings.render;
         let lines = [
             ("caustic", env!("CARGO_PKG_VERSION").to_string()),
             ("scene sha256", hash_files(&all)?),
@@ -60,15 +58,11 @@ impl RenderIdentity {
             ("spp", cam.spp.to_string()),
             ("resolution", format!("{}x{}", cam.film.width, cam.film.height)),
             ("crop", format!("{}x{} at {},{}", crop.width, crop.height, crop.x, crop.y)),
-            ("backend", backend_name(settings.backend).to_string()),
             ("sampler", format!("{:?}", cam.sampler)),
             ("integrator", format!("{:?}", desc.integrator)),
             ("camera", format!("{cam:?}")),
-            ("antialias", o.antialias.to_string()),
-            ("clamp", format!("{:?}", o.clamp)),
-            ("packets", format!("{:?}", o.packets)),
-            ("no-skip", format!("{:?}", settings.no_skip)),
-            ("bvh quality", format!("{:?}", settings.bvh_quality)),
+            // Every setting that changes pixels, as `RenderSettings` serialises them.
+            ("settings", serde_json::to_string(settings).expect("settings serialise")),
             ("defines", format!("{defines:?}")),
         ];
         Ok(Self { lines: lines.into_iter().map(|(k, v)| (k.to_string(), v)).collect() })
@@ -107,13 +101,5 @@ impl RenderIdentity {
 impl fmt::Display for RenderIdentity {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.to_text())
-    }
-}
-
-fn backend_name(b: Backend) -> &'static str {
-    match b {
-        Backend::Embree => "embree",
-        Backend::Octree => "octree",
-        Backend::Brute => "brute",
     }
 }

@@ -24,14 +24,21 @@ pub const TILE: u32 = 16;
 pub const DEFAULT_BATCH: u32 = 1024;
 
 /// How the sample loop runs; the sampler, its seed and the pixel filter are the camera's.
-#[derive(Clone, Debug)]
+///
+/// Serialised, it is the part of a render's identity that changes pixels (a farm's parts merge only when
+/// it agrees): a field that cannot change the image is marked `#[serde(skip)]`, so that a new field counts
+/// unless it is shown not to.
+#[derive(Clone, Debug, serde::Serialize)]
 pub struct RenderOptions {
     /// Samples per pixel, the camera's when `None`. With `time_limit` set this is the most to take, and
     /// `Some(0)` means no sample limit.
+    #[serde(skip)]
     pub spp: Option<u32>,
     /// First sample index (to render a sample range).
+    #[serde(skip)]
     pub first_sample: u32,
     /// Time budget; passes run until it is spent.
+    #[serde(skip)]
     pub time_limit: Option<Duration>,
     /// Random positions inside the pixel (off: pixel centres).
     pub antialias: bool,
@@ -40,11 +47,13 @@ pub struct RenderOptions {
     pub clamp: Option<f32>,
     /// Camera samples traced together in one batch (rounded to whole samples of a tile); the image does
     /// not depend on it.
+    #[serde(skip)]
     pub batch: u32,
     /// Which queries go to the backend in packets; the image does not depend on it for backends whose
     /// packet answers equal their single-ray ones.
     pub packets: PacketPolicy,
     /// Called after every chunk of samples (at most a photon pass of them); it may end the render there.
+    #[serde(skip)]
     pub after_chunk: Option<AfterChunk>,
 }
 
@@ -59,6 +68,14 @@ pub type ChunkFn = dyn Fn(&Film, u32) -> ControlFlow<()> + Send + Sync;
 impl std::fmt::Debug for AfterChunk {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str("AfterChunk")
+    }
+}
+
+impl RenderOptions {
+    /// The samples per pixel this render takes when the camera asks for `camera_spp`: [`RenderOptions::spp`]
+    /// if set, else the camera's (0: no limit, with a time budget).
+    pub fn samples(&self, camera_spp: u32) -> u32 {
+        self.spp.unwrap_or(camera_spp)
     }
 }
 
@@ -209,7 +226,7 @@ pub fn render<I: Integrator>(
         Film::new(crop.width, crop.height, current.1.groups(), scene.radiance_scale(), reconstruction, alpha);
     let mut stats = RenderStats { passes: 1, ..RenderStats::default() };
     let start = Instant::now();
-    let spp = opts.spp.unwrap_or(scene.camera.spp);
+    let spp = opts.samples(scene.camera.spp);
     let end = opts.first_sample as u64 + if spp == 0 { u32::MAX as u64 } else { spp as u64 };
     let end = end.min(u32::MAX as u64) as u32;
     let mut s0 = opts.first_sample;

@@ -26,7 +26,7 @@ use glam::Vec2;
 pub const BLOCK: u32 = 4;
 
 /// Which queries go to the backend in packets; the others go one by one.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct PacketPolicy {
     /// Camera rays (the first wave).
     pub camera: bool,
