@@ -33,3 +33,4 @@ pub mod scene;
 pub mod skip;
 pub mod special;
 pub mod texture;
+pub mod transport;

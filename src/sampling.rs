@@ -1,7 +1,11 @@
 //! Warps from the unit square to the distributions the renderer samples (pbrt-v4, chapter A.5).
 
+use crate::color::Rgb;
 use glam::{Vec2, Vec3};
 use std::f32::consts::{FRAC_1_PI, FRAC_PI_2, FRAC_PI_4, PI};
+
+/// The largest survival probability of Russian roulette: no path survives for certain, however bright.
+pub const ROULETTE_MAX: f32 = 0.95;
 
 /// Concentric map of the unit square to the unit disk (Shirley and Chiu 1997).
 pub fn square_to_disk(u: Vec2) -> Vec2 {
@@ -66,6 +70,17 @@ pub fn power_heuristic(pdf_a: f32, pdf_b: f32) -> f32 {
     }
 }
 
+/// The probability that Russian roulette lets a path with throughput `throughput` go on:
+/// `min(max(throughput) * eta_scale, 0.95)`, Mitsuba 3's rule (`path.cpp`: `rr_prob = min(max(throughput) *
+/// eta^2, .95)`; pbrt-v4's `PathIntegrator::Li` tests `beta * etaScale` the same way). `eta_scale` is the
+/// product of the squared relative indices of the refractions behind the throughput: radiance is scaled by
+/// `1 / eta^2` at each (Veach 1997, section 5.2), and undoing that keeps a path inside glass from being
+/// ended for a factor it loses again on the way out. A throughput that refraction does not scale (importance,
+/// the photons' flux) passes 1.
+pub fn roulette_survival(throughput: Rgb, eta_scale: f32) -> f32 {
+    (throughput.max_element() * eta_scale).min(ROULETTE_MAX)
+}
+
 /// A piecewise-constant distribution over `n` bins (pbrt-v4's `PiecewiseConstant1D`, on bin indices), its
 /// cumulative weights in double precision so that the smallest bins of a large table keep their share.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -108,5 +123,20 @@ impl Distribution1d {
         let i = (i..self.cdf.len()).chain((0..i).rev()).find(|&j| self.pmf(j) > 0.0)?;
         let lo = i.checked_sub(1).map_or(0.0, |k| self.cdf[k]);
         Some((i, (((u - lo) / self.pmf(i)) as f32).clamp(0.0, 1.0 - f32::EPSILON)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn roulette_undoes_refraction_and_caps() {
+        // Inside glass of index 1.5 a radiance throughput of 0.8 outside is 0.8 / 2.25: it survives as it
+        // would outside.
+        assert!((roulette_survival(Rgb::splat(0.8 / 2.25), 2.25) - 0.8).abs() < 1e-6);
+        assert_eq!(roulette_survival(Rgb::new(0.2, 0.5, 0.1), 1.0), 0.5);
+        assert_eq!(roulette_survival(Rgb::new(0.2, 3.0, 0.1), 1.0), ROULETTE_MAX);
+        assert_eq!(roulette_survival(Rgb::splat(0.9), 2.25), ROULETTE_MAX);
     }
 }

@@ -6,11 +6,12 @@
 use super::nee::{found_emission, sample_light};
 use super::{Integrator, Shading, Walker, ROLE_MAIN};
 use crate::accel::RayQuery;
-use crate::bsdf::{Lobes, ShadingPoint, Transport};
+use crate::bsdf::{Lobes, Transport};
 use crate::color::Rgb;
 use crate::sampler::SampleStream;
 use crate::sampling::power_heuristic;
 use crate::scene::render_scene::Intersection;
+use crate::transport::Vertex;
 use glam::Vec3;
 
 /// Mitsuba's `direct` with its sample counts.
@@ -81,32 +82,29 @@ impl Integrator for DirectLighting {
             out.add(0, found_emission(scene, its.as_ref(), w.query.ray.d, None).0);
         }
         let Some(its) = its else { return false };
-        let wo_world = -w.query.ray.d;
-        let bsdf = scene.bsdf(&its);
-        let frame = its.sp.frame();
-        let wo = frame.to_local(wo_world);
-        let at = &ShadingPoint::at(&its.sp, &frame);
-        let eval = |wi: Vec3| bsdf.eval(at, wo, frame.to_local(wi), Lobes::ALL);
+        let v = Vertex::new(scene, its, &w.query.ray);
+        let eval = |wi: Vec3| v.bsdf.eval(&v.at, v.wo, v.frame.to_local(wi), Lobes::ALL);
         for _ in 0..self.emitter_samples {
-            if let Some((ls, f, shadow)) = sample_light(scene, &its, rng, eval, false) {
-                let wi = frame.to_local(ls.wi);
+            if let Some((ls, f, shadow)) = sample_light(scene, &v.its, rng, eval, false) {
+                let wi = v.frame.to_local(ls.wi);
                 let mis = if ls.delta {
                     1.0
                 } else {
-                    power_heuristic(ls.pdf * frac_light, bsdf.pdf(at, wo, wi, Lobes::ALL) * frac_bsdf)
+                    power_heuristic(ls.pdf * frac_light, v.bsdf.pdf(&v.at, v.wo, wi, Lobes::ALL) * frac_bsdf)
                 };
                 let value = f * wi.z.abs() * ls.weight * mis / self.emitter_samples as f32;
                 out.shadow(shadow, ROLE_MAIN, 0, value);
             }
         }
         for _ in 0..self.bsdf_samples {
-            let Some(bs) = bsdf.sample(at, wo, rng.next_1d(), rng.next_2d(), Lobes::ALL, Transport::Radiance) else {
+            let (u_lobe, u_dir) = (rng.next_1d(), rng.next_2d());
+            let Some(bs) = v.bsdf.sample(&v.at, v.wo, u_lobe, u_dir, Lobes::ALL, Transport::Radiance) else {
                 continue;
             };
             let pdf = if bs.lobe.intersects(Lobes::SPECULAR) { 0.0 } else { bs.pdf };
             let weight = bs.weight / self.bsdf_samples as f32;
-            let query = RayQuery::new(its.sp.spawn(frame.to_world(bs.wi)), f32::INFINITY);
-            out.spawn(Walker { query, role: ROLE_MAIN, state: DirectState::Bsdf { weight, pdf, from: its.sp.p } });
+            let query = RayQuery::new(v.spawn(bs.wi), f32::INFINITY);
+            out.spawn(Walker { query, role: ROLE_MAIN, state: DirectState::Bsdf { weight, pdf, from: v.its.sp.p } });
         }
         false
     }

@@ -53,17 +53,15 @@ use super::{Integrator, Shading, Walker, ROLE_MAIN};
 use crate::accel::RayQuery;
 use crate::bsdf::{Bsdf, Lobes, ShadingPoint, Transport};
 use crate::color::Rgb;
-use crate::geometry::{Frame, Ray};
+use crate::geometry::Frame;
 use crate::sampler::SampleStream;
-use crate::sampling::power_heuristic;
+use crate::sampling::{power_heuristic, roulette_survival};
 use crate::scene::desc::FiveTermDesc;
 use crate::scene::render_scene::Intersection;
 use crate::skip::{SkipKind, SkipSet};
+use crate::transport::{SpecularChain, Vertex};
 use glam::Vec3;
 use std::sync::Arc;
-
-/// Specular vertices after which Russian roulette may end a specular chain.
-const SPECULAR_RR_DEPTH: u32 = 8;
 
 /// Non-delta vertices after which throughput-based Russian roulette may end a path.
 const NON_DELTA_RR_DEPTH: u32 = 3;
@@ -167,38 +165,23 @@ pub struct FiveTermState {
     rng: SampleStream,
     /// What the level's results are multiplied by (the throughput from the camera to where it started).
     weight: Rgb,
-    /// Throughput since the level started.
-    throughput: Rgb,
-    /// Specular vertices on the level's chain so far.
-    specular: u32,
+    /// The eta scale of `weight` (see [`roulette_survival`]).
+    eta_scale: f32,
+    /// The level's chain: the throughput since the level started (its first sample's weight included),
+    /// with its eta scale, and the specular vertices so far.
+    chain: SpecularChain,
     /// Set on the first segment of a level started at a glossy vertex.
     mis: Option<MisEmission>,
 }
 
-/// A scattering point: the intersection with its shading frame, outgoing direction and BSDF.
-struct Vertex<'a> {
-    its: Intersection,
-    frame: Frame,
-    /// Direction to the previous vertex, local frame.
-    wo: Vec3,
-    at: ShadingPoint,
-    bsdf: &'a dyn Bsdf,
+/// True when the direct light of `v` is estimated by light and BSDF sampling together.
+fn direct_by_mis(v: &Vertex) -> bool {
+    v.has(Lobes::GLOSSY)
 }
 
-impl<'a> Vertex<'a> {
-    fn new(scene: &'a crate::scene::render_scene::RenderScene, its: Intersection, ray: &Ray) -> Self {
-        let frame = its.sp.frame();
-        Self { its, frame, wo: frame.to_local(-ray.d), at: ShadingPoint::at(&its.sp, &frame), bsdf: scene.bsdf(&its) }
-    }
-
-    fn has(&self, lobes: Lobes) -> bool {
-        self.bsdf.lobes().intersects(lobes)
-    }
-
-    /// True when the vertex's direct light is estimated by light and BSDF sampling together.
-    fn mis(&self) -> bool {
-        self.has(Lobes::GLOSSY)
-    }
+/// Continues a chain through the specular lobes of `v` (see [`SpecularChain::step`]): the next query.
+fn specular_step(v: &Vertex, rng: &mut SampleStream, chain: &mut SpecularChain) -> Option<RayQuery> {
+    chain.step(v, rng, Transport::Radiance).map(|wi| RayQuery::new(v.spawn(wi), f32::INFINITY))
 }
 
 impl FiveTerm {
@@ -254,7 +237,7 @@ impl FiveTerm {
                 match group {
                     Some(g) if self.asked(g as u8 + 1) => {
                         let mut li = f * ls.weight / n as f32;
-                        if v.mis() && !ls.delta {
+                        if direct_by_mis(v) && !ls.delta {
                             let pdf = v.bsdf.pdf(&v.at, v.wo, v.frame.to_local(ls.wi), Lobes::NON_DELTA);
                             li *= power_heuristic(n as f32 * ls.pdf, pdf);
                         }
@@ -277,7 +260,7 @@ impl FiveTerm {
     /// The first query of one level of term 3 at vertex `v` (light reflected at least once more through a
     /// non-delta lobe), adding to output group `serves.level`: a direction from the BSDF's own sampling of
     /// those lobes. `depth` counts the non-delta vertices of the path so far, `beta` is the throughput from
-    /// the camera to `v`; `None` when the path ends here.
+    /// the camera to `v` and `beta_eta` its eta scale; `None` when the path ends here.
     ///
     /// With `serves.mis`, `v` has a glossy lobe and its direct light, in that group, is weighted against this
     /// sample: the sample is then drawn even where the level ends (or, with no `level`, is not computed at
@@ -288,6 +271,7 @@ impl FiveTerm {
         mut rng: SampleStream,
         depth: u32,
         beta: Rgb,
+        beta_eta: f32,
         serves: Serves,
     ) -> Option<Walker<FiveTermState>> {
         let Serves { level, mis, traced_caustics } = serves;
@@ -321,9 +305,10 @@ impl FiveTerm {
             (None, None) => depth >= NON_DELTA_RR_DEPTH,
         };
         let bs = v.bsdf.sample(&v.at, v.wo, rng.next_1d(), rng.next_2d(), Lobes::NON_DELTA, Transport::Radiance)?;
+        let eta_scale = bs.eta * bs.eta;
         if throughput_roulette {
             // Continue with the probability of the throughput the path would carry on (pbrt-v4, 14.1.4).
-            let q = (beta * bs.weight).max_element().min(0.95);
+            let q = roulette_survival(beta * bs.weight, beta_eta * eta_scale);
             if !(rng.next_1d() < q) {
                 mis?;
                 goes_on = false;
@@ -335,38 +320,20 @@ impl FiveTerm {
             _ => Stage::Hop,
         };
         let mis = mis.map(|g| MisEmission { group: g as u8, weight: beta * bs.weight, pdf: bs.pdf, from: v.its.sp.p });
-        let state = FiveTermState { stage, rng, weight: beta, throughput: bs.weight * scale, specular: 0, mis };
-        let ray = v.its.sp.spawn(v.frame.to_world(bs.wi));
+        let chain = SpecularChain::new(bs.weight * scale, eta_scale);
+        let state = FiveTermState { stage, rng, weight: beta, eta_scale: beta_eta, chain, mis };
         let group = level.or(mis.map(|m| m.group as usize)).unwrap_or(0);
-        Some(Walker { query: RayQuery::new(ray, f32::INFINITY), role: role(group), state })
-    }
-
-    /// Continues a chain through the specular lobes of a vertex, with Russian roulette on long chains.
-    fn specular_step(&self, v: &Vertex, rng: &mut SampleStream, throughput: &mut Rgb, count: &mut u32) -> Option<Ray> {
-        if !v.has(Lobes::SPECULAR) {
-            return None;
-        }
-        let bs = v.bsdf.sample(&v.at, v.wo, rng.next_1d(), rng.next_2d(), Lobes::SPECULAR, Transport::Radiance)?;
-        *throughput *= bs.weight;
-        *count += 1;
-        if *count > SPECULAR_RR_DEPTH {
-            let q = throughput.max_element().min(0.95);
-            if !(rng.next_1d() < q) {
-                return None;
-            }
-            *throughput /= q;
-        }
-        (*throughput != Rgb::ZERO).then(|| v.its.sp.spawn(v.frame.to_world(bs.wi)))
+        Some(Walker { query: RayQuery::new(v.spawn(bs.wi), f32::INFINITY), role: role(group), state })
     }
 
     /// A vertex of the camera's chain.
     fn shade_primary(&self, w: &mut Walker<FiveTermState>, v: Vertex, out: &mut Shading<FiveTermState>) -> bool {
         let Stage::Primary { vertex } = w.state.stage else { return false };
         let s = &mut w.state;
-        let beta = s.throughput;
+        let (beta, beta_eta) = (s.chain.throughput, s.chain.eta_scale);
         let vr = s.rng.child(vertex);
         if v.has(Lobes::NON_DELTA) {
-            if s.specular == 0 {
+            if s.chain.vertices == 0 {
                 if self.on(2) {
                     self.direct(&v, &mut vr.child(2), beta, Some(1), out);
                 }
@@ -374,11 +341,10 @@ impl FiveTerm {
                     self.add(out, 4, beta * self.caustic(&v));
                 }
                 // Term 3's sample, which also carries term 2's BSDF half at a glossy vertex.
-                let mis = (self.on(2) && v.mis()).then_some(1);
+                let mis = (self.on(2) && direct_by_mis(&v)).then_some(1);
                 if self.on(3) || mis.is_some() {
-                    if let Some(next) =
-                        self.indirect(&v, vr.child(3), 1, beta, Serves::first(self.on(3).then_some(2), mis))
-                    {
+                    let serves = Serves::first(self.on(3).then_some(2), mis);
+                    if let Some(next) = self.indirect(&v, vr.child(3), 1, beta, beta_eta, serves) {
                         out.spawn(next);
                     }
                 }
@@ -387,19 +353,20 @@ impl FiveTerm {
                 let mut r4 = vr.child(4);
                 self.direct(&v, &mut r4, beta, Some(3), out);
                 self.add(out, 3, beta * self.caustic(&v));
-                if let Some(next) = self.indirect(&v, r4, 1, beta, Serves::first(Some(3), v.mis().then_some(3))) {
+                let serves = Serves::first(Some(3), direct_by_mis(&v).then_some(3));
+                if let Some(next) = self.indirect(&v, r4, 1, beta, beta_eta, serves) {
                     out.spawn(next);
                 }
             }
         } else {
             self.forced_shadow_rays(&v, &vr, out);
         }
-        if !(self.on(1) || self.on(4)) && s.specular == 0 {
+        if !(self.on(1) || self.on(4)) && s.chain.vertices == 0 {
             return false;
         }
-        match self.specular_step(&v, &mut vr.child(1), &mut s.throughput, &mut s.specular) {
-            Some(ray) => {
-                w.query = RayQuery::new(ray, f32::INFINITY);
+        match specular_step(&v, &mut vr.child(1), &mut s.chain) {
+            Some(query) => {
+                w.query = query;
                 s.stage = Stage::Primary { vertex: vertex + 1 };
                 true
             }
@@ -412,7 +379,7 @@ impl FiveTerm {
         let Stage::Indirect { depth, caustic_only, group, .. } = w.state.stage else { return false };
         let group = group as usize;
         let s = &mut w.state;
-        let beta = s.weight * s.throughput;
+        let (beta, beta_eta) = (s.weight * s.chain.throughput, s.eta_scale * s.chain.eta_scale);
         if v.has(Lobes::NON_DELTA) && !caustic_only {
             // The vertex reflects its direct light, its caustic light (from the photons where they serve it,
             // else through the specular chain of the next level's sample: see the module docs) and the next
@@ -423,9 +390,9 @@ impl FiveTerm {
                 self.add(out, group, beta * l);
             }
             let branch = v.has(Lobes::SPECULAR).then(|| s.rng.child(SPECULAR_BRANCH));
-            let mis = v.mis().then_some(group);
+            let mis = direct_by_mis(&v).then_some(group);
             let serves = Serves { level: Some(group), mis, traced_caustics: deep.is_none() };
-            let next = self.indirect(&v, s.rng.clone(), depth + 1, beta, serves);
+            let next = self.indirect(&v, s.rng.clone(), depth + 1, beta, beta_eta, serves);
             let Some(rng) = branch else {
                 // No Dirac lobe: this level ends and the walker becomes the next one.
                 return match next {
@@ -443,9 +410,9 @@ impl FiveTerm {
         } else if !v.has(Lobes::NON_DELTA) {
             self.forced_shadow_rays(&v, &s.rng, out);
         }
-        match self.specular_step(&v, &mut s.rng, &mut s.throughput, &mut s.specular) {
-            Some(ray) => {
-                w.query = RayQuery::new(ray, f32::INFINITY);
+        match specular_step(&v, &mut s.rng, &mut s.chain) {
+            Some(query) => {
+                w.query = query;
                 true
             }
             None => false,
@@ -465,8 +432,8 @@ impl Integrator for FiveTerm {
             stage: Stage::Primary { vertex: 0 },
             rng,
             weight: Rgb::ONE,
-            throughput: Rgb::ONE,
-            specular: 0,
+            eta_scale: 1.0,
+            chain: SpecularChain::new(Rgb::ONE, 1.0),
             mis: None,
         };
         Walker { query: camera, role: ROLE_MAIN, state }
@@ -487,10 +454,10 @@ impl Integrator for FiveTerm {
             self.add(out, m.group as usize, m.weight * emitted * power_heuristic(m.pdf, n * light_pdf));
         }
         match w.state.stage {
-            Stage::Primary { .. } if self.on(1) => self.add(out, 0, w.state.throughput * emitted),
+            Stage::Primary { .. } if self.on(1) => self.add(out, 0, w.state.chain.throughput * emitted),
             // Caustics of deeper vertices (`x S+ L`) the photons do not serve are traced: see the module docs.
-            Stage::Indirect { traced_caustics: true, group, .. } if w.state.specular > 0 => {
-                self.add(out, group as usize, w.state.weight * (w.state.throughput * emitted))
+            Stage::Indirect { traced_caustics: true, group, .. } if w.state.chain.vertices > 0 => {
+                self.add(out, group as usize, w.state.weight * (w.state.chain.throughput * emitted))
             }
             _ => {}
         }

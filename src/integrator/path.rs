@@ -6,12 +6,13 @@
 use super::nee::{found_emission, sample_light, FORCED_SHADOW};
 use super::{Integrator, Shading, Walker, ROLE_MAIN};
 use crate::accel::RayQuery;
-use crate::bsdf::{Lobes, ShadingPoint, Transport};
+use crate::bsdf::{Lobes, Transport};
 use crate::color::Rgb;
 use crate::sampler::SampleStream;
-use crate::sampling::power_heuristic;
+use crate::sampling::{power_heuristic, roulette_survival};
 use crate::scene::render_scene::Intersection;
 use crate::skip::{SkipKind, SkipSet};
+use crate::transport::Vertex;
 use glam::Vec3;
 
 /// Packet key of the shadow rays forced at specular vertices (`--no-skip specular-shadow`), apart from
@@ -36,8 +37,9 @@ pub struct PathTracer {
 pub struct PathState {
     rng: SampleStream,
     throughput: Rgb,
-    /// The product of the squared relative indices the path refracted through (Mitsuba's `eta^2`).
-    eta2: f32,
+    /// The product of the squared relative indices the path refracted through (Mitsuba's `eta^2`, pbrt-v4's
+    /// `etaScale`).
+    eta_scale: f32,
     /// Solid-angle pdf of the last BSDF sample, for weighting emission it finds against light sampling.
     prev_pdf: f32,
     /// The last vertex scattered through a Dirac lobe (or is the camera): emission found is not weighted.
@@ -73,7 +75,7 @@ impl Integrator for PathTracer {
         let state = PathState {
             rng,
             throughput: Rgb::ONE,
-            eta2: 1.0,
+            eta_scale: 1.0,
             prev_pdf: 1.0,
             prev_delta: true,
             prev_p: Vec3::ZERO,
@@ -93,44 +95,40 @@ impl Integrator for PathTracer {
             out.add(0, s.throughput * mis * le);
         }
         let Some(its) = its else { return false };
-        let wo_world = -w.query.ray.d;
         if s.depth + 1 >= self.max_depth() {
             return false;
         }
-        let bsdf = scene.bsdf(&its);
-        let frame = its.sp.frame();
-        let wo = frame.to_local(wo_world);
-        let at = &ShadingPoint::at(&its.sp, &frame);
+        let v = Vertex::new(scene, its, &w.query.ray);
         // Next-event estimation; forced at a vertex without a non-delta lobe, it meets the zero BSDF on a
         // stream of its own.
-        let eval = |wi: Vec3| bsdf.eval(at, wo, frame.to_local(wi), Lobes::ALL);
-        if bsdf.lobes().intersects(Lobes::NON_DELTA) {
-            if let Some((ls, f, shadow)) = sample_light(scene, &its, &mut s.rng, eval, false) {
-                let wi = frame.to_local(ls.wi);
-                let mis = if ls.delta { 1.0 } else { power_heuristic(ls.pdf, bsdf.pdf(at, wo, wi, Lobes::ALL)) };
+        let eval = |wi: Vec3| v.bsdf.eval(&v.at, v.wo, v.frame.to_local(wi), Lobes::ALL);
+        if v.has(Lobes::NON_DELTA) {
+            if let Some((ls, f, shadow)) = sample_light(scene, &v.its, &mut s.rng, eval, false) {
+                let wi = v.frame.to_local(ls.wi);
+                let mis = if ls.delta { 1.0 } else { power_heuristic(ls.pdf, v.bsdf.pdf(&v.at, v.wo, wi, Lobes::ALL)) };
                 out.shadow(shadow, ROLE_MAIN, 0, s.throughput * f * wi.z.abs() * ls.weight * mis);
             }
         } else if self.no_skip.contains(SkipKind::SpecularShadowRays) {
-            if let Some((_, f, shadow)) = sample_light(scene, &its, &mut s.rng.child(FORCED_SHADOW), eval, true) {
+            if let Some((_, f, shadow)) = sample_light(scene, &v.its, &mut s.rng.child(FORCED_SHADOW), eval, true) {
                 debug_assert!(!(f.max_element() > 0.0), "a vertex without a non-delta lobe reflected direct light");
                 out.shadow(shadow, ROLE_FORCED, 0, Rgb::ZERO);
             }
         }
         // BSDF sampling.
-        let Some(bs) = bsdf.sample(at, wo, s.rng.next_1d(), s.rng.next_2d(), Lobes::ALL, Transport::Radiance) else {
+        let (u_lobe, u_dir) = (s.rng.next_1d(), s.rng.next_2d());
+        let Some(bs) = v.bsdf.sample(&v.at, v.wo, u_lobe, u_dir, Lobes::ALL, Transport::Radiance) else {
             return false;
         };
         s.throughput *= bs.weight;
         s.prev_delta = bs.lobe.intersects(Lobes::SPECULAR);
         s.prev_pdf = bs.pdf;
-        s.prev_p = its.sp.p;
-        w.query = RayQuery::new(its.sp.spawn(frame.to_world(bs.wi)), f32::INFINITY);
+        s.prev_p = v.its.sp.p;
+        w.query = RayQuery::new(v.spawn(bs.wi), f32::INFINITY);
         s.depth += 1;
-        // Russian roulette (Mitsuba 3's rule): on the throughput with the radiance scaling of refractions
-        // undone, so that paths inside glass are not ended for the 1 / eta^2 they carry.
-        s.eta2 *= bs.eta * bs.eta;
+        // Russian roulette on the throughput with the radiance scaling of refractions undone.
+        s.eta_scale *= bs.eta * bs.eta;
         if s.depth as i32 >= self.rr_depth {
-            let q = (s.throughput.max_element() * s.eta2).min(0.95);
+            let q = roulette_survival(s.throughput, s.eta_scale);
             if !(s.rng.next_1d() < q) {
                 return false;
             }

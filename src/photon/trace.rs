@@ -10,12 +10,13 @@
 
 use super::emit::{Casters, ConeScratch};
 use super::{Photon, PhotonMap};
-use crate::bsdf::{Lobes, ShadingPoint, Transport};
+use crate::bsdf::{Lobes, Transport};
 use crate::color::Rgb;
 use crate::geometry::Ray;
 use crate::sampler::SampleStream;
 use crate::scene::desc::FiveTermDesc;
 use crate::scene::render_scene::RenderScene;
+use crate::transport::{SpecularChain, Vertex};
 use glam::DVec3;
 use rayon::prelude::*;
 use std::fmt;
@@ -26,9 +27,6 @@ pub const DOMAIN_CAUSTIC: u64 = 0xca05_71c0;
 
 /// Photons per parallel work item.
 const CHUNK: u64 = 4096;
-
-/// Specular bounces after which Russian roulette may end a chain.
-const RR_DEPTH: u32 = 8;
 
 /// Light-to-caster rays per caster for the reachability test.
 pub const REACH_TRIES: u32 = 64;
@@ -211,45 +209,26 @@ fn trace_one(
         return Rgb::ZERO;
     }
     let mut ray = Ray::new(es.ray_origin(), es.d);
-    let mut beta = Rgb::ONE;
-    let mut bounces = 0u32;
+    // The photon's share of `flux0`. Photons carry importance, whose weights refraction does not scale by
+    // `1 / eta^2` (the BSDFs' `Transport::Importance`, Veach 1997, section 5.2), so the chain's eta scale
+    // stays 1 and its roulette tests the throughput as it is, as pbrt-v4's photon pass does
+    // (`SPPMIntegrator::Render`: the roulette on the ratio of `beta` after and before the bounce, no
+    // `etaScale`).
+    let mut chain = SpecularChain::new(Rgb::ONE, 1.0);
     while let Some(its) = scene.intersect(&ray, f32::INFINITY) {
-        let bsdf = scene.bsdf(&its);
-        let lobes = bsdf.lobes();
-        let store = lobes.intersects(Lobes::NON_DELTA) && (bounces > 0 || opts.store_direct);
-        let specular = lobes.intersects(Lobes::SPECULAR);
-        if !(store || specular) {
+        let v = Vertex::new(scene, its, &ray);
+        let store = v.has(Lobes::NON_DELTA) && (chain.vertices > 0 || opts.store_direct);
+        if !(store || v.has(Lobes::SPECULAR)) {
             break;
         }
-        let frame = its.sp.frame();
-        let (wo, at) = (frame.to_local(-ray.d), ShadingPoint::at(&its.sp, &frame));
         // A surface whose f is zero for every direction on the photon's side (the Cornell box's black
         // light) would only crowd the k nearest photons of the surfaces around it: the gather there
         // multiplies it by that zero.
-        if store && bsdf.diffuse_constant(&at, wo) != Some(Rgb::ZERO) {
-            out.push(Photon::new(its.sp.p, -ray.d, its.sp.ng, flux0 * beta));
+        if store && v.bsdf.diffuse_constant(&v.at, v.wo) != Some(Rgb::ZERO) {
+            out.push(Photon::new(v.its.sp.p, -ray.d, v.its.sp.ng, flux0 * chain.throughput));
         }
-        if !specular {
-            break;
-        }
-        let Some(bs) = bsdf.sample(&at, wo, rng.next_1d(), rng.next_2d(), Lobes::SPECULAR, Transport::Importance)
-        else {
-            break;
-        };
-        beta *= bs.weight;
-        bounces += 1;
-        // Russian roulette on long chains (unbiased: survivors are divided by the survival probability).
-        if bounces > RR_DEPTH {
-            let q = beta.max_element().min(0.95);
-            if rng.next_1d() >= q {
-                break;
-            }
-            beta /= q;
-        }
-        if beta.is_nan() || beta.max_element() <= 0.0 {
-            break;
-        }
-        ray = its.sp.spawn(frame.to_world(bs.wi).normalize_or_zero());
+        let Some(wi) = chain.step(&v, rng, Transport::Importance) else { break };
+        ray = v.its.sp.spawn(v.frame.to_world(wi).normalize_or_zero());
     }
     flux0
 }
