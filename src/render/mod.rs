@@ -1,5 +1,5 @@
 //! The render loop: passes of samples over small tiles in parallel, each tile traced in batches of paths
-//! ([`wavefront`]), merged exactly into the film.
+//! ([`wavefront`]) with the buffers of the worker thread that runs it, merged exactly into the film.
 
 pub mod wavefront;
 
@@ -11,10 +11,10 @@ use crate::integrator::Integrator;
 use crate::scene::render_scene::RenderScene;
 use glam::Vec2;
 use rayon::prelude::*;
-use std::ops::ControlFlow;
+use std::ops::{ControlFlow, Range};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
-use wavefront::{Batch, Wavefront};
+use wavefront::{Batch, PerWorker};
 
 /// Tile edge in pixels (the report found row-parallel loads unbalanced).
 pub const TILE: u32 = 16;
@@ -133,17 +133,18 @@ pub(crate) fn commit_sample(
     tile.add(pixel, offset, values, covered);
 }
 
-/// Renders samples `[s0, s1)` of every pixel into `film`, tile by tile in parallel, each tile in batches
-/// of about `opts.batch` paths.
+/// Renders samples `samples` of every pixel into `film`, tile by tile in parallel, each tile in batches
+/// of about `opts.batch` paths traced with its worker's buffers.
 fn render_pass<I: Integrator>(
     scene: &RenderScene,
     integrator: &I,
     film: &mut Film,
     opts: &RenderOptions,
-    s0: u32,
-    s1: u32,
+    samples: Range<u32>,
+    workers: &PerWorker<I::State>,
     progress: Option<Progress>,
 ) -> RenderStats {
+    let Range { start: s0, end: s1 } = samples;
     let (w, h) = (film.width as i32, film.height as i32);
     // Samples are taken in the film's pixels and, with the film's sample border, in a ring around them.
     let b = scene.camera.sample_border as i32;
@@ -152,20 +153,22 @@ fn render_pass<I: Integrator>(
         (0..sh.div_ceil(TILE)).flat_map(|ty| (0..sw.div_ceil(TILE)).map(move |tx| (tx, ty))).collect();
     let results: Vec<_> = tiles
         .par_iter()
-        .map_init(Wavefront::<I::State>::default, |wavefront, &(tx, ty)| {
+        .map(|&(tx, ty)| {
             let (x0, y0) = (tx * TILE, ty * TILE);
             let (tw, th) = (TILE.min(sw - x0), TILE.min(sh - y0));
             let (x0, y0) = (x0 as i32 - b, y0 as i32 - b);
             let mut tile = film.tile(x0, y0, tw, th);
             let per_batch = (opts.batch / (tw * th)).max(1);
             let mut counts = RenderStats::default();
-            let mut a = s0;
-            while a < s1 {
-                let e = s1.min(a.saturating_add(per_batch));
-                let batch = Batch { tile: &mut tile, s0: a, s1: e };
-                counts.add_counts(&wavefront.render(scene, integrator, opts, batch));
-                a = e;
-            }
+            workers.with(|wavefront| {
+                let mut a = s0;
+                while a < s1 {
+                    let e = s1.min(a.saturating_add(per_batch));
+                    let batch = Batch { tile: &mut tile, s0: a, s1: e };
+                    counts.add_counts(&wavefront.render(scene, integrator, opts, batch));
+                    a = e;
+                }
+            });
             if let Some(p) = progress {
                 let inside = |lo: i32, n: u32, size: i32| ((lo + n as i32).min(size) - lo.max(0)).max(0) as u64;
                 p(inside(x0, tw, w) * inside(y0, th, h) * (s1 - s0) as u64);
@@ -207,6 +210,7 @@ pub fn render<I: Integrator>(
     let mut film =
         Film::new(crop.width, crop.height, current.1.groups(), scene.radiance_scale(), reconstruction, alpha);
     let mut stats = RenderStats { passes: 1, ..RenderStats::default() };
+    let workers = PerWorker::new();
     let start = Instant::now();
     let spp = opts.spp.unwrap_or(scene.camera.spp);
     let end = opts.first_sample as u64 + if spp == 0 { u32::MAX as u64 } else { spp as u64 };
@@ -221,7 +225,7 @@ pub fn render<I: Integrator>(
             current = (pass, integrator_for_pass(pass));
             stats.passes += 1;
         }
-        let counts = render_pass(scene, current.1.as_ref(), &mut film, opts, s0, s1, progress);
+        let counts = render_pass(scene, current.1.as_ref(), &mut film, opts, s0..s1, &workers, progress);
         stats.add_counts(&counts);
         s0 = s1;
         if let Some(hook) = &opts.after_chunk {

@@ -1,7 +1,9 @@
 //! The batched render loop (pbrt-v4's wavefront integrator; Mitsuba 3's LLVM variants work this way too):
 //! a batch of camera samples advances wave by wave, each wave tracing the closest-hit queries of every
 //! live walker, shading them, then tracing the shadow rays the shading asked for. The buffers live in one
-//! [`Wavefront`] per worker and are reused. Queries reach the backend packet by packet in Embree's
+//! [`Wavefront`] per worker thread ([`PerWorker`]), made once per render and reused for every batch, tile
+//! and pass the thread runs; a batch clears what it uses, so no batch sees another's data and the image
+//! does not depend on which thread ran a tile. Queries reach the backend packet by packet in Embree's
 //! structure-of-arrays packets; a walker's state stays one struct, since shading reads all of one walker
 //! at a time.
 //!
@@ -21,6 +23,7 @@ use crate::integrator::{Integrator, Shading, ShadowRay, Walker};
 use crate::sampler::SampleStream;
 use crate::scene::render_scene::RenderScene;
 use glam::Vec2;
+use std::sync::Mutex;
 
 /// Edge of the pixel blocks whose samples form a packet group.
 pub const BLOCK: u32 = 4;
@@ -155,7 +158,7 @@ impl Packets {
     }
 }
 
-/// The buffers of one worker.
+/// The buffers of one worker thread.
 pub struct Wavefront<S> {
     walkers: Vec<Entry<S>>,
     next: Vec<Entry<S>>,
@@ -195,6 +198,28 @@ impl<S> Default for Wavefront<S> {
             slot_pixel: Vec::new(),
             slot_offset: Vec::new(),
             slot_covered: Vec::new(),
+        }
+    }
+}
+
+/// One [`Wavefront`] per worker thread of the pool a render runs on, indexed by
+/// [`rayon::current_thread_index`].
+pub(super) struct PerWorker<S>(Vec<Mutex<Wavefront<S>>>);
+
+impl<S: Send> PerWorker<S> {
+    /// Empty buffers for every thread of the current pool.
+    pub(super) fn new() -> Self {
+        Self((0..rayon::current_num_threads()).map(|_| Mutex::new(Wavefront::default())).collect())
+    }
+
+    /// Runs `f` with the calling thread's buffers. Each thread locks only its own, so the lock is never
+    /// contended; a thread outside the pool, or one that re-enters while its buffers are in use (work
+    /// stolen inside `f`), gets fresh ones.
+    pub(super) fn with<R>(&self, f: impl FnOnce(&mut Wavefront<S>) -> R) -> R {
+        let own = rayon::current_thread_index().and_then(|i| self.0.get(i)).and_then(|m| m.try_lock().ok());
+        match own {
+            Some(mut wavefront) => f(&mut wavefront),
+            None => f(&mut Wavefront::default()),
         }
     }
 }
