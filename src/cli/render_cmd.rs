@@ -416,10 +416,7 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
             seconds += b.seconds;
             let mut film = b.film;
             film.try_merge(&r.film).map_err(|e| usage(format!("--resume: {e}")))?;
-            stats.rays = stats.rays.saturating_add(b.stats.rays);
-            stats.nan_samples = stats.nan_samples.saturating_add(b.stats.nan_samples);
-            stats.clamped_samples = stats.clamped_samples.saturating_add(b.stats.clamped_samples);
-            stats.max_sample = stats.max_sample.max(b.stats.max_sample);
+            stats.add_counts(&b.stats);
             film
         }
         None => r.film.clone(),

@@ -115,10 +115,7 @@ pub fn merge(parts: Vec<(PathBuf, Part)>) -> Result<Merged, MergeError> {
     for &i in &order[1..] {
         let (path, p) = &parts[i];
         sum.film.try_merge(&p.film).map_err(|source| MergeError::Sums { part: path.clone(), source })?;
-        sum.stats.rays = sum.stats.rays.saturating_add(p.stats.rays);
-        sum.stats.nan_samples = sum.stats.nan_samples.saturating_add(p.stats.nan_samples);
-        sum.stats.clamped_samples = sum.stats.clamped_samples.saturating_add(p.stats.clamped_samples);
-        sum.stats.max_sample = sum.stats.max_sample.max(p.stats.max_sample);
+        sum.stats.add_counts(&p.stats);
         sum.seconds += p.seconds;
     }
     sum.range = ranges[0].start..ranges[ranges.len() - 1].end;

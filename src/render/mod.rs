@@ -99,11 +99,13 @@ pub struct RenderStats {
 }
 
 impl RenderStats {
-    /// Adds the sample counters of `o` (rays, NaN and clamped samples, the largest sample).
-    fn add_counts(&mut self, o: &RenderStats) {
-        self.rays += o.rays;
-        self.nan_samples += o.nan_samples;
-        self.clamped_samples += o.clamped_samples;
+    /// Adds the sample counters of `o` (rays, NaN and clamped samples, saturating; the largest sample), as
+    /// batches, tiles, passes, a resumed render and the parts of a farm render add up. The wall time and the
+    /// passes are the caller's to combine.
+    pub fn add_counts(&mut self, o: &RenderStats) {
+        self.rays = self.rays.saturating_add(o.rays);
+        self.nan_samples = self.nan_samples.saturating_add(o.nan_samples);
+        self.clamped_samples = self.clamped_samples.saturating_add(o.clamped_samples);
         self.max_sample = self.max_sample.max(o.max_sample);
     }
 }
