@@ -73,6 +73,6 @@ impl Accel for BruteForce {
     }
 
     fn name(&self) -> &'static str {
-        "brute"
+        super::Backend::Brute.name()
     }
 }

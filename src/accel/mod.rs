@@ -90,25 +90,46 @@ pub enum Backend {
     Brute,
 }
 
+impl Backend {
+    /// Every backend with its name, as `--backend`, render identities and summaries spell it, in the order
+    /// of declaration.
+    pub const NAMES: [(Backend, &'static str); 3] =
+        [(Backend::Embree, "embree"), (Backend::Octree, "octree"), (Backend::Brute, "brute")];
+
+    /// The backend's name.
+    pub const fn name(self) -> &'static str {
+        Self::NAMES[self as usize].1
+    }
+
+    /// The backend named `name`.
+    pub fn from_name(name: &str) -> Option<Backend> {
+        Self::NAMES.iter().find(|(_, n)| *n == name).map(|&(b, _)| b)
+    }
+}
+
+// `Backend::name` indexes the table by declaration order.
+const _: () = {
+    let mut i = 0;
+    while i < Backend::NAMES.len() {
+        assert!(Backend::NAMES[i].0 as usize == i);
+        i += 1;
+    }
+};
+
 impl FromStr for Backend {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        match s {
-            "embree" => Ok(Backend::Embree),
-            "octree" => Ok(Backend::Octree),
-            "brute" => Ok(Backend::Brute),
-            _ => Err(format!("unknown backend '{s}' (expected embree, octree or brute)")),
-        }
+        Backend::from_name(s).ok_or_else(|| {
+            let names: Vec<&str> = Backend::NAMES.iter().map(|(_, n)| *n).collect();
+            let (last, rest) = names.split_last().expect("a backend");
+            format!("unknown backend '{s}' (expected {} or {last})", rest.join(", "))
+        })
     }
 }
 
 impl fmt::Display for Backend {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Backend::Embree => "embree",
-            Backend::Octree => "octree",
-            Backend::Brute => "brute",
-        })
+        f.write_str(self.name())
     }
 }
 
@@ -152,5 +173,21 @@ pub(crate) fn intersect_prim(shape: &Shape, prim: u32, ray: &Ray, t_max: f32) ->
         }
         Shape::Sphere(s) => intersect::ray_sphere(ray, s, t_max),
         Shape::Quad(q) => intersect::ray_quad(ray, q, t_max),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Backend;
+
+    #[test]
+    fn backend_names_read_back() {
+        for (b, name) in Backend::NAMES {
+            assert_eq!(b.name(), name);
+            assert_eq!(name.parse::<Backend>(), Ok(b));
+            assert_eq!(b.to_string(), name);
+        }
+        let e = "bvh".parse::<Backend>().unwrap_err();
+        assert_eq!(e, "unknown backend 'bvh' (expected embree, octree or brute)");
     }
 }

@@ -14,10 +14,14 @@ use crate::sampler::SamplerKind;
 use crate::scene::desc::{DeepCaustics, FiveTermDesc, IntegratorDesc, PhotonFilter, SceneDesc};
 use crate::scene::render_scene::RenderScene;
 use crate::skip::SkipSet;
+use clap::builder::PossibleValuesParser;
 use clap::Args;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
+
+/// The backends `--backend` offers (brute force is for tests only).
+const CLI_BACKENDS: [Backend; 2] = [Backend::Embree, Backend::Octree];
 
 /// Arguments of `caustic render`.
 #[derive(Args, Debug, Clone)]
@@ -41,7 +45,11 @@ pub struct RenderArgs {
     #[arg(long, value_parser = ["independent", "sobol"])]
     pub sampler: Option<String>,
     /// Intersection backend.
-    #[arg(long, default_value = "embree", value_parser = ["embree", "octree"])]
+    #[arg(
+        long,
+        default_value = Backend::Embree.name(),
+        value_parser = PossibleValuesParser::new(CLI_BACKENDS.map(Backend::name))
+    )]
     pub backend: String,
     /// Worker threads (default: all cores).
     #[arg(long)]

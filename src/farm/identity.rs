@@ -1,6 +1,5 @@
 //! What identifies a render: two parts merge only when every line of their identities agrees.
 
-use crate::accel::Backend;
 use crate::pipeline::RenderSettings;
 use crate::scene::desc::SceneDesc;
 use sha2::{Digest, Sha256};
@@ -60,7 +59,7 @@ impl RenderIdentity {
             ("spp", cam.spp.to_string()),
             ("resolution", format!("{}x{}", cam.film.width, cam.film.height)),
             ("crop", format!("{}x{} at {},{}", crop.width, crop.height, crop.x, crop.y)),
-            ("backend", backend_name(settings.backend).to_string()),
+            ("backend", settings.backend.name().to_string()),
             ("sampler", format!("{:?}", cam.sampler)),
             ("integrator", format!("{:?}", desc.integrator)),
             ("camera", format!("{cam:?}")),
@@ -107,13 +106,5 @@ impl RenderIdentity {
 impl fmt::Display for RenderIdentity {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.to_text())
-    }
-}
-
-fn backend_name(b: Backend) -> &'static str {
-    match b {
-        Backend::Embree => "embree",
-        Backend::Octree => "octree",
-        Backend::Brute => "brute",
     }
 }

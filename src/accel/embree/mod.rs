@@ -133,7 +133,7 @@ impl Accel for EmbreeAccel {
     }
 
     fn name(&self) -> &'static str {
-        "embree"
+        super::Backend::Embree.name()
     }
 
     fn build_quality(&self) -> Option<BuildQuality> {

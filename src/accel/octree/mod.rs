@@ -240,6 +240,6 @@ impl Accel for Octree {
     }
 
     fn name(&self) -> &'static str {
-        "octree"
+        super::Backend::Octree.name()
     }
 }
