@@ -2,10 +2,10 @@
 //! API difference between Embree 3 and Embree 4 (the intersect context against the arguments struct).
 //!
 //! A packet of `n` queries goes to the smallest packet type that holds it; lanes past `n`, and lanes whose
-//! ray Embree must not see (see [`super::scene::embree_valid`]), are inactive and answer no hit. Hits carry
+//! ray Embree must not see (see [`super::query::embree_valid`]), are inactive and answer no hit. Hits carry
 //! Embree's raw `instID[0]` in [`Hit::instance`], which the scene turns into the instance's index.
 
-use super::scene::embree_valid;
+use super::query::embree_valid;
 use super::sys;
 use super::sys::RTC_INVALID_GEOMETRY_ID;
 use crate::accel::RayQuery;

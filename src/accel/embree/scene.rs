@@ -1,6 +1,7 @@
 //! Embree scenes: an editable [`Scene`] that a commit turns into the queryable [`CommittedScene`].
 
 use super::device::Device;
+use super::query::embree_valid;
 use super::sys;
 use super::sys::RTC_INVALID_GEOMETRY_ID;
 use super::{empty, filter, sphere};
@@ -430,23 +431,6 @@ fn rtc_quality(q: BuildQuality) -> sys::RTCBuildQuality {
         BuildQuality::Medium => sys::RTC_BUILD_QUALITY_MEDIUM,
         BuildQuality::High => sys::RTC_BUILD_QUALITY_HIGH,
     }
-}
-
-/// Embree's `FLT_LARGE` (common/math/constants.h): it asserts that every ray component lies below this.
-const EMBREE_FLT_LARGE: f32 = 1.844e18;
-
-/// Shortest direction (largest component) Embree is given: below it the kernels' reciprocals and ray
-/// parameters overflow, and a hit's `t` can come back NaN, which Embree's next traversal aborts on.
-const EMBREE_MIN_DIRECTION: f32 = 1e-30;
-
-/// A valid ray whose origin and direction Embree accepts (its `RayK::valid()`, which aborts otherwise);
-/// a direction shorter than [`EMBREE_MIN_DIRECTION`] (a segment between two points closer than that)
-/// hits nothing.
-pub(super) fn embree_valid(ray: &Ray) -> bool {
-    let d = ray.d.abs().max_element();
-    ray.is_valid()
-        && ray.o.abs().max_element() < EMBREE_FLT_LARGE
-        && (EMBREE_MIN_DIRECTION..EMBREE_FLT_LARGE).contains(&d)
 }
 
 fn rtc_ray(ray: &Ray, t_max: f32) -> sys::RTCRay {
