@@ -1,25 +1,15 @@
 //! Term 5 of the five-term integrator from a photon map: the report's equation 16 through the non-delta
-//! (diffuse and glossy) lobes of the BSDF at the query point, one progressive pass at a time.
+//! (diffuse and glossy) lobes of the BSDF at the query point, from the map of one progressive pass (which
+//! [`super::ProgressiveCaustics`] traces).
 
-use super::emit::Casters;
-use super::trace::{plan_with, trace_photons_with, CausticPass, Skip, TraceOptions};
-use super::{EstimateParams, Gather, Photon, PhotonGrid, PhotonMap, ProgressiveRadius};
+use super::{EstimateParams, Gather, Photon, PhotonGrid, PhotonMap};
 use crate::bsdf::{Bsdf, Lobes, ShadingPoint};
 use crate::color::Rgb;
 use crate::geometry::Frame;
 use crate::integrator::CausticLookup;
-use crate::scene::desc::FiveTermDesc;
-use crate::scene::render_scene::{Intersection, RenderScene};
+use crate::scene::render_scene::Intersection;
 use glam::Vec3;
 use std::cell::RefCell;
-use std::time::Instant;
-
-/// Automatic initial radius: this fraction of the diagonal of the casters' bounds, at most
-/// [`AUTO_RADIUS_SCENE`] of the scene's diagonal.
-pub const AUTO_RADIUS_CASTERS: f32 = 0.02;
-
-/// Cap of the automatic initial radius, as a fraction of the scene's bounds diagonal.
-pub const AUTO_RADIUS_SCENE: f32 = 0.01;
 
 /// The coarse map of the deep vertices keeps one photon in this many.
 pub const DEEP_STRIDE: usize = 8;
@@ -138,125 +128,5 @@ impl CausticLookup for CausticMap {
         bsdf: &dyn Bsdf,
     ) -> Option<Rgb> {
         Some(self.deep.as_ref()?.radiance(its, frame, at, wo, bsdf))
-    }
-}
-
-/// Progressive caustics for a render: the casters found once, then one photon map per render pass with
-/// the radius of that pass.
-#[derive(Clone, Debug)]
-pub struct ProgressiveCaustics {
-    casters: Casters,
-    /// Aim the photons at the casters (false for a forced pass without casters).
-    aim: bool,
-    params: FiveTermDesc,
-    r0: f32,
-    seed: u64,
-}
-
-impl ProgressiveCaustics {
-    /// The plan for `scene`, or why it needs no photons.
-    ///
-    /// The initial radius is `params.radius`, or when `None` [`AUTO_RADIUS_CASTERS`] of the diagonal of the
-    /// casters' bounds (a caustic has the scale of its caster), capped at [`AUTO_RADIUS_SCENE`] of the
-    /// scene's diagonal.
-    pub fn new(scene: &RenderScene, params: &FiveTermDesc, seed: u64) -> Result<Self, Skip> {
-        Self::with_force(scene, params, seed, false)
-    }
-
-    /// [`ProgressiveCaustics::new`], with `force` even where the scene needs no photons (see
-    /// [`super::plan_with`]).
-    pub fn with_force(scene: &RenderScene, params: &FiveTermDesc, seed: u64, force: bool) -> Result<Self, Skip> {
-        let (casters, aim) = plan_with(scene, params, seed, force)?;
-        let r0 = params.radius.filter(|r| *r > 0.0 && r.is_finite()).unwrap_or_else(|| {
-            let b = casters
-                .shapes
-                .iter()
-                .fold(crate::geometry::Aabb::EMPTY, |b, &p| b.union(scene.geometry.placed_bounds(p)));
-            let scene_cap = AUTO_RADIUS_SCENE * scene.bounds.extent().length();
-            (AUTO_RADIUS_CASTERS * b.extent().length()).min(scene_cap).max(f32::MIN_POSITIVE)
-        });
-        Ok(Self { casters, aim, params: params.clone(), r0, seed })
-    }
-
-    /// Radius of render pass `pass` (from 0): r_{pass + 1} of the progressive schedule (Knaus and Zwicker
-    /// 2011); alpha >= 1 keeps r0.
-    pub fn radius(&self, pass: u32) -> f32 {
-        match ProgressiveRadius::new(self.r0, self.params.alpha) {
-            Ok(s) => s.radius(pass + 1),
-            Err(_) => self.r0,
-        }
-    }
-
-    /// Gather parameters of pass `pass`: the k nearest photons within r_i when `k_nearest >= 2`, else every
-    /// photon within r_i. Once r_i falls below the k-th neighbour's distance both are the fixed-radius
-    /// estimate, so the average over passes converges either way.
-    pub fn gather(&self, pass: u32) -> EstimateParams {
-        let r = self.radius(pass);
-        let k = self.params.k_nearest as usize;
-        let mut p = EstimateParams::fixed(r, self.params.filter);
-        if k >= 2 {
-            p.gather = Gather::Nearest { k, max_radius: r };
-        }
-        p
-    }
-
-    /// Traces the photon map of render pass `pass`.
-    pub fn pass(&self, scene: &RenderScene, pass: u32) -> (CausticMap, CausticPass) {
-        let start = Instant::now();
-        let n = self.params.caustic_photons as u64;
-        let opts = TraceOptions { aim: self.aim, ..TraceOptions::default() };
-        let mut traced = trace_photons_with(scene, &self.casters, n, pass, self.seed, opts);
-        let mut map = CausticMap::new(std::mem::take(&mut traced.map), self.gather(pass));
-        if self.params.deep_lookup() {
-            map = map.with_deep();
-        }
-        traced.map = PhotonMap::default();
-        traced.time = start.elapsed();
-        (map, traced)
-    }
-}
-
-/// Photon work summed over the passes of a render, for the summary.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct CausticTotals {
-    /// Photon passes traced.
-    pub passes: u32,
-    /// Photons emitted over all passes.
-    pub emitted: u64,
-    /// Photons stored over all passes.
-    pub stored: u64,
-    /// Emitted photons that stored nothing.
-    pub wasted: u64,
-    /// Largest photon map, bytes.
-    pub max_bytes: usize,
-    /// Gather radius of the last pass.
-    pub last_radius: f32,
-    /// Time spent planning and tracing photons.
-    pub time: std::time::Duration,
-}
-
-impl CausticTotals {
-    /// Adds one pass traced with gather radius `radius`.
-    pub fn add(&mut self, pass: &CausticPass, map: &CausticMap, radius: f32) {
-        self.passes += 1;
-        self.emitted += pass.emitted;
-        self.stored += pass.stored;
-        self.wasted += pass.wasted;
-        self.max_bytes = self.max_bytes.max(map.bytes());
-        self.last_radius = radius;
-        self.time += pass.time;
-    }
-
-    /// One line for the summary.
-    pub fn note(&self) -> String {
-        format!(
-            "{} pass(es): {} emitted, {} stored, {} wasted; last radius {:.4}; largest map {:.1} MiB",
-            self.passes,
-            self.emitted,
-            self.stored,
-            self.wasted,
-            self.last_radius,
-            self.max_bytes as f64 / (1u64 << 20) as f64
-        )
     }
 }

@@ -19,11 +19,10 @@ pub use emit::{Casters, ConeScratch};
 pub use estimate::{kernel, EstimateParams, Gather, GRID_CANDIDATES};
 pub use grid::PhotonGrid;
 pub use kdtree::{PhotonMap, PhotonMapStats};
-pub use lookup::{
-    CausticMap, CausticTotals, ProgressiveCaustics, AUTO_RADIUS_CASTERS, AUTO_RADIUS_SCENE, DEEP_K, DEEP_RADIUS,
-    DEEP_STRIDE,
+pub use lookup::{CausticMap, DEEP_K, DEEP_RADIUS, DEEP_STRIDE};
+pub use progressive::{
+    CausticTotals, ProgressiveAverage, ProgressiveCaustics, ProgressiveRadius, AUTO_RADIUS_CASTERS, AUTO_RADIUS_SCENE,
 };
-pub use progressive::{ProgressiveAverage, ProgressiveRadius};
 pub use trace::{plan, plan_with, trace_caustic_photons, CausticPass, Skip, DOMAIN_CAUSTIC, REACH_TRIES};
 #[doc(hidden)]
 pub use trace::{trace_photons_with, TraceOptions};
