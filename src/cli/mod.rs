@@ -1,11 +1,13 @@
-//! The command line: `caustic render`, `caustic merge` and `caustic files` (the benchmark subcommands,
-//! `bench-accel` and `bench-rays`, are in `main.rs`).
+//! The command line's subcommands: `caustic render`, `caustic merge`, `caustic files` and the benchmarks
+//! `caustic bench-accel` and `caustic bench-rays`; `main.rs` parses the arguments and dispatches.
 
+mod bench_cmd;
 mod checkpoint;
 mod merge_cmd;
 mod render_cmd;
 mod summary;
 
+pub use bench_cmd::{run_bench_accel, run_bench_rays, BenchAccelArgs, BenchRaysArgs};
 pub use merge_cmd::{run_merge, MergeArgs};
 pub use render_cmd::{parse_defines, render_files, run_render, RenderArgs};
 pub use summary::Summary;
@@ -34,6 +36,17 @@ pub enum CliError {
     /// A file of the scene could not be read to identify the render.
     #[error("{0}")]
     Identity(#[from] crate::farm::IdentityError),
+    /// A benchmark could not run.
+    #[error("{0}")]
+    Bench(#[from] crate::bench::BenchError),
+    /// A benchmark's JSON report could not be written.
+    #[error("{path}: {msg}")]
+    Report {
+        /// The file.
+        path: std::path::PathBuf,
+        /// Why.
+        msg: String,
+    },
     /// A checkpointed render stopped on a signal; the message says how to resume.
     #[error("{0}")]
     Interrupted(String),
