@@ -54,6 +54,7 @@ struct Property {
     list_count: Option<Scalar>,
 }
 
+/// An element of the header: its name, its number of rows and the properties of each row.
 #[derive(Clone, Debug)]
 struct Element {
     name: String,
@@ -61,11 +62,40 @@ struct Element {
     props: Vec<Property>,
 }
 
+impl Element {
+    /// The column of the first property named one of `names`.
+    fn column(&self, names: &[&str]) -> Option<usize> {
+        self.props.iter().position(|p| names.contains(&p.name.as_str()))
+    }
+
+    /// The columns of the properties `names`, when all are present.
+    fn columns<const N: usize>(&self, names: [&str; N]) -> Option<[usize; N]> {
+        let mut out = [0; N];
+        for (o, name) in out.iter_mut().zip(names) {
+            *o = self.column(&[name])?;
+        }
+        Some(out)
+    }
+}
+
+/// How the body is written.
 #[derive(Clone, Copy, PartialEq)]
 enum Format {
     Ascii,
     Little,
     Big,
+}
+
+impl Format {
+    /// The format of a `format` line.
+    fn parse(name: &str) -> Result<Self, String> {
+        match name {
+            "ascii" => Ok(Format::Ascii),
+            "binary_little_endian" => Ok(Format::Little),
+            "binary_big_endian" => Ok(Format::Big),
+            other => Err(format!("unknown format \"{other}\"")),
+        }
+    }
 }
 
 /// Where the values of an element's rows come from.
@@ -76,7 +106,49 @@ struct Reader<'a> {
     tokens: std::str::SplitAsciiWhitespace<'a>,
 }
 
-impl Reader<'_> {
+impl<'a> Reader<'a> {
+    /// The reader of the body of `bytes`, which starts at `body`.
+    fn new(format: Format, bytes: &'a [u8], body: usize) -> Result<Self, String> {
+        let text = if format == Format::Ascii {
+            std::str::from_utf8(&bytes[body..]).map_err(|_| "the ASCII body is not text")?
+        } else {
+            ""
+        };
+        Ok(Self { format, bytes, pos: body, tokens: text.split_ascii_whitespace() })
+    }
+
+    /// Reads every row of `e`: each list goes to `list(column, values)` as soon as it is read, then the
+    /// row's scalars to `row` (indexed by column; a list's column holds 0).
+    fn rows(
+        &mut self,
+        e: &Element,
+        mut list: impl FnMut(usize, Vec<f64>) -> Result<(), String>,
+        mut row: impl FnMut(&[f64]),
+    ) -> Result<(), String> {
+        let mut scalars = vec![0.0f64; e.props.len()];
+        for _ in 0..e.count {
+            for (i, p) in e.props.iter().enumerate() {
+                match p.list_count {
+                    None => scalars[i] = self.value(p.ty)?,
+                    Some(c) => {
+                        let n = self.value(c)?;
+                        if !(0.0..=1e6).contains(&n) || n.fract() != 0.0 {
+                            return Err(format!("bad list length {n}"));
+                        }
+                        let mut values = Vec::with_capacity(n as usize);
+                        for _ in 0..n as usize {
+                            values.push(self.value(p.ty)?);
+                        }
+                        list(i, values)?;
+                    }
+                }
+            }
+            row(&scalars);
+        }
+        Ok(())
+    }
+
+    /// The next value, of type `ty`.
     fn value(&mut self, ty: Scalar) -> Result<f64, String> {
         if self.format == Format::Ascii {
             let t = self.tokens.next().ok_or("the file ends before its elements do")?;
@@ -118,17 +190,48 @@ pub(crate) fn read_ply(path: &Path, flip_tex_coords: bool) -> Result<TriangleMes
 /// The largest element count accepted (a guard against absurd headers before allocating).
 const MAX_COUNT: usize = 1 << 31;
 
+/// What the elements hold, gathered in file order.
+#[derive(Default)]
+struct Parts {
+    positions: Vec<Vec3>,
+    normals: Vec<Vec3>,
+    uvs: Vec<Vec2>,
+    /// Each face's vertex indices, as stored (any number of them).
+    faces: Vec<Vec<u32>>,
+}
+
 fn parse(bytes: &[u8]) -> Result<TriangleMesh, String> {
+    let (header, body) = split_header(bytes)?;
+    let (format, elements) = parse_header(header)?;
+    let mut r = Reader::new(format, bytes, body)?;
+    let mut parts = Parts::default();
+    for e in &elements {
+        match e.name.as_str() {
+            "vertex" => read_vertices(&mut r, e, &mut parts)?,
+            "face" => read_faces(&mut r, e, &mut parts.faces)?,
+            _ => r.rows(e, |_, _| Ok(()), |_| {})?,
+        }
+    }
+    triangulate(parts)
+}
+
+/// The header's text (before `end_header`) and where the body starts, past the header's line end
+/// ("\n" or "\r\n").
+fn split_header(bytes: &[u8]) -> Result<(&str, usize), String> {
     let end = find(bytes, b"end_header").ok_or("not a PLY file (no end_header)")?;
     let header = std::str::from_utf8(&bytes[..end]).map_err(|_| "the header is not text")?;
     let mut body = end + b"end_header".len();
-    // The header ends with its line's end: "\n" or "\r\n".
     if bytes.get(body) == Some(&b'\r') {
         body += 1;
     }
     if bytes.get(body) == Some(&b'\n') {
         body += 1;
     }
+    Ok((header, body))
+}
+
+/// The body's format and the elements the header declares, in order.
+fn parse_header(header: &str) -> Result<(Format, Vec<Element>), String> {
     let mut lines = header.lines();
     if lines.next().map(str::trim) != Some("ply") {
         return Err("not a PLY file (it does not start with \"ply\")".into());
@@ -139,14 +242,7 @@ fn parse(bytes: &[u8]) -> Result<TriangleMesh, String> {
         let words: Vec<&str> = line.split_whitespace().collect();
         match words.as_slice() {
             [] | ["comment", ..] | ["obj_info", ..] => {}
-            ["format", f, _version] => {
-                format = Some(match *f {
-                    "ascii" => Format::Ascii,
-                    "binary_little_endian" => Format::Little,
-                    "binary_big_endian" => Format::Big,
-                    other => return Err(format!("unknown format \"{other}\"")),
-                })
-            }
+            ["format", f, _version] => format = Some(Format::parse(f)?),
             ["element", n, count] => {
                 let count: usize = count.parse().map_err(|_| format!("bad element count \"{count}\""))?;
                 if count > MAX_COUNT {
@@ -170,74 +266,59 @@ fn parse(bytes: &[u8]) -> Result<TriangleMesh, String> {
         }
     }
     let format = format.ok_or("the header has no format line")?;
-    let text = if format == Format::Ascii {
-        std::str::from_utf8(&bytes[body..]).map_err(|_| "the ASCII body is not text")?
-    } else {
-        ""
+    Ok((format, elements))
+}
+
+/// The rows of the vertex element: positions, and normals and texture coordinates where it has them.
+fn read_vertices(r: &mut Reader, e: &Element, parts: &mut Parts) -> Result<(), String> {
+    let xyz = e.columns(["x", "y", "z"]).ok_or("the vertex element lacks x, y or z")?;
+    let nxyz = e.columns(["nx", "ny", "nz"]);
+    let uv = [["u", "v"], ["texture_u", "texture_v"], ["s", "t"]].into_iter().find_map(|names| e.columns(names));
+    r.rows(
+        e,
+        |_, _| Ok(()),
+        |row| {
+            let v = |k: [usize; 3]| Vec3::new(row[k[0]] as f32, row[k[1]] as f32, row[k[2]] as f32);
+            parts.positions.push(v(xyz));
+            if let Some(nxyz) = nxyz {
+                parts.normals.push(v(nxyz));
+            }
+            if let Some([u, v]) = uv {
+                parts.uvs.push(Vec2::new(row[u] as f32, row[v] as f32));
+            }
+        },
+    )
+}
+
+/// The rows of the face element: each face's vertex indices.
+fn read_faces(r: &mut Reader, e: &Element, faces: &mut Vec<Vec<u32>>) -> Result<(), String> {
+    let indices = e.column(&["vertex_indices", "vertex_index"]).ok_or("the face element lacks vertex_indices")?;
+    let list = |column: usize, values: Vec<f64>| {
+        if column == indices {
+            faces.push(vertex_indices(&values)?);
+        }
+        Ok(())
     };
-    let mut r = Reader { format, bytes, pos: body, tokens: text.split_ascii_whitespace() };
-    let mut mesh = TriangleMesh::default();
-    let (mut normals, mut uvs) = (Vec::new(), Vec::new());
-    let mut faces: Vec<Vec<u32>> = Vec::new();
-    for e in &elements {
-        let find_prop = |names: &[&str]| e.props.iter().position(|p| names.contains(&p.name.as_str()));
-        // The columns of a vector's three properties, when all three are present.
-        let columns = |names: [&str; 3]| -> Option<[usize; 3]> {
-            Some([find_prop(&[names[0]])?, find_prop(&[names[1]])?, find_prop(&[names[2]])?])
-        };
-        let (xyz, nxyz) = (columns(["x", "y", "z"]), columns(["nx", "ny", "nz"]));
-        let uv = [["u", "v"], ["texture_u", "texture_v"], ["s", "t"]]
-            .iter()
-            .find_map(|[u, v]| Some([find_prop(&[u])?, find_prop(&[v])?]));
-        let face_list = find_prop(&["vertex_indices", "vertex_index"]);
-        let is_vertex = e.name == "vertex";
-        let is_face = e.name == "face";
-        if is_vertex && xyz.is_none() {
-            return Err("the vertex element lacks x, y or z".into());
-        }
-        if is_face && face_list.is_none() {
-            return Err("the face element lacks vertex_indices".into());
-        }
-        let mut row = vec![0.0f64; e.props.len()];
-        for _ in 0..e.count {
-            for (i, p) in e.props.iter().enumerate() {
-                match p.list_count {
-                    None => row[i] = r.value(p.ty)?,
-                    Some(c) => {
-                        let n = r.value(c)?;
-                        if !(0.0..=1e6).contains(&n) || n.fract() != 0.0 {
-                            return Err(format!("bad list length {n}"));
-                        }
-                        let mut list = Vec::with_capacity(n as usize);
-                        for _ in 0..n as usize {
-                            list.push(r.value(p.ty)?);
-                        }
-                        if is_face && Some(i) == face_list {
-                            let mut idx = Vec::with_capacity(list.len());
-                            for v in list {
-                                if v < 0.0 || v.fract() != 0.0 || v > u32::MAX as f64 {
-                                    return Err(format!("face refers to vertex {v}"));
-                                }
-                                idx.push(v as u32);
-                            }
-                            faces.push(idx);
-                        }
-                    }
-                }
+    r.rows(e, list, |_| {})
+}
+
+/// A face's list as vertex indices: whole numbers from 0 to `u32::MAX`.
+fn vertex_indices(list: &[f64]) -> Result<Vec<u32>, String> {
+    list.iter()
+        .map(|&v| {
+            if v < 0.0 || v.fract() != 0.0 || v > u32::MAX as f64 {
+                return Err(format!("face refers to vertex {v}"));
             }
-            if let (true, Some(xyz)) = (is_vertex, xyz) {
-                let v = |k: [usize; 3]| Vec3::new(row[k[0]] as f32, row[k[1]] as f32, row[k[2]] as f32);
-                mesh.positions.push(v(xyz));
-                if let Some(nxyz) = nxyz {
-                    normals.push(v(nxyz));
-                }
-                if let Some([u, v]) = uv {
-                    uvs.push(Vec2::new(row[u] as f32, row[v] as f32));
-                }
-            }
-        }
-    }
-    let n = mesh.positions.len() as u32;
+            Ok(v as u32)
+        })
+        .collect()
+}
+
+/// The mesh of what was read: every face checked against the vertices and split into a triangle fan.
+fn triangulate(parts: Parts) -> Result<TriangleMesh, String> {
+    let Parts { positions, normals, uvs, faces } = parts;
+    let n = positions.len() as u32;
+    let mut indices = Vec::new();
     for f in &faces {
         if f.len() < 3 {
             return Err(format!("a face needs at least three vertices, found {}", f.len()));
@@ -246,19 +327,18 @@ fn parse(bytes: &[u8]) -> Result<TriangleMesh, String> {
             return Err(format!("face refers to vertex {bad}, but only {n} are defined"));
         }
         for k in 1..f.len() - 1 {
-            mesh.indices.push([f[0], f[k], f[k + 1]]);
+            indices.push([f[0], f[k], f[k + 1]]);
         }
     }
-    if mesh.indices.is_empty() {
+    if indices.is_empty() {
         return Err("the mesh has no faces".into());
     }
-    if !normals.is_empty() {
-        mesh.normals = Some(normals);
-    }
-    if !uvs.is_empty() {
-        mesh.uvs = Some(uvs);
-    }
-    Ok(mesh)
+    Ok(TriangleMesh {
+        positions,
+        indices,
+        normals: (!normals.is_empty()).then_some(normals),
+        uvs: (!uvs.is_empty()).then_some(uvs),
+    })
 }
 
 fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
