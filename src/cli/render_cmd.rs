@@ -16,10 +16,14 @@ use crate::sampler::SamplerKind;
 use crate::scene::desc::SceneDesc;
 use crate::scene::render_scene::RenderScene;
 use crate::skip::SkipSet;
+use clap::builder::PossibleValuesParser;
 use clap::Args;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
+
+/// The backends `--backend` offers (brute force is for tests only).
+const CLI_BACKENDS: [Backend; 2] = [Backend::Embree, Backend::Octree];
 
 /// Arguments of `caustic render`.
 #[derive(Args, Debug, Clone)]
@@ -43,7 +47,11 @@ pub struct RenderArgs {
     #[arg(long, value_parser = ["independent", "sobol"])]
     pub sampler: Option<String>,
     /// Intersection backend.
-    #[arg(long, default_value = "embree", value_parser = ["embree", "octree"])]
+    #[arg(
+        long,
+        default_value = Backend::Embree.name(),
+        value_parser = PossibleValuesParser::new(CLI_BACKENDS.map(Backend::name))
+    )]
     pub backend: String,
     /// Worker threads (default: all cores).
     #[arg(long)]
@@ -352,10 +360,7 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
             seconds += b.seconds;
             let mut film = b.film;
             film.try_merge(&r.film).map_err(|e| usage(format!("--resume: {e}")))?;
-            stats.rays = stats.rays.saturating_add(b.stats.rays);
-            stats.nan_samples = stats.nan_samples.saturating_add(b.stats.nan_samples);
-            stats.clamped_samples = stats.clamped_samples.saturating_add(b.stats.clamped_samples);
-            stats.max_sample = stats.max_sample.max(b.stats.max_sample);
+            stats.add_counts(&b.stats);
             film
         }
         None => r.film.clone(),

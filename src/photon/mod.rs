@@ -20,12 +20,11 @@ pub use emit::{Casters, ConeScratch};
 pub use estimate::{kernel, EstimateParams, Gather, GRID_CANDIDATES};
 pub use grid::PhotonGrid;
 pub use kdtree::{PhotonMap, PhotonMapStats};
-pub use lookup::{
-    CausticLookup, CausticMap, CausticTotals, ProgressiveCaustics, AUTO_RADIUS_CASTERS, AUTO_RADIUS_SCENE, DEEP_K,
-    DEEP_RADIUS, DEEP_STRIDE,
-};
+pub use lookup::{CausticLookup, CausticMap, DEEP_K, DEEP_RADIUS, DEEP_STRIDE};
 pub use params::{CausticParams, PhotonFilter};
-pub use progressive::{ProgressiveAverage, ProgressiveRadius};
+pub use progressive::{
+    CausticTotals, ProgressiveAverage, ProgressiveCaustics, ProgressiveRadius, AUTO_RADIUS_CASTERS, AUTO_RADIUS_SCENE,
+};
 pub use trace::{plan, plan_with, trace_caustic_photons, CausticPass, Skip, DOMAIN_CAUSTIC, REACH_TRIES};
 #[doc(hidden)]
 pub use trace::{trace_photons_with, TraceOptions};
