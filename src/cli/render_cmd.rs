@@ -6,18 +6,19 @@ use super::summary::{LightSummary, Summary};
 use super::CliError;
 use crate::accel::Backend;
 use crate::farm::{Part, RenderIdentity};
-use crate::film::write_image;
+use crate::film::{write_image, Film};
 use crate::integrator::{plugin_of, DeepCaustics, Overrides};
 use crate::photon::PhotonFilter;
 use crate::pipeline;
-use crate::pipeline::RenderSettings;
-use crate::render::{PacketPolicy, RenderOptions, DEFAULT_BATCH};
+use crate::pipeline::{RenderSettings, Rendered};
+use crate::render::{PacketPolicy, RenderOptions, RenderStats, DEFAULT_BATCH};
 use crate::sampler::SamplerKind;
 use crate::scene::desc::SceneDesc;
 use crate::scene::render_scene::RenderScene;
 use crate::skip::SkipSet;
 use clap::builder::PossibleValuesParser;
 use clap::Args;
+use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
@@ -218,7 +219,7 @@ struct Prepared {
     defines: Vec<(String, String)>,
     desc: SceneDesc,
     files: Vec<PathBuf>,
-    range: std::ops::Range<u32>,
+    range: Range<u32>,
 }
 
 /// Checks the flags of `a` and loads its scene, as `caustic render` does before it renders.
@@ -275,60 +276,118 @@ pub fn render_files(a: &RenderArgs) -> Result<Vec<PathBuf>, CliError> {
 /// Runs `caustic render`; returns the summary (already printed unless quiet).
 pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
     let wall = Instant::now();
-    let Prepared { backend, packets, output, no_skip, defines, desc, files, range } = prepare(a)?;
+    let p = prepare(a)?;
     let load_seconds = wall.elapsed().as_secs_f64();
-    let time_limit = a.time.map(Duration::from_secs_f64);
-    let mut settings = RenderSettings {
+    let mut settings = render_settings(a, &p);
+    let setup = part_setup(a, &p, &mut settings)?;
+    let (first, spp) = samples(a, &p.range, setup.as_ref().and_then(|s| s.base.as_ref()));
+    settings = settings.samples(first, spp);
+    let checkpoints = match (&setup, &a.checkpoint) {
+        (Some(s), Some(path)) => Some(start_checkpoints(path, &p.desc, s, &mut settings, wall)?),
+        _ => None,
+    };
+    let r = render(&p.desc, &settings, a.quiet)?;
+    if let Some(c) = &checkpoints {
+        check_interrupted(c, first + r.film.spp as u32, &p.range)?;
+    }
+    let (identity, base) = setup.map_or((None, None), |s| (Some(s.identity), s.base));
+    let (film, stats, seconds) = merge_resumed(base, &r, wall)?;
+    write_output(a, &p, identity, &film, stats, seconds)?;
+    let summary = summary(a, &p, &r, &film, load_seconds, wall);
+    report(a, &summary)?;
+    Ok(summary)
+}
+
+/// The settings of the render `a` asks for, all but its samples (see [`samples`]).
+fn render_settings(a: &RenderArgs, p: &Prepared) -> RenderSettings {
+    RenderSettings {
         threads: a.threads,
-        no_skip,
+        no_skip: p.no_skip,
         render: RenderOptions {
-            // With a time budget and no sample count, render until the budget is spent.
-            spp: (time_limit.is_some() && a.spp.is_none()).then_some(0),
-            time_limit,
+            time_limit: a.time.map(Duration::from_secs_f64),
             antialias: !a.no_aa,
             clamp: a.clamp,
             batch: a.batch.unwrap_or(DEFAULT_BATCH),
-            packets,
+            packets: p.packets,
             ..RenderOptions::default()
         },
-        ..RenderSettings::on(backend)
-    };
+        ..RenderSettings::on(p.backend)
+    }
+}
+
+/// What `--partial`, `--checkpoint` and `--resume` add to a render.
+struct PartSetup {
+    /// The identity of the whole render, which its parts and checkpoints carry.
+    identity: RenderIdentity,
+    /// The checkpoint this run resumes.
+    base: Option<Part>,
+    /// The time between checkpoints.
+    every: Duration,
+}
+
+/// For `--partial`, `--checkpoint` and `--resume`: the render's identity and the checkpoint it resumes;
+/// the BVH is then chosen for the whole render's samples, so that every part traces the same one.
+fn part_setup(a: &RenderArgs, p: &Prepared, settings: &mut RenderSettings) -> Result<Option<PartSetup>, CliError> {
+    if a.partial.is_none() && a.checkpoint.is_none() && a.resume.is_none() {
+        return Ok(None);
+    }
     if !(a.checkpoint_every >= 0.0 && a.checkpoint_every.is_finite()) {
         return Err(usage(format!("--checkpoint-every {}: must be a number of seconds", a.checkpoint_every)));
     }
-    let terms = plugin_of(&desc.integrator).terms(&desc.integrator);
-    let pixel_format = desc.camera.film.pixel_format;
-    let mut identity = None;
-    let mut base = None;
-    let mut checkpoints = None;
-    if a.partial.is_some() || a.checkpoint.is_some() || a.resume.is_some() {
-        settings.whole_spp = Some(desc.camera.spp);
-        let id = RenderIdentity::new(&a.scene, &files, &defines, &desc, &settings)?;
-        let mut first = range.start;
-        if let Some(file) = &a.resume {
-            let part = checkpoint::resume(file, &id, &range)?;
-            first = part.range.end;
-            base = Some(part);
-        }
-        settings.render.first_sample = first;
-        settings.render.spp = Some(range.end - first);
-        if let Some(path) = &a.checkpoint {
-            check_dir(path)?;
-            let c = Checkpoints { path: path.clone(), stop: checkpoint::on_signals()?, error: Default::default() };
-            let template = Template { identity: id.clone(), spp: desc.camera.spp, terms, pixel_format, started: wall };
-            let every = Duration::from_secs_f64(a.checkpoint_every);
-            settings.render.after_chunk = Some(c.hook(template, base.clone(), first, every));
-            checkpoints = Some(c);
-        }
-        identity = Some(id);
-    }
-    let first = settings.render.first_sample;
-    let total = if settings.render.spp == Some(0) {
-        0
-    } else {
-        (range.end - first) as u64 * desc.camera.film.crop.width as u64 * desc.camera.film.crop.height as u64
+    let every = Duration::from_secs_f64(a.checkpoint_every);
+    settings.whole_spp = Some(p.desc.camera.spp);
+    let identity = RenderIdentity::new(&a.scene, &p.files, &p.defines, &p.desc, settings)?;
+    let base = match &a.resume {
+        Some(file) => Some(checkpoint::resume(file, &identity, &p.range)?),
+        None => None,
     };
-    let bar = progress_bar(total, a.quiet);
+    Ok(Some(PartSetup { identity, base, every }))
+}
+
+/// The samples this run renders, as its first sample and the samples per pixel from there: the samples of
+/// `range` after those of the resumed checkpoint `base`, or with a time budget and no `--spp`, as many as
+/// the budget allows (0: no limit).
+fn samples(a: &RenderArgs, range: &Range<u32>, base: Option<&Part>) -> (u32, u32) {
+    if a.time.is_some() && a.spp.is_none() {
+        return (0, 0);
+    }
+    let first = base.map_or(range.start, |b| b.range.end);
+    (first, range.end - first)
+}
+
+/// Starts saving the samples done to the checkpoint `path`: every `--checkpoint-every` and on SIGINT or
+/// SIGTERM, from the hook `settings` calls after each chunk.
+fn start_checkpoints(
+    path: &Path,
+    desc: &SceneDesc,
+    setup: &PartSetup,
+    settings: &mut RenderSettings,
+    started: Instant,
+) -> Result<Checkpoints, CliError> {
+    check_dir(path)?;
+    let c = Checkpoints { path: path.to_path_buf(), stop: checkpoint::on_signals()?, error: Default::default() };
+    let template = Template {
+        identity: setup.identity.clone(),
+        spp: desc.camera.spp,
+        terms: terms(desc),
+        pixel_format: desc.camera.film.pixel_format,
+        started,
+    };
+    let first = settings.render.first_sample;
+    settings.render.after_chunk = Some(c.hook(template, setup.base.clone(), first, setup.every));
+    Ok(c)
+}
+
+/// The terms the integrator of `desc` renders.
+fn terms(desc: &SceneDesc) -> u8 {
+    plugin_of(&desc.integrator).terms(&desc.integrator)
+}
+
+/// Renders `desc` with `settings`, with a progress bar on a terminal unless `quiet`.
+fn render(desc: &SceneDesc, settings: &RenderSettings, quiet: bool) -> Result<Rendered, CliError> {
+    let crop = desc.camera.film.crop;
+    let pixel_samples = settings.render.samples(desc.camera.spp) as u64 * crop.width as u64 * crop.height as u64;
+    let bar = progress_bar(pixel_samples, quiet);
     let done = AtomicU64::new(0);
     let tick = |n: u64| {
         let d = done.fetch_add(n, Ordering::Relaxed) + n;
@@ -336,53 +395,75 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
             b.set_position(d);
         }
     };
-    let r = pipeline::render(&desc, &settings, Some(&tick))?;
+    let r = pipeline::render(desc, settings, Some(&tick))?;
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    let done = first + r.film.spp as u32;
-    if let Some(c) = &checkpoints {
-        if let Some(e) = c.error.lock().ok().and_then(|mut e| e.take()) {
-            return Err(e.into());
-        }
-        if done < range.end {
-            let path = c.path.display();
-            return Err(CliError::Interrupted(format!(
-                "interrupted: samples {}..{done} of {}..{} saved in {path}; to resume, run the same command with --resume {path}",
-                range.start, range.start, range.end
-            )));
-        }
+    Ok(r)
+}
+
+/// Refuses a checkpointed render that stopped before the end of `range` (on a signal, or at a checkpoint
+/// it could not write), saying how to resume it; `done` is the sample it stopped at.
+fn check_interrupted(c: &Checkpoints, done: u32, range: &Range<u32>) -> Result<(), CliError> {
+    if let Some(e) = c.error.lock().ok().and_then(|mut e| e.take()) {
+        return Err(e.into());
     }
+    if done < range.end {
+        let path = c.path.display();
+        return Err(CliError::Interrupted(format!(
+            "interrupted: samples {}..{done} of {}..{} saved in {path}; to resume, run the same command with --resume {path}",
+            range.start, range.start, range.end
+        )));
+    }
+    Ok(())
+}
+
+/// The film, counters and seconds of the samples rendered: this run's `r`, plus the resumed checkpoint's.
+fn merge_resumed(base: Option<Part>, r: &Rendered, started: Instant) -> Result<(Film, RenderStats, f64), CliError> {
     let mut stats = r.stats.clone();
-    let mut seconds = wall.elapsed().as_secs_f64();
-    let film = match base {
-        Some(b) => {
-            seconds += b.seconds;
-            let mut film = b.film;
-            film.try_merge(&r.film).map_err(|e| usage(format!("--resume: {e}")))?;
-            stats.add_counts(&b.stats);
-            film
-        }
-        None => r.film.clone(),
+    let mut seconds = started.elapsed().as_secs_f64();
+    let Some(b) = base else {
+        return Ok((r.film.clone(), stats, seconds));
     };
+    seconds += b.seconds;
+    let mut film = b.film;
+    film.try_merge(&r.film).map_err(|e| usage(format!("--resume: {e}")))?;
+    stats.add_counts(&b.stats);
+    Ok((film, stats, seconds))
+}
+
+/// Writes `film` to the output: as a part file of the render `identity` with `--partial`, else as an image.
+fn write_output(
+    a: &RenderArgs,
+    p: &Prepared,
+    identity: Option<RenderIdentity>,
+    film: &Film,
+    stats: RenderStats,
+    seconds: f64,
+) -> Result<(), CliError> {
+    let (terms, pixel_format) = (terms(&p.desc), p.desc.camera.film.pixel_format);
     match identity.filter(|_| a.partial.is_some()) {
         Some(identity) => {
-            let spp = desc.camera.spp;
-            let stats = stats.clone();
-            Part { identity, range: range.clone(), spp, terms, pixel_format, stats, seconds, film: film.clone() }
-                .write(&output)?
+            let (range, spp, film) = (p.range.clone(), p.desc.camera.spp, film.clone());
+            Part { identity, range, spp, terms, pixel_format, stats, seconds, film }.write(&p.output)?
         }
-        None => write_image(&film, &output, terms, pixel_format)?,
+        None => write_image(film, &p.output, terms, pixel_format)?,
     }
+    Ok(())
+}
+
+/// The summary of the render `r` of `p`, whose film with a resumed checkpoint's samples is `film`.
+fn summary(a: &RenderArgs, p: &Prepared, r: &Rendered, film: &Film, load_seconds: f64, started: Instant) -> Summary {
+    let desc = &p.desc;
     let render_seconds = r.stats.render_time.as_secs_f64();
-    let summary = Summary {
+    Summary {
         scene: a.scene.display().to_string(),
-        output: output.display().to_string(),
+        output: p.output.display().to_string(),
         integrator: desc.integrator.plugin().into(),
         backend: r.scene.accel.name().into(),
         width: r.film.width,
         height: r.film.height,
-        wall_seconds: wall.elapsed().as_secs_f64(),
+        wall_seconds: started.elapsed().as_secs_f64(),
         load_seconds,
         accel_seconds: r.scene.accel_build_time.as_secs_f64(),
         photon_seconds: r.photons.time.as_secs_f64(),
@@ -407,27 +488,31 @@ pub fn run_render(a: &RenderArgs) -> Result<Summary, CliError> {
         photons_stored: r.photons.stored,
         photons_wasted: r.photons.wasted,
         photon_passes: r.photons.passes,
-        skipped: crate::pipeline::skipped::record(&r.scene, &desc.integrator, r.photon_skip, no_skip)
+        skipped: crate::pipeline::skipped::record(&r.scene, &desc.integrator, r.photon_skip, p.no_skip)
             .iter()
             .map(|s| s.to_string())
             .collect(),
         bvh_quality: r.scene.accel.build_quality(),
         primitives: r.scene.geometry.prim_count() as u64,
         expected_rays: r.hints.expected_rays,
-    };
+    }
+}
+
+/// Writes `summary` to `--stats-json` and prints it unless quiet.
+fn report(a: &RenderArgs, summary: &Summary) -> Result<(), CliError> {
     if let Some(path) = &a.stats_json {
-        let json = serde_json::to_string_pretty(&summary)
+        let json = serde_json::to_string_pretty(summary)
             .map_err(|e| CliError::Stats { path: path.clone(), msg: e.to_string() })?;
         std::fs::write(path, json + "\n").map_err(|e| CliError::Stats { path: path.clone(), msg: e.to_string() })?;
     }
     if !a.quiet {
         print!("{}", summary.to_text());
     }
-    Ok(summary)
+    Ok(())
 }
 
 /// `A..B` as a sample range of an `spp`-sample render.
-fn parse_range(text: &str, spp: u32) -> Result<std::ops::Range<u32>, CliError> {
+fn parse_range(text: &str, spp: u32) -> Result<Range<u32>, CliError> {
     let bad = |why: &str| usage(format!("--samples {text}: {why}"));
     let (a, b) = text.split_once("..").ok_or_else(|| bad("expected A..B"))?;
     let a: u32 = a.trim().parse().map_err(|_| bad("A is not a sample index"))?;
