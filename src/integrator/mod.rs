@@ -1,11 +1,11 @@
 //! Integrator plugins: Mitsuba's `path` (which also reads `volpath` and `volpathmis`), `direct` and
-//! `moment`, and the project's own `fiveterm`, one file (or folder) each, registered in [`PLUGINS`].
+//! `moment`, and the project's own `fiveterm`, one file (or folder) each, registered in `PLUGINS`.
 //!
-//! Each plugin owns its parameters (an [`IntegratorParams`] type that [`IntegratorDesc`] carries), their
+//! Each plugin owns its parameters (an [`crate::scene::desc::IntegratorParams`] type that [`IntegratorDesc`] carries), their
 //! defaults and checks, which the scene file and the command line's overrides both go through
 //! ([`params`]), and the render of a built scene with them ([`IntegratorPlugin::render`]). The
 //! estimators themselves are written against [`crate::render::integrator::Integrator`], the interface the
-//! sample loop drives. Adding an integrator is its file plus its row in [`PLUGINS`].
+//! sample loop drives. Adding an integrator is its file plus its row in `PLUGINS`.
 
 mod direct;
 mod fiveterm;

@@ -1,5 +1,5 @@
 //! The checks of integrator parameters that a scene file gives and the command line overrides: one rule
-//! per parameter, read through [`Props`] from the file and applied to a flag's value by the same code.
+//! per parameter, read through `Props` from the file and applied to a flag's value by the same code.
 
 use crate::plugin::{Props, Result};
 

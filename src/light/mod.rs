@@ -6,7 +6,7 @@
 //! that choice ([`Light::pdf_li`]); the radiance a ray finds on it ([`Light::emitted`] on a surface,
 //! [`Light::radiance_at_infinity`] when it leaves the scene); where its photons start
 //! ([`Light::sample_emission`], [`Light::aim`]); and its power. Adding an emitter is its own file plus its
-//! `mod` line and its row in [`PLUGINS`].
+//! `mod` line and its row in `PLUGINS`.
 
 pub(crate) mod area;
 mod area_sampler;

@@ -1,6 +1,6 @@
 //! The interface of textures (Mitsuba 3's `Texture`), which any plugin parameter may be, and the cache of
 //! one scene's textures and decoded images. The texture plugins are in [`crate::texture`]; the loader
-//! builds nested textures through [`super::xml::Ctx::texture_builder`].
+//! builds nested textures through `super::xml::Ctx::texture_builder`.
 
 use super::xml::Key;
 use crate::bitmap::{first_bad_texel, read_texels, Texels};

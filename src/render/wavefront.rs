@@ -1,7 +1,7 @@
 //! The batched render loop (pbrt-v4's wavefront integrator; Mitsuba 3's LLVM variants work this way too):
 //! a batch of camera samples advances wave by wave, each wave tracing the closest-hit queries of every
 //! live walker, shading them, then tracing the shadow rays the shading asked for. The buffers live in one
-//! [`Wavefront`] per worker thread ([`PerWorker`]), made once per render and reused for every batch, tile
+//! [`Wavefront`] per worker thread (`PerWorker`), made once per render and reused for every batch, tile
 //! and pass the thread runs; a batch clears what it uses, so no batch sees another's data and the image
 //! does not depend on which thread ran a tile. Queries reach the backend packet by packet in Embree's
 //! structure-of-arrays packets; a walker's state stays one struct, since shading reads all of one walker
