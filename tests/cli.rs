@@ -91,3 +91,29 @@ fn bad_input_fails_cleanly_without_output() {
     let o = small(caustic().arg("render").arg(scene("cornell.xml")).arg("-o").arg(tmp("x.jpg"))).output().expect("run");
     assert!(!o.status.success());
 }
+
+/// The integrator flags are overrides of the file's parameters, held to the file's rules: where the command
+/// line once had a rule of its own (`--terms 1,1` accepted, `--depth 0` refused for the five-term
+/// integrator, any `--depth` taken by `path`), the file's rule now decides, and the refusal names the flag.
+#[test]
+fn integrator_flags_follow_the_files_rules() {
+    let out = tmp("rules.png");
+    let run = |extra: &[&str]| {
+        let o = small(caustic().arg("render").arg(scene("cornell.xml")).arg("-o").arg(&out))
+            .args(extra)
+            .output()
+            .expect("run caustic");
+        (o.status.success(), String::from_utf8_lossy(&o.stderr).into_owned())
+    };
+    let (ok, err) = run(&["--terms", "1,1"]);
+    assert!(!ok && err.contains("--terms") && err.contains("listed twice"), "{err}");
+    let (ok, err) = run(&["--rr", "1.5"]);
+    assert!(!ok && err.contains("--rr 1.5"), "{err}");
+    let (ok, err) = run(&["--integrator", "path", "--depth", "3000000000"]);
+    assert!(!ok && err.contains("--depth 3000000000"), "{err}");
+    let (ok, err) = run(&["--integrator", "path", "--terms", "1"]);
+    assert!(!ok && err.contains("fiveterm integrator only"), "{err}");
+    // The file's `max_bounces="0"` is the five-term integrator without diffuse bounces; so is `--depth 0`.
+    let (ok, err) = run(&["--depth", "0"]);
+    assert!(ok, "{err}");
+}

@@ -27,16 +27,17 @@ pub struct Overrides {
     pub deep_caustics: Option<String>,
 }
 
-/// A `<float>` parameter with the range it must lie in.
+/// A `<float>` parameter with the range it must lie in, which its flag is held to as well (the flag's
+/// message kept as the command line has always worded it).
 pub struct FloatParam {
     /// Its name in the file.
     pub name: &'static str,
-    /// The flag that overrides it.
-    pub flag: &'static str,
     /// Whether a value is accepted.
     pub ok: fn(f32) -> bool,
     /// The accepted range, for messages (`in (0, 1)`).
     pub range: &'static str,
+    /// The flag's refusal, `{v}` standing for the value given.
+    pub refusal: &'static str,
 }
 
 impl FloatParam {
@@ -50,7 +51,7 @@ impl FloatParam {
         if (self.ok)(v) {
             Ok(v)
         } else {
-            Err(format!("{} {v}: `{}` must be {}", self.flag, self.name, self.range))
+            Err(self.refusal.replace("{v}", &v.to_string()))
         }
     }
 }
@@ -59,12 +60,12 @@ impl FloatParam {
 pub struct IntParam {
     /// Its name in the file.
     pub name: &'static str,
-    /// The flag that overrides it.
-    pub flag: &'static str,
     /// Least value.
     pub lo: i64,
     /// Greatest value.
     pub hi: i64,
+    /// The flag's refusal, `{v}` standing for the value given.
+    pub refusal: &'static str,
 }
 
 impl IntParam {
@@ -77,10 +78,8 @@ impl IntParam {
     pub fn check(&self, v: i64) -> std::result::Result<i64, String> {
         if (self.lo..=self.hi).contains(&v) {
             Ok(v)
-        } else if self.hi == i64::MAX {
-            Err(format!("{} {v}: `{}` must be at least {}", self.flag, self.name, self.lo))
         } else {
-            Err(format!("{} {v}: `{}` must be in [{}, {}]", self.flag, self.name, self.lo, self.hi))
+            Err(self.refusal.replace("{v}", &v.to_string()))
         }
     }
 }

@@ -41,7 +41,12 @@ impl IntegratorParams for PathParams {
     const PLUGIN: &'static str = "path";
 }
 
-const MAX_DEPTH: IntParam = IntParam { name: "max_depth", flag: "--depth", lo: -1, hi: i32::MAX as i64 };
+const MAX_DEPTH: IntParam = IntParam {
+    name: "max_depth",
+    lo: -1,
+    hi: i32::MAX as i64,
+    refusal: "--depth {v}: `max_depth` must be in [-1, 2147483647]",
+};
 
 /// Reads `<integrator type="path">` (or `volpath`, `volpathmis`).
 pub(super) fn read<'a, 'i>(p: &Props<'_, 'a, 'i>, _nested: &mut Nested<'_, 'a, 'i>) -> Result<IntegratorDesc> {

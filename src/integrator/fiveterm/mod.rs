@@ -118,14 +118,34 @@ impl IntegratorParams for FiveTermDesc {
     const PLUGIN: &'static str = "fiveterm";
 }
 
-const MAX_BOUNCES: IntParam = IntParam { name: "max_bounces", flag: "--depth", lo: -1, hi: u32::MAX as i64 };
-const RR_TERMINATION: FloatParam =
-    FloatParam { name: "rr_termination", flag: "--rr", ok: |v| v > 0.0 && v < 1.0, range: "in (0, 1)" };
-const CAUSTIC_PHOTONS: IntParam = IntParam { name: "caustic_photons", flag: "--photons", lo: 0, hi: u32::MAX as i64 };
-const RADIUS: FloatParam = FloatParam { name: "radius", flag: "--radius", ok: |r| r > 0.0, range: "positive" };
-const K_NEAREST: IntParam = IntParam { name: "k_nearest", flag: "--k-nearest", lo: 1, hi: u32::MAX as i64 };
-const ALPHA: FloatParam =
-    FloatParam { name: "alpha", flag: "--alpha", ok: |a| a > 0.0 && a <= 1.0, range: "in (0, 1]" };
+const MAX_BOUNCES: IntParam = IntParam {
+    name: "max_bounces",
+    lo: -1,
+    hi: u32::MAX as i64,
+    refusal: "--depth {v}: `max_bounces` must be in [-1, 4294967295]",
+};
+const RR_TERMINATION: FloatParam = FloatParam {
+    name: "rr_termination",
+    ok: |v| v > 0.0 && v < 1.0,
+    range: "in (0, 1)",
+    refusal: "--rr {v}: the termination probability must lie in (0, 1)",
+};
+const CAUSTIC_PHOTONS: IntParam = IntParam {
+    name: "caustic_photons",
+    lo: 0,
+    hi: u32::MAX as i64,
+    refusal: "--photons {v}: `caustic_photons` must be in [0, 4294967295]",
+};
+const RADIUS: FloatParam =
+    FloatParam { name: "radius", ok: |r| r > 0.0, range: "positive", refusal: "--radius {v}: must be positive" };
+const K_NEAREST: IntParam =
+    IntParam { name: "k_nearest", lo: 1, hi: u32::MAX as i64, refusal: "--k-nearest must be at least 1" };
+const ALPHA: FloatParam = FloatParam {
+    name: "alpha",
+    ok: |a| a > 0.0 && a <= 1.0,
+    range: "in (0, 1]",
+    refusal: "--alpha {v}: must lie in (0, 1]",
+};
 
 /// Reads `<integrator type="fiveterm">`.
 pub(super) fn read<'a, 'i>(p: &Props<'_, 'a, 'i>, _nested: &mut Nested<'_, 'a, 'i>) -> Result<IntegratorDesc> {
