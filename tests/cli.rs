@@ -100,6 +100,7 @@ fn integrator_flags_follow_the_files_rules() {
     let out = tmp("rules.png");
     let run = |extra: &[&str]| {
         let o = small(caustic().arg("render").arg(scene("cornell.xml")).arg("-o").arg(&out))
+            .args(["--backend", "octree"])
             .args(extra)
             .output()
             .expect("run caustic");
