@@ -5,7 +5,7 @@
 
 use super::nee::{found_emission, sample_light};
 use super::params::Overrides;
-use super::{Integrator, IntegratorPlugin, Nested, RenderJob, Rendering, Shading, Walker, ROLE_MAIN};
+use super::{params, Integrator, IntegratorPlugin, Nested, RenderJob, Rendering, Shading, Walker, ROLE_MAIN};
 use crate::accel::RayQuery;
 use crate::bsdf::{Lobes, Transport};
 use crate::color::Rgb;
@@ -67,12 +67,12 @@ impl IntegratorPlugin for Plugin {
 
     fn rays_per_sample(&self, desc: &IntegratorDesc) -> u64 {
         // The camera ray, a shadow ray per light sample and a ray per BSDF sample.
-        let d: &DirectLighting = desc.get().expect("the direct plugin renders DirectLighting");
+        let d = params::<DirectLighting>(desc);
         1 + (d.emitter_samples + d.bsdf_samples) as u64
     }
 
     fn render(&self, desc: &IntegratorDesc, job: &RenderJob) -> Rendering {
-        let it = Arc::new(desc.get::<DirectLighting>().expect("the direct plugin renders DirectLighting").clone());
+        let it = Arc::new(params::<DirectLighting>(desc).clone());
         Rendering::without_photons(crate::render::render(job.scene, &mut |_| it.clone(), job.opts, job.progress))
     }
 }

@@ -25,7 +25,7 @@ use crate::film::Film;
 use crate::photon::{CausticTotals, Skip};
 use crate::plugin::{Obj, Props, Result};
 use crate::render::{Progress, RenderOptions, RenderStats};
-use crate::scene::desc::IntegratorDesc;
+use crate::scene::desc::{IntegratorDesc, IntegratorParams};
 use crate::scene::render_scene::RenderScene;
 use crate::skip::{SkipSet, Skipped};
 
@@ -84,6 +84,17 @@ pub(crate) const PLUGINS: &[(&str, Plugin)] = &[
     ("moment", Plugin { read: moment::read, renderer: None }),
     ("fiveterm", Plugin { read: fiveterm::read, renderer: Some(&fiveterm::PLUGIN) }),
 ];
+
+/// The parameters `desc` carries, which the plugin of `T` renders: the registry pairs a plugin with its
+/// parameters by name, so another type here is a wrong row in [`PLUGINS`], not bad input.
+pub(crate) fn params<T: IntegratorParams>(desc: &IntegratorDesc) -> &T {
+    desc.get().unwrap_or_else(|| panic!("the {} plugin renders its own parameters", T::PLUGIN))
+}
+
+/// [`params`], to change.
+pub(crate) fn params_mut<T: IntegratorParams>(desc: &mut IntegratorDesc) -> &mut T {
+    desc.get_mut().unwrap_or_else(|| panic!("the {} plugin renders its own parameters", T::PLUGIN))
+}
 
 /// What renders with `desc`.
 pub fn plugin_of(desc: &IntegratorDesc) -> &'static dyn IntegratorPlugin {

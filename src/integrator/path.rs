@@ -5,7 +5,9 @@
 
 use super::nee::{found_emission, sample_light, FORCED_SHADOW};
 use super::params::{IntParam, Overrides};
-use super::{Integrator, IntegratorPlugin, Nested, RenderJob, Rendering, Shading, Walker, ROLE_MAIN};
+use super::{
+    params, params_mut, Integrator, IntegratorPlugin, Nested, RenderJob, Rendering, Shading, Walker, ROLE_MAIN,
+};
 use crate::accel::RayQuery;
 use crate::bsdf::{Lobes, Transport};
 use crate::color::Rgb;
@@ -64,16 +66,12 @@ pub(super) struct Plugin;
 /// The row of `super::PLUGINS`.
 pub(super) const PLUGIN: Plugin = Plugin;
 
-fn params(desc: &IntegratorDesc) -> &PathParams {
-    desc.get().expect("the path plugin renders PathParams")
-}
-
 impl IntegratorPlugin for Plugin {
     fn apply(&self, desc: &mut IntegratorDesc, o: &Overrides) -> std::result::Result<(), String> {
         if o.terms.is_some() || o.rr.is_some() || o.photons.is_some() || o.deep_caustics.is_some() {
             return Err("--terms, --rr, --photons and --deep-caustics apply to the fiveterm integrator only".into());
         }
-        let p = desc.get_mut::<PathParams>().expect("the path plugin renders PathParams");
+        let p = params_mut::<PathParams>(desc);
         if let Some(d) = o.depth {
             p.max_depth = MAX_DEPTH.check(d as i64)? as i32;
         }
@@ -86,7 +84,7 @@ impl IntegratorPlugin for Plugin {
     }
 
     fn render(&self, desc: &IntegratorDesc, job: &RenderJob) -> Rendering {
-        let p = params(desc);
+        let p = params::<PathParams>(desc);
         let it = Arc::new(PathTracer {
             no_skip: job.no_skip,
             hide_emitters: p.hide_emitters,

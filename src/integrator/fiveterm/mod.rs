@@ -7,7 +7,7 @@ mod walk;
 pub use walk::{FiveTerm, FiveTermState};
 
 use super::params::{FloatParam, IntParam, Overrides};
-use super::{IntegratorPlugin, Nested, RenderJob, Rendering};
+use super::{params, params_mut, IntegratorPlugin, Nested, RenderJob, Rendering};
 use crate::photon::{CausticParams, CausticTotals, PhotonFilter, ProgressiveCaustics};
 use crate::plugin::{Props, Result};
 use crate::render::PASS_SAMPLES;
@@ -232,13 +232,9 @@ pub(super) struct Plugin;
 /// The row of `super::PLUGINS`.
 pub(super) const PLUGIN: Plugin = Plugin;
 
-fn params(desc: &IntegratorDesc) -> &FiveTermDesc {
-    desc.get().expect("the fiveterm plugin renders FiveTermDesc")
-}
-
 impl IntegratorPlugin for Plugin {
     fn apply(&self, desc: &mut IntegratorDesc, o: &Overrides) -> std::result::Result<(), String> {
-        let p = desc.get_mut::<FiveTermDesc>().expect("the fiveterm plugin renders FiveTermDesc");
+        let p = params_mut::<FiveTermDesc>(desc);
         if let Some(terms) = &o.terms {
             let list: Vec<String> = terms.iter().map(u8::to_string).collect();
             p.terms = parse_terms(&list.join(",")).map_err(|m| format!("--terms: {m}"))?;
@@ -277,7 +273,7 @@ impl IntegratorPlugin for Plugin {
     }
 
     fn terms(&self, desc: &IntegratorDesc) -> u8 {
-        params(desc).terms
+        params::<FiveTermDesc>(desc).terms
     }
 
     fn uses_photons(&self) -> bool {
@@ -285,14 +281,14 @@ impl IntegratorPlugin for Plugin {
     }
 
     fn skipped(&self, desc: &IntegratorDesc, no_skip: SkipSet) -> Option<Skipped> {
-        let p = params(desc);
+        let p = params::<FiveTermDesc>(desc);
         let off: Vec<String> = (1..=5u8).filter(|t| p.terms & (1 << (t - 1)) == 0).map(|t| t.to_string()).collect();
         (!off.is_empty() && !no_skip.contains(SkipKind::Terms))
             .then(|| Skipped::new(SkipKind::Terms, format!("{} not asked for", off.join(", "))))
     }
 
     fn render(&self, desc: &IntegratorDesc, job: &RenderJob) -> Rendering {
-        let p = params(desc);
+        let p = params::<FiveTermDesc>(desc);
         let (scene, opts, no_skip) = (job.scene, job.opts, job.no_skip);
         let start = Instant::now();
         // Terms computed despite not being asked for need the photon map too.
