@@ -84,12 +84,7 @@ impl IntegratorPlugin for Plugin {
     }
 
     fn render(&self, desc: &IntegratorDesc, job: &RenderJob) -> Rendering {
-        let p = params::<PathParams>(desc);
-        let it = Arc::new(PathTracer {
-            no_skip: job.no_skip,
-            hide_emitters: p.hide_emitters,
-            ..PathTracer::new(p.max_depth, p.rr_depth)
-        });
+        let it = Arc::new(PathTracer { params: params::<PathParams>(desc).clone(), no_skip: job.no_skip });
         Rendering::without_photons(crate::render::render(job.scene, &mut |_| it.clone(), job.opts, job.progress))
     }
 }
@@ -101,14 +96,10 @@ const ROLE_FORCED: u8 = 1;
 /// Mitsuba's `path` integrator.
 #[derive(Clone, Debug)]
 pub struct PathTracer {
-    /// Longest path in segments, -1 for unlimited (1: only emitters seen directly; 2: direct light).
-    pub max_depth: i32,
-    /// Depth from which Russian roulette may end paths.
-    pub rr_depth: i32,
+    /// Its parameters (a `max_depth` of 1 sees only emitters directly, 2 adds direct light).
+    pub params: PathParams,
     /// Skips turned off: [`SkipKind::SpecularShadowRays`] traces shadow rays from specular vertices too.
     pub no_skip: SkipSet,
-    /// Emitters hit by camera rays are not seen (Mitsuba's `hide_emitters`).
-    pub hide_emitters: bool,
 }
 
 /// A path between two vertices.
@@ -129,16 +120,11 @@ pub struct PathState {
 }
 
 impl PathTracer {
-    /// Mitsuba's `path` with `max_depth` and `rr_depth`, skipping all it can.
-    pub fn new(max_depth: i32, rr_depth: i32) -> Self {
-        Self { max_depth, rr_depth, no_skip: SkipSet::NONE, hide_emitters: false }
-    }
-
     fn max_depth(&self) -> u32 {
-        if self.max_depth < 0 {
+        if self.params.max_depth < 0 {
             u32::MAX
         } else {
-            self.max_depth as u32
+            self.params.max_depth as u32
         }
     }
 }
@@ -169,7 +155,7 @@ impl Integrator for PathTracer {
         // Emission found by BSDF sampling (on a surface or at infinity), weighted against light sampling.
         let mis_from = (s.depth > 0 && !s.prev_delta).then_some(s.prev_p);
         let (le, light_pdf) = found_emission(scene, its.as_ref(), w.query.ray.d, mis_from);
-        if le != Rgb::ZERO && !(s.depth == 0 && self.hide_emitters) {
+        if le != Rgb::ZERO && !(s.depth == 0 && self.params.hide_emitters) {
             let mis = if mis_from.is_some() { power_heuristic(s.prev_pdf, light_pdf) } else { 1.0 };
             out.add(0, s.throughput * mis * le);
         }
@@ -206,7 +192,7 @@ impl Integrator for PathTracer {
         s.depth += 1;
         // Russian roulette on the throughput with the radiance scaling of refractions undone.
         s.eta_scale *= bs.eta * bs.eta;
-        if s.depth as i32 >= self.rr_depth {
+        if s.depth as i32 >= self.params.rr_depth {
             let q = roulette_survival(s.throughput, s.eta_scale);
             if !(s.rng.next_1d() < q) {
                 return false;
