@@ -97,7 +97,6 @@ fn load(text: String, path: &Path, defines: &[(String, String)]) -> Result<Scene
     build_scene(&ctx, root)
 }
 
-/// placeholder
 /// A top-level `<shape>`: a shape plugin, a shape group (rendered only through its instances) or an
 /// instance of one.
 fn add_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>) -> Result<()> {
@@ -181,10 +180,8 @@ fn build_scene<'a>(ctx: &Ctx<'a, 'a>, root: Node<'a, 'a>) -> Result<SceneDesc> {
 fn emitter<'a, 'i>(ctx: &Ctx<'a, 'i>, obj: Obj<'a, 'i>) -> Result<EmitterDesc> {
     let _guard = ctx.enter(obj.node, obj.at)?;
     let p = Props::new(ctx, obj.node)?;
-    if let Some((_, build)) = crate::light::PLUGINS.iter().find(|(name, _)| *name == p.ty) {
-        return Ok(EmitterDesc { light: build(&p)?, loc: ctx.loc(obj.at) });
-    }
-    let names: Vec<&str> = crate::light::PLUGINS.iter().map(|(n, _)| *n).collect();
-    let msg = format!("unsupported emitter type \"{}\"; expected {} (or area inside a shape)", p.ty, names.join(", "));
-    Err(ctx.attr_err(obj.node, "type", msg))
+    let build = p.plugin(crate::light::PLUGINS, |ty, names| {
+        format!("unsupported emitter type \"{ty}\"; expected {names} (or area inside a shape)")
+    })?;
+    Ok(EmitterDesc { light: build(&p)?, loc: ctx.loc(obj.at) })
 }
