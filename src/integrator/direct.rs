@@ -9,6 +9,7 @@ use super::{params, Integrator, IntegratorPlugin, Nested, RenderJob, Rendering, 
 use crate::accel::RayQuery;
 use crate::bsdf::{Lobes, Transport};
 use crate::color::Rgb;
+use crate::light::LightContext;
 use crate::plugin::{Props, Result};
 use crate::sampler::SampleStream;
 use crate::sampling::power_heuristic;
@@ -90,7 +91,7 @@ pub enum DirectState {
         /// Solid-angle pdf; 0 for a Dirac lobe.
         pdf: f32,
         /// The first vertex.
-        from: Vec3,
+        from: LightContext,
     },
 }
 
@@ -156,7 +157,11 @@ impl Integrator for DirectLighting {
             let pdf = if bs.lobe.intersects(Lobes::SPECULAR) { 0.0 } else { bs.pdf };
             let weight = bs.weight / self.bsdf_samples as f32;
             let query = RayQuery::new(v.spawn(bs.wi), f32::INFINITY);
-            out.spawn(Walker { query, role: ROLE_MAIN, state: DirectState::Bsdf { weight, pdf, from: v.its.sp.p } });
+            out.spawn(Walker {
+                query,
+                role: ROLE_MAIN,
+                state: DirectState::Bsdf { weight, pdf, from: v.its.light_context() },
+            });
         }
         false
     }

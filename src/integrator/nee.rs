@@ -2,7 +2,7 @@
 
 use crate::accel::RayQuery;
 use crate::color::Rgb;
-use crate::light::ShadowTarget;
+use crate::light::{LightContext, ShadowTarget};
 use crate::sampler::SampleStream;
 use crate::scene::render_scene::{Intersection, RenderScene};
 use glam::Vec3;
@@ -39,7 +39,7 @@ pub fn sample_light(
 ) -> Option<(LightSample, Rgb, RayQuery)> {
     let (index, pmf, u_pick) = scene.lights.pick(rng.next_1d())?;
     let light = scene.lights.get(index);
-    let ls = light.sample_li(&scene.geometry, its.sp.p, u_pick, rng.next_2d())?;
+    let ls = light.sample_li(&scene.geometry, &its.light_context(), u_pick, rng.next_2d())?;
     let pdf = pmf * ls.pdf;
     if !(pdf > 0.0) || !pdf.is_finite() {
         return None;
@@ -65,12 +65,17 @@ pub fn sample_light(
 /// The emission a ray along `d` finds: on the emitter it hit, or the environment's when it left the scene
 /// (`its` is `None`). With `mis_from`, the vertex the ray left, also the solid-angle pdf with which
 /// [`sample_light`] would have chosen that direction there (for multiple importance sampling); else 0.
-pub fn found_emission(scene: &RenderScene, its: Option<&Intersection>, d: Vec3, mis_from: Option<Vec3>) -> (Rgb, f32) {
+pub fn found_emission(
+    scene: &RenderScene,
+    its: Option<&Intersection>,
+    d: Vec3,
+    mis_from: Option<LightContext>,
+) -> (Rgb, f32) {
     match its {
         Some(its) => {
             let le = scene.emitted(its, -d);
             let pdf = match mis_from {
-                Some(from) if le != Rgb::ZERO => light_pdf(scene, its, from),
+                Some(from) if le != Rgb::ZERO => light_pdf(scene, its, &from),
                 _ => 0.0,
             };
             (le, pdf)
@@ -79,7 +84,7 @@ pub fn found_emission(scene: &RenderScene, its: Option<&Intersection>, d: Vec3, 
             Some((i, env)) => {
                 let le = env.radiance_at_infinity(d);
                 let pdf = match mis_from {
-                    Some(from) if le != Rgb::ZERO => scene.lights.pmf(i) * env.pdf_li(from, None, d),
+                    Some(from) if le != Rgb::ZERO => scene.lights.pmf(i) * env.pdf_li(&from, None, d),
                     _ => 0.0,
                 };
                 (le, pdf)
@@ -91,8 +96,8 @@ pub fn found_emission(scene: &RenderScene, its: Option<&Intersection>, d: Vec3, 
 
 /// Solid-angle pdf with which [`sample_light`] would choose the point `its` on an area light, seen from
 /// `from` (for multiple importance sampling).
-pub fn light_pdf(scene: &RenderScene, its: &Intersection, from: Vec3) -> f32 {
+pub fn light_pdf(scene: &RenderScene, its: &Intersection, from: &LightContext) -> f32 {
     let Some(li) = its.info.light else { return 0.0 };
-    let d = (its.sp.p - from).normalize_or_zero();
+    let d = (its.sp.p - from.p).normalize_or_zero();
     scene.lights.pmf(li as usize) * scene.lights.get(li as usize).pdf_li(from, Some(&its.sp), d)
 }

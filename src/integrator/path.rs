@@ -11,6 +11,7 @@ use super::{
 use crate::accel::RayQuery;
 use crate::bsdf::{Lobes, Transport};
 use crate::color::Rgb;
+use crate::light::LightContext;
 use crate::plugin::{Props, Result};
 use crate::sampler::SampleStream;
 use crate::sampling::{power_heuristic, roulette_survival};
@@ -114,7 +115,8 @@ pub struct PathState {
     prev_pdf: f32,
     /// The last vertex scattered through a Dirac lobe (or is the camera): emission found is not weighted.
     prev_delta: bool,
-    prev_p: Vec3,
+    /// The last vertex, as light sampling saw it there.
+    prev: LightContext,
     /// Segments traced so far.
     depth: u32,
 }
@@ -143,7 +145,7 @@ impl Integrator for PathTracer {
             eta_scale: 1.0,
             prev_pdf: 1.0,
             prev_delta: true,
-            prev_p: Vec3::ZERO,
+            prev: LightContext::default(),
             depth: 0,
         };
         Walker { query: camera, role: ROLE_MAIN, state }
@@ -153,7 +155,7 @@ impl Integrator for PathTracer {
         let scene = out.scene;
         let s = &mut w.state;
         // Emission found by BSDF sampling (on a surface or at infinity), weighted against light sampling.
-        let mis_from = (s.depth > 0 && !s.prev_delta).then_some(s.prev_p);
+        let mis_from = (s.depth > 0 && !s.prev_delta).then_some(s.prev);
         let (le, light_pdf) = found_emission(scene, its.as_ref(), w.query.ray.d, mis_from);
         if le != Rgb::ZERO && !(s.depth == 0 && self.params.hide_emitters) {
             let mis = if mis_from.is_some() { power_heuristic(s.prev_pdf, light_pdf) } else { 1.0 };
@@ -187,7 +189,7 @@ impl Integrator for PathTracer {
         s.throughput *= bs.weight;
         s.prev_delta = bs.lobe.intersects(Lobes::SPECULAR);
         s.prev_pdf = bs.pdf;
-        s.prev_p = v.its.sp.p;
+        s.prev = v.its.light_context();
         w.query = RayQuery::new(v.spawn(bs.wi), f32::INFINITY);
         s.depth += 1;
         // Russian roulette on the throughput with the radiance scaling of refractions undone.

@@ -1,7 +1,7 @@
 //! `area`: Mitsuba 3's area light, a one-sided Lambertian emitter of radiance `radiance` covering its
 //! shape, emitting on the side its normal points to (the other side with `flip_normals`).
 
-use super::{Aim, AreaSampler, EmissionSample, LiSample, Light, LightPoint, SceneSphere, ShadowTarget};
+use super::{Aim, AreaSampler, EmissionSample, LiSample, Light, LightContext, LightPoint, SceneSphere, ShadowTarget};
 use crate::color::Rgb;
 use crate::geometry::{Frame, Geometry, SurfacePoint};
 use crate::plugin::Props;
@@ -67,9 +67,9 @@ impl Light for AreaLight {
 
     /// The solid angle of the area element is `dA cos(alpha) / d^2` (the report's equation 14), so the
     /// density of a uniform area sample is `d^2 / (A cos(alpha))` (its equation 15).
-    fn sample_li(&self, geometry: &Geometry, p: Vec3, u_pick: f32, u: Vec2) -> Option<LiSample> {
+    fn sample_li(&self, geometry: &Geometry, ctx: &LightContext, u_pick: f32, u: Vec2) -> Option<LiSample> {
         let lp = self.sample_point(geometry, u_pick, u);
-        let d = lp.p - p;
+        let d = lp.p - ctx.p;
         let dist2 = d.length_squared();
         if !(dist2 > 0.0) || !dist2.is_finite() {
             return None;
@@ -83,9 +83,9 @@ impl Light for AreaLight {
         Some(LiSample { wi, li: self.radiance, pdf: lp.pdf_area * dist2 / cos_l, delta: false, target })
     }
 
-    fn pdf_li(&self, from: Vec3, hit: Option<&SurfacePoint>, _: Vec3) -> f32 {
+    fn pdf_li(&self, ctx: &LightContext, hit: Option<&SurfacePoint>, _: Vec3) -> f32 {
         let Some(sp) = hit else { return 0.0 };
-        let d = sp.p - from;
+        let d = sp.p - ctx.p;
         let cos_l = d.normalize_or_zero().dot(sp.ng).abs();
         if !(cos_l > 0.0) {
             return 0.0;

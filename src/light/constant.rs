@@ -3,7 +3,7 @@
 //! sphere; its photons leave a disk facing a uniformly chosen direction that covers the scene's bounding
 //! sphere (so its power is `4 pi L` times the disk's area).
 
-use super::{Aim, Directional, EmissionSample, LiSample, Light, LightPoint, SceneSphere, ShadowTarget};
+use super::{Aim, Directional, EmissionSample, LiSample, Light, LightContext, LightPoint, SceneSphere, ShadowTarget};
 use crate::color::Rgb;
 use crate::geometry::{Geometry, SurfacePoint};
 use crate::plugin::Props;
@@ -51,12 +51,12 @@ impl Light for Constant {
         Arc::new(*self)
     }
 
-    fn sample_li(&self, _: &Geometry, _: Vec3, _: f32, u: Vec2) -> Option<LiSample> {
+    fn sample_li(&self, _: &Geometry, _: &LightContext, _: f32, u: Vec2) -> Option<LiSample> {
         let wi = square_to_uniform_sphere(u);
         Some(LiSample { wi, li: self.radiance, pdf: 1.0 / (4.0 * PI), delta: false, target: ShadowTarget::Infinity })
     }
 
-    fn pdf_li(&self, _: Vec3, hit: Option<&SurfacePoint>, _: Vec3) -> f32 {
+    fn pdf_li(&self, _: &LightContext, hit: Option<&SurfacePoint>, _: Vec3) -> f32 {
         if hit.is_some() {
             0.0
         } else {

@@ -3,7 +3,7 @@
 //! samples return it, rays never hit it. Its photons leave a disk facing the light that covers the scene's
 //! bounding sphere, so its power is the irradiance times the disk's area.
 
-use super::{Aim, EmissionSample, LiSample, Light, LightPoint, SceneSphere, ShadowTarget};
+use super::{Aim, EmissionSample, LiSample, Light, LightContext, LightPoint, SceneSphere, ShadowTarget};
 use crate::color::Rgb;
 use crate::geometry::{Frame, Geometry, SurfacePoint};
 use crate::plugin::Props;
@@ -86,7 +86,7 @@ impl Light for Directional {
     }
 
     /// Irradiance `E` from `-direction`: a Dirac delta in direction.
-    fn sample_li(&self, _: &Geometry, _: Vec3, _: f32, _: Vec2) -> Option<LiSample> {
+    fn sample_li(&self, _: &Geometry, _: &LightContext, _: f32, _: Vec2) -> Option<LiSample> {
         Some(LiSample {
             wi: -self.direction,
             li: self.irradiance,
@@ -96,7 +96,7 @@ impl Light for Directional {
         })
     }
 
-    fn pdf_li(&self, _: Vec3, _: Option<&SurfacePoint>, _: Vec3) -> f32 {
+    fn pdf_li(&self, _: &LightContext, _: Option<&SurfacePoint>, _: Vec3) -> f32 {
         0.0
     }
 

@@ -12,7 +12,7 @@
 //! solid angle inside it, so the density is the cell's mean luminance over the map's integral (pbrt-v4's
 //! `ImageInfiniteLight`, with the `sin theta` of its equirectangular variant integrated exactly per cell).
 
-use super::{Aim, Directional, EmissionSample, LiSample, Light, LightPoint, SceneSphere, ShadowTarget};
+use super::{Aim, Directional, EmissionSample, LiSample, Light, LightContext, LightPoint, SceneSphere, ShadowTarget};
 use crate::bitmap::Bitmap;
 use crate::color::{luminance, Rgb};
 use crate::geometry::{Geometry, SurfacePoint};
@@ -185,13 +185,13 @@ impl Light for EnvMap {
         Arc::new(self.clone())
     }
 
-    fn sample_li(&self, _: &Geometry, _: Vec3, _: f32, u: Vec2) -> Option<LiSample> {
+    fn sample_li(&self, _: &Geometry, _: &LightContext, _: f32, u: Vec2) -> Option<LiSample> {
         let (wi, pdf) = self.sample_wi(u)?;
         let li = self.radiance_from(wi);
         Some(LiSample { wi, li, pdf, delta: false, target: ShadowTarget::Infinity })
     }
 
-    fn pdf_li(&self, _: Vec3, hit: Option<&SurfacePoint>, wi: Vec3) -> f32 {
+    fn pdf_li(&self, _: &LightContext, hit: Option<&SurfacePoint>, wi: Vec3) -> f32 {
         if hit.is_some() {
             0.0
         } else {

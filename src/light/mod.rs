@@ -52,6 +52,28 @@ impl Default for SceneSphere {
     }
 }
 
+/// The point a light is sampled from (pbrt-v4's `LightSampleContext`): its position and, on a surface, its
+/// unit shading normal, which samplers may use to favour directions the surface's cosine weights more.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LightContext {
+    /// Position.
+    pub p: Vec3,
+    /// Unit shading normal; zero away from surfaces.
+    pub n: Vec3,
+}
+
+impl LightContext {
+    /// A point on a surface with unit shading normal `n`.
+    pub fn on_surface(p: Vec3, n: Vec3) -> Self {
+        Self { p, n }
+    }
+
+    /// A point away from surfaces.
+    pub fn at(p: Vec3) -> Self {
+        Self { p, n: Vec3::ZERO }
+    }
+}
+
 /// Where a sampled light path must arrive for a light sample to count.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ShadowTarget {
@@ -123,11 +145,11 @@ pub trait Light: Send + Sync + Debug {
     fn scaled(&self, k: f32) -> Arc<dyn Light>;
 
     /// Light arriving at `p` from a direction chosen with `u_pick` and `u`; `None` when none can.
-    fn sample_li(&self, geometry: &Geometry, p: Vec3, u_pick: f32, u: Vec2) -> Option<LiSample>;
+    fn sample_li(&self, geometry: &Geometry, ctx: &LightContext, u_pick: f32, u: Vec2) -> Option<LiSample>;
 
-    /// Solid-angle density with which [`Light::sample_li`] at `from` chooses the unit direction `wi`, which
+    /// Solid-angle density with which [`Light::sample_li`] at `ctx` chooses the unit direction `wi`, which
     /// meets the light at `hit` (a point on an area light) or at infinity (`None`); 0 for delta lights.
-    fn pdf_li(&self, from: Vec3, hit: Option<&SurfacePoint>, wi: Vec3) -> f32;
+    fn pdf_li(&self, ctx: &LightContext, hit: Option<&SurfacePoint>, wi: Vec3) -> f32;
 
     /// Radiance leaving a point of an area light with geometric normal `ng` towards the unit direction `w`.
     fn emitted(&self, ng: Vec3, w: Vec3) -> Rgb {

@@ -1,7 +1,7 @@
 //! `point`: Mitsuba 3's isotropic point light of radiant intensity `intensity` (default 1), at `position`
 //! or the origin of `to_world` (the two are exclusive).
 
-use super::{Aim, EmissionSample, LiSample, Light, LightPoint, SceneSphere, ShadowTarget};
+use super::{Aim, EmissionSample, LiSample, Light, LightContext, LightPoint, SceneSphere, ShadowTarget};
 use crate::color::Rgb;
 use crate::geometry::{Geometry, SurfacePoint};
 use crate::plugin::Props;
@@ -62,11 +62,11 @@ impl Light for PointLight {
         Arc::new(Self { position: self.position * k, intensity: self.intensity * k * k })
     }
 
-    fn sample_li(&self, _: &Geometry, p: Vec3, _: f32, _: Vec2) -> Option<LiSample> {
-        point_li(self.position, |_| self.intensity, p)
+    fn sample_li(&self, _: &Geometry, ctx: &LightContext, _: f32, _: Vec2) -> Option<LiSample> {
+        point_li(self.position, |_| self.intensity, ctx.p)
     }
 
-    fn pdf_li(&self, _: Vec3, _: Option<&SurfacePoint>, _: Vec3) -> f32 {
+    fn pdf_li(&self, _: &LightContext, _: Option<&SurfacePoint>, _: Vec3) -> f32 {
         0.0
     }
 

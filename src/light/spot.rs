@@ -4,7 +4,7 @@
 //! quarters of it; `to_world` places it at its origin looking along its +z axis.
 
 use super::point::{light_point, point_li};
-use super::{Aim, EmissionSample, LiSample, Light, LightPoint, SceneSphere};
+use super::{Aim, EmissionSample, LiSample, Light, LightContext, LightPoint, SceneSphere};
 use crate::color::Rgb;
 use crate::geometry::{Geometry, SurfacePoint};
 use crate::plugin::Props;
@@ -87,11 +87,11 @@ impl Light for SpotLight {
         Arc::new(Self { position: self.position * k, intensity: self.intensity * k * k, ..*self })
     }
 
-    fn sample_li(&self, _: &Geometry, p: Vec3, _: f32, _: Vec2) -> Option<LiSample> {
-        point_li(self.position, |d| self.intensity * self.spot.falloff(d), p)
+    fn sample_li(&self, _: &Geometry, ctx: &LightContext, _: f32, _: Vec2) -> Option<LiSample> {
+        point_li(self.position, |d| self.intensity * self.spot.falloff(d), ctx.p)
     }
 
-    fn pdf_li(&self, _: Vec3, _: Option<&SurfacePoint>, _: Vec3) -> f32 {
+    fn pdf_li(&self, _: &LightContext, _: Option<&SurfacePoint>, _: Vec3) -> f32 {
         0.0
     }
 

@@ -7,7 +7,7 @@ use crate::bsdf::{Bsdf, Lobes};
 use crate::camera::Camera;
 use crate::color::Rgb;
 use crate::geometry::{Aabb, Geometry, Group, Hit, Ray, Shape, SurfacePoint};
-use crate::light::{AreaLight, AreaSampler, Light, LightSet, SceneSphere};
+use crate::light::{AreaLight, AreaSampler, Light, LightContext, LightSet, SceneSphere};
 use crate::skip::{SkipKind, SkipSet};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -54,6 +54,13 @@ pub struct Intersection {
     pub sp: SurfacePoint,
     /// Per-shape data.
     pub info: ShapeInfo,
+}
+
+impl Intersection {
+    /// The point as light sampling sees it: position and shading normal.
+    pub fn light_context(&self) -> LightContext {
+        LightContext::on_surface(self.sp.p, self.sp.ns)
+    }
 }
 
 impl RenderScene {

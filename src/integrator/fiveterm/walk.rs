@@ -53,6 +53,7 @@ use crate::accel::RayQuery;
 use crate::bsdf::{Lobes, Transport};
 use crate::color::Rgb;
 use crate::integrator::nee::{found_emission, sample_light, FORCED_SHADOW};
+use crate::light::LightContext;
 use crate::photon::CausticLookup;
 use crate::render::integrator::{Integrator, Shading, Walker, ROLE_MAIN};
 use crate::sampler::SampleStream;
@@ -117,7 +118,7 @@ struct MisEmission {
     /// Solid-angle pdf of the sample.
     pdf: f32,
     /// The vertex.
-    from: Vec3,
+    from: LightContext,
 }
 
 /// What the BSDF sample that starts a level of term 3 serves.
@@ -301,7 +302,12 @@ impl FiveTerm {
             Some(group) if goes_on => Stage::Indirect { depth, caustic_only, traced_caustics, group: group as u8 },
             _ => Stage::Hop,
         };
-        let mis = mis.map(|g| MisEmission { group: g as u8, weight: beta * bs.weight, pdf: bs.pdf, from: v.its.sp.p });
+        let mis = mis.map(|g| MisEmission {
+            group: g as u8,
+            weight: beta * bs.weight,
+            pdf: bs.pdf,
+            from: v.its.light_context(),
+        });
         let chain = SpecularChain::new(bs.weight * scale, eta_scale);
         let state = FiveTermState { stage, rng, weight: beta, eta_scale: beta_eta, chain, mis };
         let group = level.or(mis.map(|m| m.group as usize)).unwrap_or(0);
