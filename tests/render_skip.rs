@@ -10,7 +10,7 @@ use caustic::color::Rgb;
 use caustic::film::Film;
 use caustic::integrator::FiveTermDesc;
 use caustic::integrator::PathParams;
-use caustic::light::{AreaLight, AreaSampler, Light, LightSet, PointLight};
+use caustic::light::{AreaLight, Light, LightSet, PointLight};
 use caustic::pipeline::skipped::record;
 use caustic::pipeline::RenderSettings;
 use caustic::render::RenderStats;
@@ -126,9 +126,7 @@ fn single_light_shortcut_returns_what_the_cdf_returns() {
         edge_u: Vec3::X,
         edge_v: Vec3::Z,
     });
-    let area = |radiance: f32| -> Arc<dyn Light> {
-        Arc::new(AreaLight { shape: 0, radiance: Rgb::splat(radiance), sampler: AreaSampler::new(&quad), flip: false })
-    };
+    let area = |radiance: f32| -> Arc<dyn Light> { Arc::new(AreaLight::new(0, &quad, Rgb::splat(radiance), false)) };
     let point = |i: f32| -> Arc<dyn Light> {
         Arc::new(PointLight { position: Vec3::ZERO, intensity: Rgb::new(i, 0.3 * i, 0.0) })
     };

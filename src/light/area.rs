@@ -1,9 +1,11 @@
 //! `area`: Mitsuba 3's area light, a one-sided Lambertian emitter of radiance `radiance` covering its
 //! shape, emitting on the side its normal points to (the other side with `flip_normals`).
 
-use super::{Aim, AreaSampler, EmissionSample, LiSample, Light, LightContext, LightPoint, SceneSphere, ShadowTarget};
+use super::{
+    Aim, AreaSampler, EmissionSample, LiSample, Light, LightContext, LightPoint, SceneSphere, ShadowTarget, SphereCone,
+};
 use crate::color::Rgb;
-use crate::geometry::{Frame, Geometry, SurfacePoint};
+use crate::geometry::{Frame, Geometry, Shape, Sphere, SurfacePoint};
 use crate::plugin::Props;
 use crate::plugin::Result;
 use crate::sampling::{cosine_hemisphere_pdf, square_to_cosine_hemisphere};
@@ -29,9 +31,20 @@ pub struct AreaLight {
     pub sampler: AreaSampler,
     /// True when the shape's normals are flipped (emission on the other side).
     pub flip: bool,
+    /// The shape when it is a sphere, which points outside it sample by the cone it subtends.
+    sphere: Option<Sphere>,
 }
 
 impl AreaLight {
+    /// The light of radiance `radiance` covering `shape`, shape `index` of the scene's geometry.
+    pub fn new(index: u32, shape: &Shape, radiance: Rgb, flip: bool) -> Self {
+        let sphere = match shape {
+            Shape::Sphere(s) => Some(*s),
+            _ => None,
+        };
+        Self { shape: index, radiance, sampler: AreaSampler::new(shape), flip, sphere }
+    }
+
     /// A point uniform in area.
     fn sample_point(&self, geometry: &Geometry, u_pick: f32, u: Vec2) -> LightPoint {
         let s = self.sampler.sample(&geometry.shapes[self.shape as usize], u_pick, u);
@@ -44,6 +57,13 @@ impl AreaLight {
             emission: self.radiance,
             pdf_area: 1.0 / self.sampler.area(),
         }
+    }
+}
+
+impl AreaLight {
+    /// The cone the light's sphere subtends at `ctx`, when it is a sphere and `ctx` is outside it.
+    fn cone(&self, ctx: &LightContext) -> Option<SphereCone> {
+        self.sphere.as_ref().and_then(|s| SphereCone::new(s, ctx.p))
     }
 }
 
@@ -65,26 +85,41 @@ impl Light for AreaLight {
         Arc::new(self.clone())
     }
 
-    /// The solid angle of the area element is `dA cos(alpha) / d^2` (the report's equation 14), so the
-    /// density of a uniform area sample is `d^2 / (A cos(alpha))` (its equation 15).
+    /// Outside a sphere, a point of the cap it sees, by the cone it subtends ([`SphereCone`]). Elsewhere a
+    /// point uniform in area: the solid angle of the area element is `dA cos(alpha) / d^2` (the report's
+    /// equation 14), so the density of its direction is `d^2 / (A cos(alpha))` (its equation 15).
     fn sample_li(&self, geometry: &Geometry, ctx: &LightContext, u_pick: f32, u: Vec2) -> Option<LiSample> {
-        let lp = self.sample_point(geometry, u_pick, u);
-        let d = lp.p - ctx.p;
+        let (p, p_err, n, cone_pdf, pdf_area) = match self.cone(ctx) {
+            Some(cone) => {
+                let s = cone.sample(u);
+                let n = if self.flip { -s.n } else { s.n };
+                (s.p, s.p_err, n, Some(cone.pdf()), 0.0)
+            }
+            None => {
+                let lp = self.sample_point(geometry, u_pick, u);
+                (lp.p, lp.p_err, lp.n, None, lp.pdf_area)
+            }
+        };
+        let d = p - ctx.p;
         let dist2 = d.length_squared();
         if !(dist2 > 0.0) || !dist2.is_finite() {
             return None;
         }
         let wi = d / dist2.sqrt();
-        let cos_l = -wi.dot(lp.n);
+        let cos_l = -wi.dot(n);
         if !(cos_l > 0.0) {
             return None;
         }
-        let target = ShadowTarget::Point { p: lp.p, p_err: lp.p_err, n: lp.n };
-        Some(LiSample { wi, li: self.radiance, pdf: lp.pdf_area * dist2 / cos_l, delta: false, target })
+        let pdf = cone_pdf.unwrap_or(pdf_area * dist2 / cos_l);
+        let target = ShadowTarget::Point { p, p_err, n };
+        Some(LiSample { wi, li: self.radiance, pdf, delta: false, target })
     }
 
     fn pdf_li(&self, ctx: &LightContext, hit: Option<&SurfacePoint>, _: Vec3) -> f32 {
         let Some(sp) = hit else { return 0.0 };
+        if let Some(cone) = self.cone(ctx) {
+            return cone.pdf();
+        }
         let d = sp.p - ctx.p;
         let cos_l = d.normalize_or_zero().dot(sp.ng).abs();
         if !(cos_l > 0.0) {

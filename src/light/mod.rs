@@ -16,6 +16,7 @@ mod emit;
 mod envmap;
 mod point;
 mod set;
+mod sphere_cone;
 mod spot;
 
 pub use area::{AreaEmitterDesc, AreaLight};
@@ -26,6 +27,7 @@ pub use emit::{Aim, EmissionSample};
 pub use envmap::{EnvMap, EnvTable};
 pub use point::PointLight;
 pub use set::LightSet;
+pub use sphere_cone::{ConeSample, SphereCone};
 pub use spot::{Spot, SpotLight};
 
 use crate::color::Rgb;

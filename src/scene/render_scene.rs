@@ -7,7 +7,7 @@ use crate::bsdf::{Bsdf, Lobes};
 use crate::camera::Camera;
 use crate::color::Rgb;
 use crate::geometry::{Aabb, Geometry, Group, Hit, Ray, Shape, SurfacePoint};
-use crate::light::{AreaLight, AreaSampler, Light, LightContext, LightSet, SceneSphere};
+use crate::light::{AreaLight, Light, LightContext, LightSet, SceneSphere};
 use crate::skip::{SkipKind, SkipSet};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -101,12 +101,7 @@ impl RenderScene {
         let mut shapes = Vec::with_capacity(desc.shapes.len());
         for (i, s) in desc.shapes.iter().enumerate() {
             let light = s.emitter.as_ref().map(|e| {
-                lights.push(Arc::new(AreaLight {
-                    shape: i as u32,
-                    radiance: e.radiance,
-                    sampler: AreaSampler::new(&s.shape),
-                    flip: s.flip_normals,
-                }));
+                lights.push(Arc::new(AreaLight::new(i as u32, &s.shape, e.radiance, s.flip_normals)));
                 (lights.len() - 1) as u32
             });
             shapes.push(ShapeInfo { bsdf: s.bsdf as u32, light, flip: s.flip_normals });
