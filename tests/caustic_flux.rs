@@ -5,6 +5,7 @@
 use caustic::accel::Backend;
 use caustic::builtin::glass_sphere_caustic;
 use caustic::color::Rgb;
+use caustic::geometry::{Shape, Sphere};
 use caustic::light::Spot;
 use caustic::light::{Directional, PointLight, SceneSphere, SpotLight};
 use caustic::photon::{plan, trace_photons_with, Casters, Photon, PhotonMap, TraceOptions};
@@ -88,6 +89,14 @@ fn aiming_keeps_the_caustic_flux_and_stored_flux_stays_below_emitted() {
     let mut desc = glass_sphere_caustic(8, 8, 1);
     let direction = Vec3::new(-0.3, -1.0, 0.2).normalize();
     desc.emitters.push(EmitterDesc::new(Directional::new(direction, Rgb::new(0.5, 0.2, 0.1), SceneSphere::default())));
+    aiming_keeps_the_caustic_flux(RenderScene::build(&desc, Backend::Brute).expect("scene"));
+    // A sphere light in place of the quad, with a second glass sphere whose cap of the light overlaps the
+    // first's: the points are drawn from the caps' mixture, whose density must sum over both.
+    let mut desc = glass_sphere_caustic(8, 8, 1);
+    desc.shapes[2].shape = Shape::Sphere(Sphere { center: Vec3::new(-1.6, 1.7, 0.0), radius: 0.3 });
+    let mut second = desc.shapes[1].clone();
+    second.shape = Shape::Sphere(Sphere { center: Vec3::new(0.3, 0.35, 1.0), radius: 0.35 });
+    desc.shapes.push(second);
     aiming_keeps_the_caustic_flux(RenderScene::build(&desc, Backend::Brute).expect("scene"));
 }
 

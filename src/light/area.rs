@@ -145,6 +145,9 @@ impl Light for AreaLight {
     }
 
     fn aim(&self, geometry: &Geometry, u_pick: f32, u: Vec2) -> Aim {
+        if let (Some(sphere), false) = (self.sphere, self.flip) {
+            return Aim::FromSphere { sphere, radiance: self.radiance };
+        }
         let point = self.sample_point(geometry, u_pick, u);
         Aim::FromPoint { point, horizon: Some(point.n) }
     }

@@ -3,6 +3,7 @@
 use super::{Directional, LightPoint};
 use crate::color::Rgb;
 use crate::geometry::offset_origin;
+use crate::geometry::Sphere;
 use glam::Vec3;
 
 /// A sampled emission: where the light leaves and in which direction.
@@ -50,6 +51,14 @@ pub enum Aim {
         point: LightPoint,
         /// Normal of the emitting side, for one-sided emitters.
         horizon: Option<Vec3>,
+    },
+    /// From a point of a sphere light (its outside emitting radiance `radiance`) that the caller draws where
+    /// some caster rises above the point's horizon: from the far side of the sphere no caustic path starts.
+    FromSphere {
+        /// The light's sphere.
+        sphere: Sphere,
+        /// Radiance leaving it.
+        radiance: Rgb,
     },
     /// Along one direction from a plane upstream of the scene: a distant light, or one direction of an
     /// environment chosen with solid-angle density `pdf_dir` (1 for a directional light).

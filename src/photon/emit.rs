@@ -8,9 +8,12 @@
 //! Omega`, which divides the photon's flux.
 
 use crate::bsdf::Lobes;
-use crate::geometry::{offset_origin, Frame, Geometry, PlacedShape, Ray, Shape};
+use crate::color::Rgb;
+use crate::geometry::aabb::gamma;
+use crate::geometry::{offset_origin, Frame, Geometry, PlacedShape, Ray, Shape, Sphere};
 use crate::light::{Aim, AreaSampler, Directional, EmissionSample, Light, LightPoint};
 use crate::sampler::SampleStream;
+use crate::sampling::square_to_uniform_sphere;
 use crate::scene::render_scene::RenderScene;
 use glam::{Vec2, Vec3};
 use std::f32::consts::TAU;
@@ -135,6 +138,15 @@ impl Casters {
                             None => (point.p, d),
                         }
                     }
+                    Aim::FromSphere { sphere, .. } => {
+                        let n = square_to_uniform_sphere(rng.next_2d());
+                        let p = sphere.center + sphere.radius * n;
+                        let d = q(&mut rng) - p;
+                        if n.dot(d) <= 0.0 {
+                            continue;
+                        }
+                        (offset_origin(p, sphere_point_error(&sphere, n, p), n, d), d)
+                    }
                     Aim::Parallel { beam, .. } => (beam.upstream(q(&mut rng)), beam.direction),
                 };
                 if let Some(its) = scene.intersect(&Ray::new(o, d), f32::INFINITY) {
@@ -183,10 +195,14 @@ impl Casters {
         rng: &mut SampleStream,
         scratch: &mut ConeScratch,
     ) -> Option<EmissionSample> {
-        let scratch = &mut scratch.0;
+        let ConeScratch { cones: scratch, caps } = scratch;
         let (u_pos, u_cone, u_dir) = (rng.next_2d(), rng.next_1d(), rng.next_2d());
         let (point, n) = match light.aim(&scene.geometry, u_pick, u_pos) {
             Aim::FromPoint { point, horizon } => (point, horizon),
+            Aim::FromSphere { sphere, radiance } => {
+                let point = self.sphere_point(&sphere, radiance, u_pick, u_pos, caps)?;
+                (point, Some(point.n))
+            }
             Aim::Parallel { beam, pdf_dir } => {
                 let es = self.sample_distant(&beam, u_cone, u_dir)?;
                 return Some(EmissionSample { pdf_dir: es.pdf_dir * pdf_dir, ..es });
@@ -212,7 +228,89 @@ impl Casters {
     }
 }
 
+/// The points of a sphere light from which one caster's bounding sphere `(c, r)` rises above the horizon:
+/// `n . (c - x) > -r` at `x = C + R n` is `n . (c - C) > R - r`, a cap about the caster's direction.
+#[derive(Clone, Copy, Debug)]
+struct Cap {
+    axis: Vec3,
+    cos_min: f32,
+    /// `1 - cos_min`: the cap's area over `2 pi R^2`.
+    one_minus_cos: f32,
+    /// Its share of the points: the caster's solid angle seen from the light's centre.
+    weight: f32,
+}
+
+impl Cap {
+    fn contains(&self, n: Vec3) -> bool {
+        self.cos_min <= -1.0 || n.dot(self.axis) >= self.cos_min
+    }
+}
+
+/// Rounding-error bound of the point `p = C + R n` of `sphere` (as the area sampler's).
+fn sphere_point_error(sphere: &Sphere, n: Vec3, p: Vec3) -> Vec3 {
+    gamma(5) * (sphere.radius * n).abs() + gamma(1) * p.abs()
+}
+
 impl Casters {
+    /// The caps of `sphere` that see a caster, with their weights (see [`Cap`]).
+    fn caps(&self, sphere: &Sphere, out: &mut Vec<Cap>) {
+        out.clear();
+        for &(c, r) in &self.spheres {
+            let v = c - sphere.center;
+            let dist = v.length();
+            let cos_min = if dist > 0.0 { (sphere.radius - r) / dist } else { -1.0 };
+            if !(cos_min < 1.0) {
+                continue;
+            }
+            let (axis, cos_min) = if cos_min <= -1.0 { (Vec3::Z, -1.0) } else { (v / dist, cos_min) };
+            let s = (r * r / (dist * dist)).min(1.0);
+            let weight = if dist > r { s / (1.0 + (1.0 - s).sqrt()) } else { 2.0 };
+            out.push(Cap { axis, cos_min, one_minus_cos: 1.0 - cos_min, weight });
+        }
+    }
+
+    /// A point of a sphere light from which some caster is above the horizon: a cap chosen by weight with
+    /// `u_cap`, a point uniform in it from `u`; its area density is the mixture's, `sum_j w_j [x in cap_j] /
+    /// (W 2 pi R^2 (1 - cos_j))` over the caps holding it. `None` when no caster can be seen from the light.
+    fn sphere_point(
+        &self,
+        sphere: &Sphere,
+        radiance: Rgb,
+        u_cap: f32,
+        u: Vec2,
+        caps: &mut Vec<Cap>,
+    ) -> Option<LightPoint> {
+        self.caps(sphere, caps);
+        let total: f32 = caps.iter().map(|c| c.weight).sum();
+        if !(total > 0.0) || !total.is_finite() {
+            return None;
+        }
+        let mut target = u_cap * total;
+        let chosen = caps
+            .iter()
+            .position(|c| {
+                target -= c.weight;
+                target < 0.0
+            })
+            .unwrap_or(caps.len() - 1);
+        let cap = caps[chosen];
+        let t = u.x * cap.one_minus_cos;
+        let (z, rho, phi) = (1.0 - t, (t * (2.0 - t)).max(0.0).sqrt(), TAU * u.y);
+        let n = Frame::from_normal(cap.axis).to_world(Vec3::new(rho * phi.cos(), rho * phi.sin(), z)).normalize();
+        let area = TAU * sphere.radius * sphere.radius;
+        let pdf_area: f32 =
+            caps.iter().filter(|c| c.contains(n)).map(|c| c.weight / (total * area * c.one_minus_cos)).sum();
+        let p = sphere.center + sphere.radius * n;
+        Some(LightPoint {
+            p,
+            p_err: sphere_point_error(sphere, n, p),
+            n,
+            on_surface: true,
+            emission: radiance,
+            pdf_area,
+        })
+    }
+
     /// An emission from a distant light aimed at the casters: a point of its plane drawn from the mixture of
     /// the casters' bounding spheres projected onto it (density: the number of disks holding the point over
     /// their total area), travelling along the light.
@@ -248,4 +346,7 @@ impl Casters {
 
 /// Scratch space for [`Casters::sample_emission`], reused between photons.
 #[derive(Clone, Debug, Default)]
-pub struct ConeScratch(Vec<Cone>);
+pub struct ConeScratch {
+    cones: Vec<Cone>,
+    caps: Vec<Cap>,
+}
