@@ -6,8 +6,10 @@
 //! gives the same numbers by a shorter way (the one light without its CDF). Forced work draws from random
 //! streams of its own, so it never shifts the numbers of the work that counts. The BVH build quality is a
 //! choice, not a skip, but it is turned off the same way (forcing Embree's default, medium), and may break
-//! ties between coincident triangles the other way. A forced photon pass to casters the reachability test
-//! judged unreachable stores nothing unless the test missed a gap (see `Casters::reachable`).
+//! ties between coincident triangles the other way. The light tree is a choice too, turned off the same way
+//! (forcing the power pick): it changes the image by noise only. A forced photon pass to casters the
+//! reachability test judged unreachable stores nothing unless the test missed a gap (see
+//! `Casters::reachable`).
 
 use std::fmt;
 use std::str::FromStr;
@@ -27,17 +29,20 @@ pub enum SkipKind {
     Terms,
     /// Embree's build quality chosen from the scene size and the expected ray count.
     BvhQuality,
+    /// The light tree chosen over the power pick for a scene with many lights.
+    LightTree,
 }
 
 impl SkipKind {
     /// Every kind, in the order the summary lists them.
-    pub const ALL: [SkipKind; 6] = [
+    pub const ALL: [SkipKind; 7] = [
         SkipKind::PhotonPass,
         SkipKind::SpecularShadowRays,
         SkipKind::LightSelection,
         SkipKind::UserGeometry,
         SkipKind::Terms,
         SkipKind::BvhQuality,
+        SkipKind::LightTree,
     ];
 
     /// The name `--no-skip` takes.
@@ -49,6 +54,7 @@ impl SkipKind {
             SkipKind::UserGeometry => "user-geometry",
             SkipKind::Terms => "terms",
             SkipKind::BvhQuality => "bvh-quality",
+            SkipKind::LightTree => "light-tree",
         }
     }
 
@@ -61,6 +67,7 @@ impl SkipKind {
             SkipKind::UserGeometry => "user geometry",
             SkipKind::Terms => "terms",
             SkipKind::BvhQuality => "bvh quality choice",
+            SkipKind::LightTree => "light tree choice",
         }
     }
 

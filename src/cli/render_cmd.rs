@@ -124,7 +124,7 @@ pub struct RenderArgs {
     #[arg(short, long)]
     pub quiet: bool,
     /// Turn skips off, for benchmarks: `all` or a comma list of photons, specular-shadow, light-pick,
-    /// user-geometry, terms, bvh-quality.
+    /// user-geometry, terms, bvh-quality, light-tree.
     #[arg(long, value_name = "LIST", hide = true)]
     pub no_skip: Option<String>,
     /// Which queries go to the backend in packets, for benchmarks: `none` or a comma list of camera,
@@ -495,6 +495,7 @@ fn summary(a: &RenderArgs, p: &Prepared, r: &Rendered, film: &Film, load_seconds
         bvh_quality: r.scene.accel.build_quality(),
         primitives: r.scene.geometry.prim_count() as u64,
         expected_rays: r.hints.expected_rays,
+        light_pick: crate::pipeline::skipped::light_pick(&r.scene, p.no_skip),
     }
 }
 

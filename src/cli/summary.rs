@@ -75,6 +75,8 @@ pub struct Summary {
     pub primitives: u64,
     /// Rays the BVH choice expected the render to trace; null when unknown (a time budget).
     pub expected_rays: Option<u64>,
+    /// How shadow rays pick their light, and why (`tree (...)` or `power (...)`).
+    pub light_pick: String,
 }
 
 impl Summary {
@@ -106,6 +108,7 @@ impl Summary {
         s += &format!("caustic photons: {}\n", self.photons);
         let skipped = if self.skipped.is_empty() { "nothing".to_string() } else { self.skipped.join(", ") };
         s += &format!("skipped: {skipped}\n");
+        s += &format!("light pick: {}\n", self.light_pick);
         if let Some(q) = self.bvh_quality {
             let rays = self.expected_rays.map_or("an unknown number of".to_string(), |r| format!("{r:.1e}"));
             s += &format!("bvh: {q} build quality ({} primitives, {rays} rays expected)\n", self.primitives);

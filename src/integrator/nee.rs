@@ -24,9 +24,10 @@ pub struct LightSample {
     pub delta: bool,
 }
 
-/// Picks a light in proportion to its power and a direction towards it ([`crate::light::Light::sample_li`]).
-/// Unless `f(wi)` (the BSDF times the cosine, say) is zero for the light's direction and `force` is false,
-/// returns the sample, `f(wi)` and the shadow ray that must arrive for the sample to count.
+/// Picks a light for `its` ([`crate::light::LightSet::pick_at`]: by power, or by the light tree) and a
+/// direction towards it ([`crate::light::Light::sample_li`]). Unless `f(wi)` (the BSDF times the cosine,
+/// say) is zero for the light's direction and `force` is false, returns the sample, `f(wi)` and the shadow
+/// ray that must arrive for the sample to count.
 ///
 /// The weight is the incident radiance over the density of the direction, the choice of the light
 /// included: for an area light `L A cos(alpha) / (d^2 p_light)`, the report's equation 15.
@@ -37,9 +38,10 @@ pub fn sample_light(
     f: impl FnOnce(Vec3) -> Rgb,
     force: bool,
 ) -> Option<(LightSample, Rgb, RayQuery)> {
-    let (index, pmf, u_pick) = scene.lights.pick(rng.next_1d())?;
+    let ctx = its.light_context();
+    let (index, pmf, u_pick) = scene.lights.pick_at(rng.next_1d(), &ctx)?;
     let light = scene.lights.get(index);
-    let ls = light.sample_li(&scene.geometry, &its.light_context(), u_pick, rng.next_2d())?;
+    let ls = light.sample_li(&scene.geometry, &ctx, u_pick, rng.next_2d())?;
     let pdf = pmf * ls.pdf;
     if !(pdf > 0.0) || !pdf.is_finite() {
         return None;
@@ -84,7 +86,7 @@ pub fn found_emission(
             Some((i, env)) => {
                 let le = env.radiance_at_infinity(d);
                 let pdf = match mis_from {
-                    Some(from) if le != Rgb::ZERO => scene.lights.pmf(i) * env.pdf_li(&from, None, d),
+                    Some(from) if le != Rgb::ZERO => scene.lights.pmf_at(i, &from) * env.pdf_li(&from, None, d),
                     _ => 0.0,
                 };
                 (le, pdf)
@@ -95,9 +97,9 @@ pub fn found_emission(
 }
 
 /// Solid-angle pdf with which [`sample_light`] would choose the point `its` on an area light, seen from
-/// `from` (for multiple importance sampling).
+/// `from` (for multiple importance sampling), the pick's pmf at `from` included.
 pub fn light_pdf(scene: &RenderScene, its: &Intersection, from: &LightContext) -> f32 {
     let Some(li) = its.info.light else { return 0.0 };
     let d = (its.sp.p - from.p).normalize_or_zero();
-    scene.lights.pmf(li as usize) * scene.lights.get(li as usize).pdf_li(from, Some(&its.sp), d)
+    scene.lights.pmf_at(li as usize, from) * scene.lights.get(li as usize).pdf_li(from, Some(&its.sp), d)
 }

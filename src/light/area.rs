@@ -159,6 +159,12 @@ impl Light for AreaLight {
     fn radiance_scale(&self, _: f32) -> f32 {
         self.radiance.max_element()
     }
+
+    /// Its whole shape, in world space: the loader rejects emitters inside shape groups.
+    fn bounds(&self, geometry: &Geometry) -> Option<super::LightBounds> {
+        let shape = geometry.shapes.get(self.shape as usize)?;
+        Some(super::bounds::of_shape(shape, super::bounds::scalar_power(self.power()), self.flip))
+    }
 }
 
 /// Reads an `<emitter type="area">` nested in `shape`. Besides Mitsuba's `radiance` (default 1), caustic

@@ -1,5 +1,5 @@
 //! Light sources behind one trait, one file per Mitsuba emitter plugin, chosen in proportion to their
-//! power.
+//! power or, in scenes with many, by a light tree from the receiving point ([`LightSet::pick_at`]).
 //!
 //! A light answers the four questions the integrators ask (pbrt-v4's `Light` interface, Mitsuba 3's
 //! `Emitter`): light arriving at a point from a sampled direction ([`Light::sample_li`]) and the density of
@@ -10,6 +10,8 @@
 
 pub(crate) mod area;
 mod area_sampler;
+mod bounds;
+mod cone;
 mod constant;
 mod directional;
 mod emit;
@@ -18,17 +20,21 @@ mod point;
 mod set;
 mod sphere_cone;
 mod spot;
+mod tree;
 
 pub use area::{AreaEmitterDesc, AreaLight};
 pub use area_sampler::{AreaSample, AreaSampler};
+pub use bounds::LightBounds;
+pub use cone::DirectionCone;
 pub use constant::Constant;
 pub use directional::Directional;
 pub use emit::{Aim, EmissionSample};
 pub use envmap::{EnvMap, EnvTable};
 pub use point::PointLight;
-pub use set::LightSet;
+pub use set::{LightSet, TREE_MIN_LIGHTS};
 pub use sphere_cone::{ConeSample, SphereCone};
 pub use spot::{Spot, SpotLight};
+pub use tree::LightTree;
 
 use crate::color::Rgb;
 use crate::geometry::{Geometry, Shape, SurfacePoint};
@@ -178,6 +184,13 @@ pub trait Light: Send + Sync + Debug {
     /// The brightest radiance this light puts on the film, with `diagonal` the scene's size (the film's
     /// fixed-point reference).
     fn radiance_scale(&self, diagonal: f32) -> f32;
+
+    /// Where and how it emits, for the light tree; `None` for lights at infinity, which are sampled apart
+    /// (pbrt-v4's `Light::Bounds`).
+    fn bounds(&self, geometry: &Geometry) -> Option<LightBounds> {
+        let _ = geometry;
+        None
+    }
 }
 
 /// Reads one `<emitter>` of a plugin: the light, not yet placed in its scene.

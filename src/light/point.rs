@@ -1,7 +1,8 @@
 //! `point`: Mitsuba 3's isotropic point light of radiant intensity `intensity` (default 1), at `position`
 //! or the origin of `to_world` (the two are exclusive).
 
-use super::{Aim, EmissionSample, LiSample, Light, LightContext, LightPoint, SceneSphere, ShadowTarget};
+use super::bounds;
+use super::{Aim, EmissionSample, LiSample, Light, LightBounds, LightContext, LightPoint, SceneSphere, ShadowTarget};
 use crate::color::Rgb;
 use crate::geometry::{Geometry, SurfacePoint};
 use crate::plugin::Props;
@@ -86,6 +87,12 @@ impl Light for PointLight {
     /// Its irradiance at a hundredth of the scene's size.
     fn radiance_scale(&self, diagonal: f32) -> f32 {
         self.intensity.max_element() / (0.01 * diagonal).powi(2)
+    }
+
+    /// Its position, emitting in every direction.
+    fn bounds(&self, _: &Geometry) -> Option<LightBounds> {
+        let phi = 4.0 * PI * bounds::scalar_power(self.intensity);
+        Some(bounds::at_point(self.position, phi, Vec3::Z, -1.0, 0.0))
     }
 }
 

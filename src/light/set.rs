@@ -1,10 +1,24 @@
-//! The lights of a scene with the power-proportional selection distribution.
+//! The lights of a scene with their selection distributions: in proportion to power, and, in scenes with
+//! many lights, by a light tree from the receiving point.
 
-use super::Light;
+use super::bounds::scalar_power as scalar;
+use super::{Light, LightContext, LightTree};
 use crate::color::Rgb;
+use crate::geometry::Geometry;
 use std::sync::Arc;
 
-/// All lights of a scene with the power-proportional selection distribution.
+/// Fewest lights with bounds and power for which a scene picks lights by the tree. Below it the power
+/// pick stays: with a handful of emitters each already gets a fair share of the samples, so the tree has
+/// little variance to remove, while its pick costs two importances per level where the power pick costs
+/// one binary search; and scenes with few emitters (all the shipped scenes but `many_lights.xml`, and
+/// Mitsuba's test scenes) keep their images bit for bit. A first guess, for equal-time RMSE to place.
+pub const TREE_MIN_LIGHTS: usize = 16;
+
+/// The largest `f32` below 1.
+const ONE_MINUS_EPSILON: f32 = 1.0 - f32::EPSILON / 2.0;
+
+/// All lights of a scene with the power-proportional selection distribution, and the light tree when the
+/// scene uses one.
 #[derive(Clone, Debug, Default)]
 pub struct LightSet {
     /// The lights.
@@ -15,11 +29,12 @@ pub struct LightSet {
     single: Option<usize>,
     /// The light that rays leaving the scene see.
     environment: Option<usize>,
-}
-
-/// Scalar power used for light selection: the mean over the RGB channels.
-fn scalar(c: Rgb) -> f32 {
-    (c.x + c.y + c.z) / 3.0
+    /// The light tree over the lights with bounds, when [`LightSet::pick_at`] uses it.
+    tree: Option<Arc<LightTree>>,
+    /// With the tree, the lights with power outside it (at infinity), in order.
+    infinite: Vec<usize>,
+    /// With the tree, the probability of picking one of `infinite`: the sum of their power pmfs.
+    p_infinite: f32,
 }
 
 impl LightSet {
@@ -43,7 +58,67 @@ impl LightSet {
         let mut with_power = (0..pmf.len()).filter(|&i| pmf[i] > 0.0);
         let single = with_power.next().filter(|_| with_power.next().is_none());
         let environment = lights.iter().position(|l| l.is_environment());
-        Self { lights, cdf, pmf, single, environment }
+        Self { lights, cdf, pmf, single, environment, tree: None, infinite: Vec::new(), p_infinite: 0.0 }
+    }
+
+    /// The same set picking by a light tree from the receiving point when at least [`TREE_MIN_LIGHTS`]
+    /// lights with power have finite bounds in `geometry`, the lights at infinity beside it; unchanged
+    /// otherwise.
+    pub fn with_tree_if_many(self, geometry: &Geometry) -> Self {
+        let bounded: Vec<_> = (0..self.lights.len())
+            .filter(|&i| self.pmf[i] > 0.0)
+            .filter_map(|i| self.lights[i].bounds(geometry).map(|b| (i, b)))
+            .collect();
+        let finite = bounded
+            .iter()
+            .all(|(_, b)| b.bounds.min.is_finite() && b.bounds.max.is_finite() && b.phi.is_finite() && b.w.is_finite());
+        if bounded.len() < TREE_MIN_LIGHTS || !finite {
+            return self;
+        }
+        let mut in_tree = vec![false; self.lights.len()];
+        bounded.iter().for_each(|&(i, _)| in_tree[i] = true);
+        let infinite: Vec<usize> = (0..self.lights.len()).filter(|&i| self.pmf[i] > 0.0 && !in_tree[i]).collect();
+        let p_infinite = infinite.iter().map(|&i| self.pmf[i]).sum::<f32>().min(1.0);
+        let tree = LightTree::new(bounded, self.lights.len());
+        Self { tree: Some(Arc::new(tree)), infinite, p_infinite, ..self }
+    }
+
+    /// The light tree, when [`LightSet::pick_at`] uses one.
+    pub fn tree(&self) -> Option<&LightTree> {
+        self.tree.as_deref()
+    }
+
+    /// Picks a light for the receiving point `ctx`: by the tree when the scene uses one, else by power
+    /// ([`LightSet::pick`]); returns its index, probability and the remapped uniform number. `None` also
+    /// where the tree finds that none of its lights can reach `ctx`.
+    ///
+    /// With the tree, the lights at infinity keep their probabilities of the power pick and the tree
+    /// shares the rest (pbrt-v4's `BVHLightSampler` gives each light at infinity `1 / (n + 1)` instead;
+    /// the power share keeps a scene's balance between its sky and its emitters as the power pick had it).
+    pub fn pick_at(&self, u: f32, ctx: &LightContext) -> Option<(usize, f32, f32)> {
+        let Some(tree) = &self.tree else { return self.pick(u) };
+        if u < self.p_infinite {
+            let mut lo = 0.0;
+            for (k, &i) in self.infinite.iter().enumerate() {
+                let hi = lo + self.pmf[i];
+                if u < hi || k + 1 == self.infinite.len() {
+                    return Some((i, self.pmf[i], ((u - lo) / self.pmf[i]).clamp(0.0, ONE_MINUS_EPSILON)));
+                }
+                lo = hi;
+            }
+        }
+        let p_tree = 1.0 - self.p_infinite;
+        let (i, pmf, u) = tree.sample(ctx, ((u - self.p_infinite) / p_tree).clamp(0.0, ONE_MINUS_EPSILON))?;
+        Some((i, p_tree * pmf, u))
+    }
+
+    /// Probability that [`LightSet::pick_at`] at `ctx` chooses light `i`, equal to the one it returns.
+    pub fn pmf_at(&self, i: usize, ctx: &LightContext) -> f32 {
+        let Some(tree) = &self.tree else { return self.pmf(i) };
+        if self.infinite.contains(&i) {
+            return self.pmf[i];
+        }
+        (1.0 - self.p_infinite) * tree.pmf(ctx, i)
     }
 
     /// The same set, always picking by the CDF (`--no-skip light-pick`).

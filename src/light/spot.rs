@@ -3,8 +3,9 @@
 //! `falloff_curve`), none beyond. Defaults: `intensity` 1, `cutoff_angle` 20 degrees, `beam_width` three
 //! quarters of it; `to_world` places it at its origin looking along its +z axis.
 
+use super::bounds;
 use super::point::{light_point, point_li};
-use super::{Aim, EmissionSample, LiSample, Light, LightContext, LightPoint, SceneSphere};
+use super::{Aim, EmissionSample, LiSample, Light, LightBounds, LightContext, LightPoint, SceneSphere};
 use crate::color::Rgb;
 use crate::geometry::{Geometry, SurfacePoint};
 use crate::plugin::Props;
@@ -115,7 +116,20 @@ impl Light for SpotLight {
     fn radiance_scale(&self, diagonal: f32) -> f32 {
         self.intensity.max_element() / (0.01 * diagonal).powi(2)
     }
+
+    /// Its position, full intensity up to `beam` off its axis and none past `cutoff` (pbrt-v4's
+    /// `SpotLight::Bounds`, with `4 pi I` for its power); `theta_e` is widened by [`SPOT_SLACK`].
+    fn bounds(&self, _: &Geometry) -> Option<LightBounds> {
+        let phi = 4.0 * PI * bounds::scalar_power(self.intensity);
+        let axis = self.spot.frame.z_axis.normalize_or_zero();
+        let theta_e = (self.spot.cutoff - self.spot.beam).max(0.0) + SPOT_SLACK;
+        Some(bounds::at_point(self.position, phi, axis, self.spot.beam.cos(), theta_e.min(PI).cos()))
+    }
 }
+
+/// Angle added to a spot light's `theta_e`, so that rounding in the importance's cosines (about
+/// `sqrt(eps)` in angle near a zero-width ramp) never cuts a direction the spot still lights.
+const SPOT_SLACK: f32 = 1e-3;
 
 /// Reads a `<emitter type="spot">`: its position, intensity and profile.
 pub(crate) fn build(p: &Props) -> Result<Arc<dyn Light>> {

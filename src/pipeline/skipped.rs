@@ -36,3 +36,20 @@ pub fn record(
     out.extend(plugin_of(integrator).skipped(integrator, no_skip));
     out
 }
+
+/// How `scene` picks the light of a shadow ray, and why: `tree (300 lights with bounds, at least 16)`,
+/// `power (2 lights with bounds, fewer than 16)`, or `power (--no-skip light-tree)`.
+pub fn light_pick(scene: &RenderScene, no_skip: SkipSet) -> String {
+    let min = crate::light::TREE_MIN_LIGHTS;
+    if let Some(tree) = scene.lights.tree() {
+        return format!("tree ({} lights with bounds, at least {min})", tree.len());
+    }
+    if no_skip.contains(SkipKind::LightTree) {
+        return "power (--no-skip light-tree)".into();
+    }
+    let bounded = (0..scene.lights.lights.len())
+        .filter(|&i| scene.lights.pmf(i) > 0.0 && scene.lights.get(i).bounds(&scene.geometry).is_some())
+        .count();
+    let noun = if bounded == 1 { "light" } else { "lights" };
+    format!("power ({bounded} {noun} with bounds, fewer than {min})")
+}

@@ -70,7 +70,7 @@ impl RenderScene {
     }
 
     /// Builds the scene with accelerator hints, and with the skips in `no_skip` that concern the scene
-    /// (light selection, user geometry, BVH quality) turned off.
+    /// (light selection, user geometry, BVH quality, light tree) turned off.
     pub fn build_with(
         desc: &SceneDesc,
         backend: Backend,
@@ -112,6 +112,7 @@ impl RenderScene {
         lights.extend(desc.emitters.iter().map(|e| e.light.placed(sphere)));
         let lights = LightSet::new(lights);
         let lights = if no_skip.contains(SkipKind::LightSelection) { lights.without_shortcut() } else { lights };
+        let lights = if no_skip.contains(SkipKind::LightTree) { lights } else { lights.with_tree_if_many(&geometry) };
         let test_errors = geometry.shapes.iter().map(Shape::foreign_test_errors).collect();
         let camera = Camera::new(&desc.camera);
         Ok(Self { geometry, accel, bsdfs, shapes, lights, camera, bounds, accel_build_time, test_errors })
