@@ -138,3 +138,23 @@ fn fiveterm_reads_how_deep_caustics_are_estimated() {
     assert_eq!(deep("<string name=\"deep_caustics\" value=\"traced\"/>"), DeepCaustics::Traced);
     assert_eq!(deep("<string name=\"deep_caustics\" value=\"photons\"/>"), DeepCaustics::Photons);
 }
+
+#[test]
+fn a_shape_without_a_bsdf_is_diffuse_and_black_when_it_emits() {
+    // Mitsuba 3's `Shape` constructor: `diffuse` with reflectance 0.5, or 0 on an emitter.
+    let xml = r#"<scene version="3.0.0">
+        <sensor type="perspective"/>
+        <shape type="sphere"/>
+        <shape type="sphere"><point name="center" value="3, 0, 0"/><emitter type="area"/></shape>
+        <shape type="sphere"><point name="center" value="6, 0, 0"/></shape>
+    </scene>"#;
+    let s = caustic::loader::load_scene_str(xml, &scenes_dir().join("inline.xml"), &[]).expect("scene");
+    let at = caustic::bsdf::ShadingPoint::ZERO;
+    let (wo, wi) = (glam::Vec3::Z, glam::Vec3::new(0.6, 0.0, 0.8));
+    let f =
+        |i: usize| s.bsdfs[s.shapes[i].bsdf].eval(&at, wo, wi, caustic::bsdf::Lobes::NON_DELTA) * std::f32::consts::PI;
+    for (i, albedo) in [(0, 0.5), (1, 0.0), (2, 0.5)] {
+        assert!((f(i) - caustic::color::Rgb::splat(albedo)).abs().max_element() < 1e-6, "shape {i}: {}", f(i));
+    }
+    assert_eq!(s.shapes[0].bsdf, s.shapes[2].bsdf, "one default BSDF for the shapes that do not emit");
+}

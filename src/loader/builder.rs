@@ -18,7 +18,8 @@ pub(crate) struct Builder<'c, 'a, 'i> {
     /// The BSDFs, in the order of [`crate::scene::desc::SceneDesc::bsdfs`].
     pub bsdfs: Vec<Arc<dyn Bsdf>>,
     by_node: HashMap<Key, usize>,
-    default: Option<usize>,
+    /// The default BSDFs once made: of a shape without an emitter, of an emitter.
+    default: [Option<usize>; 2],
     /// Every shape: those outside groups and those of the groups.
     pub shapes: Vec<ShapeDesc>,
     /// The shape groups.
@@ -38,7 +39,7 @@ impl<'c, 'a, 'i> Builder<'c, 'a, 'i> {
             ctx,
             bsdfs: Vec::new(),
             by_node: HashMap::new(),
-            default: None,
+            default: [None, None],
             shapes: Vec::new(),
             groups: Vec::new(),
             groups_by_node: HashMap::new(),
@@ -59,11 +60,14 @@ impl<'c, 'a, 'i> Builder<'c, 'a, 'i> {
         Ok(i)
     }
 
-    /// Mitsuba's BSDF for a shape without one: `diffuse` with reflectance 0.5.
-    pub fn default_bsdf(&mut self) -> usize {
-        *self.default.get_or_insert_with(|| {
-            self.bsdfs.push(Arc::new(Lambertian::new(Vec3::splat(0.5))));
-            self.bsdfs.len() - 1
+    /// Mitsuba's BSDF for a shape without one: `diffuse` with reflectance 0.5, or 0 when the shape emits
+    /// (Mitsuba 3's `Shape` constructor), so that a light reflects nothing.
+    pub fn default_bsdf(&mut self, emitter: bool) -> usize {
+        let bsdfs = &mut self.bsdfs;
+        *self.default[emitter as usize].get_or_insert_with(|| {
+            let reflectance = if emitter { 0.0 } else { 0.5 };
+            bsdfs.push(Arc::new(Lambertian::new(Vec3::splat(reflectance))));
+            bsdfs.len() - 1
         })
     }
 }

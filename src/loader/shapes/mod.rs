@@ -73,11 +73,12 @@ pub(crate) fn build_shape<'a, 'i>(b: &mut Builder<'_, 'a, 'i>, obj: Obj<'a, 'i>)
     }
     let flip_normals = p.bool_or("flip_normals", false)?;
     let Placed { shape, inside_out, uv, params: accepted } = build(&p, &Placement { m, m_node, det, flip_normals })?;
+    let emitter_obj = p.object("emitter")?;
     let bsdf = match p.object("bsdf")? {
         Some(o) => b.bsdf_index(o)?,
-        None => b.default_bsdf(),
+        None => b.default_bsdf(emitter_obj.is_some()),
     };
-    let emitter = match p.object("emitter")? {
+    let emitter = match emitter_obj {
         None => None,
         Some(e) => {
             // Mitsuba 3 endpoint.cpp: an emitter "can only be attached to a single shape".
