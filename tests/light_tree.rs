@@ -13,7 +13,6 @@ use caustic::geometry::{Geometry, Quad, Shape, Sphere, TriangleMesh};
 use caustic::integrator::{DirectLighting, FiveTermDesc, PathParams};
 use caustic::light::{
     AreaLight, Constant, Directional, Light, LightContext, LightSet, PointLight, SceneSphere, Spot, SpotLight,
-    TREE_MIN_LIGHTS,
 };
 use caustic::pipeline::{render, RenderSettings};
 use caustic::scene::desc::{IntegratorDesc, SceneDesc};
@@ -115,19 +114,40 @@ fn tree_set(seed: u64, n: usize, infinite: bool) -> (Geometry, LightSet) {
 }
 
 #[test]
-fn few_lights_keep_the_power_pick() {
-    // Two of the first 17 are dark: 15 bounded lights with power.
-    let (geometry, lights) = random_lights(1, TREE_MIN_LIGHTS + 1, true);
-    let set = LightSet::new(lights).with_tree_if_many(&geometry);
-    assert!(set.tree().is_none());
-    let (geometry, lights) = random_lights(1, TREE_MIN_LIGHTS + 2, true);
-    assert!(LightSet::new(lights).with_tree_if_many(&geometry).tree().is_some());
-    let ctx = LightContext::at(Vec3::ONE);
+fn a_pick_with_a_choice_uses_the_tree_and_one_light_keeps_the_shortcut() {
+    let quad = Shape::Quad(Quad { origin: Vec3::new(-0.5, 2.0, -0.5), edge_u: Vec3::X, edge_v: Vec3::Z });
+    let geometry = Geometry::new(vec![quad.clone()]);
+    let area = |power: f32| Arc::new(AreaLight::new(0, &quad, Rgb::splat(power), false)) as Arc<dyn Light>;
+    let point = |power: f32| {
+        Arc::new(PointLight { position: Vec3::new(1.0, 1.0, 0.0), intensity: Rgb::splat(power) }) as Arc<dyn Light>
+    };
+    let sphere = SceneSphere { centre: Vec3::ZERO, radius: 8.0 };
+    let sky = || Arc::new(Constant { radiance: Rgb::splat(0.01), sphere }) as Arc<dyn Light>;
+    let sun = || Arc::new(Directional::new(Vec3::NEG_Y, Rgb::ONE, sphere)) as Arc<dyn Light>;
+    let set = |lights: Vec<Arc<dyn Light>>| LightSet::new(lights).with_tree_if_many(&geometry);
+    assert!(set(vec![area(1.0)]).tree().is_none(), "one light has a tree");
+    assert!(set(vec![area(1.0), point(0.0)]).tree().is_none(), "one light with power has a tree");
+    assert!(set(vec![sky(), sun()]).tree().is_none(), "lights at infinity alone have a tree");
+    assert!(set(vec![area(1.0), point(1.0)]).tree().is_some(), "two lights with power have no tree");
+    // Beside the tree, each of n lights at infinity has 1 / (n + 1), whatever its power (pbrt-v4).
+    let ctx = LightContext::on_surface(Vec3::ZERO, Vec3::Y);
+    for (lights, share) in [(vec![area(1.0), sky()], 0.5), (vec![sky(), area(100.0), sun()], 1.0 / 3.0)] {
+        let s = set(lights);
+        assert!(s.tree().is_some());
+        for i in (0..s.lights.len()).filter(|&i| s.get(i).bounds(&geometry).is_none()) {
+            assert_eq!(s.pmf_at(i, &ctx), share, "light {i} at infinity");
+        }
+        let picks = (0..1000).filter_map(|k| s.pick_at((k as f32 + 0.5) / 1000.0, &ctx)).collect::<Vec<_>>();
+        let area_picks = picks.iter().filter(|p| s.get(p.0).bounds(&geometry).is_some()).count();
+        assert_eq!(area_picks as f32, (1000.0 * (1.0 - share * (s.lights.len() - 1) as f32)).round());
+    }
+    // Without a tree the pick is the power pick's.
+    let s = set(vec![area(1.0), point(0.0)]);
     for k in 0..100 {
         let u = (k as f32 + 0.5) / 100.0;
-        assert_eq!(set.pick_at(u, &ctx), set.pick(u));
+        assert_eq!(s.pick_at(u, &ctx), s.pick(u));
     }
-    assert!((0..set.lights.len()).all(|i| set.pmf_at(i, &ctx) == set.pmf(i)));
+    assert!((0..s.lights.len()).all(|i| s.pmf_at(i, &ctx) == s.pmf(i)));
 }
 
 /// Over `m` stratified numbers, the fraction for which a pick at `ctx` succeeds and the number of changes

@@ -7,12 +7,13 @@ use crate::color::Rgb;
 use crate::geometry::Geometry;
 use std::sync::Arc;
 
-/// Fewest lights with bounds and power for which a scene picks lights by the tree. Below it the power
-/// pick stays: with a handful of emitters each already gets a fair share of the samples, so the tree has
-/// little variance to remove, while its pick costs two importances per level where the power pick costs
-/// one binary search; and scenes with few emitters (all the shipped scenes but `many_lights.xml`, and
-/// Mitsuba's test scenes) keep their images bit for bit. A first guess, for equal-time RMSE to place.
-pub const TREE_MIN_LIGHTS: usize = 16;
+/// Fewest lights with power for which a scene picks lights by the tree (at least one of them with
+/// bounds). Measured with Mitsuba 3 at equal spp (README, "Light sampling"): on Veach's scene with
+/// emitter samples only (five sphere lights, one a hundred times the power of the others) the power pick
+/// gives 1.67x Mitsuba's RMSE, the tree 0.81x; with one emitter and a sky (`emitter_constant.xml`) the power
+/// pick 1.78x Mitsuba's relative MSE, the tree with pbrt-v4's share for the sky 0.99x. So every scene that
+/// has a choice to make uses the tree; one light with power keeps the shortcut that skips the pick.
+pub const TREE_MIN_LIGHTS: usize = 2;
 
 /// The largest `f32` below 1.
 const ONE_MINUS_EPSILON: f32 = 1.0 - f32::EPSILON / 2.0;
@@ -33,8 +34,8 @@ pub struct LightSet {
     tree: Option<Arc<LightTree>>,
     /// With the tree, the lights with power outside it (at infinity), in order.
     infinite: Vec<usize>,
-    /// With the tree, the probability of picking one of `infinite`: the sum of their power pmfs.
-    p_infinite: f32,
+    /// With the tree, the probability of picking each of `infinite`: `1 / (n + 1)` for `n` of them.
+    p_each_infinite: f32,
 }
 
 impl LightSet {
@@ -58,13 +59,14 @@ impl LightSet {
         let mut with_power = (0..pmf.len()).filter(|&i| pmf[i] > 0.0);
         let single = with_power.next().filter(|_| with_power.next().is_none());
         let environment = lights.iter().position(|l| l.is_environment());
-        Self { lights, cdf, pmf, single, environment, tree: None, infinite: Vec::new(), p_infinite: 0.0 }
+        Self { lights, cdf, pmf, single, environment, tree: None, infinite: Vec::new(), p_each_infinite: 0.0 }
     }
 
     /// The same set picking by a light tree from the receiving point when at least [`TREE_MIN_LIGHTS`]
-    /// lights with power have finite bounds in `geometry`, the lights at infinity beside it; unchanged
-    /// otherwise.
+    /// lights have power and some of them have finite bounds in `geometry`, the lights at infinity beside
+    /// it; unchanged otherwise.
     pub fn with_tree_if_many(self, geometry: &Geometry) -> Self {
+        let with_power = self.pmf.iter().filter(|&&p| p > 0.0).count();
         let bounded: Vec<_> = (0..self.lights.len())
             .filter(|&i| self.pmf[i] > 0.0)
             .filter_map(|i| self.lights[i].bounds(geometry).map(|b| (i, b)))
@@ -72,15 +74,20 @@ impl LightSet {
         let finite = bounded
             .iter()
             .all(|(_, b)| b.bounds.min.is_finite() && b.bounds.max.is_finite() && b.phi.is_finite() && b.w.is_finite());
-        if bounded.len() < TREE_MIN_LIGHTS || !finite {
+        if with_power < TREE_MIN_LIGHTS || bounded.is_empty() || !finite {
             return self;
         }
         let mut in_tree = vec![false; self.lights.len()];
         bounded.iter().for_each(|&(i, _)| in_tree[i] = true);
         let infinite: Vec<usize> = (0..self.lights.len()).filter(|&i| self.pmf[i] > 0.0 && !in_tree[i]).collect();
-        let p_infinite = infinite.iter().map(|&i| self.pmf[i]).sum::<f32>().min(1.0);
+        let p_each_infinite = 1.0 / (infinite.len() + 1) as f32;
         let tree = LightTree::new(bounded, self.lights.len());
-        Self { tree: Some(Arc::new(tree)), infinite, p_infinite, ..self }
+        Self { tree: Some(Arc::new(tree)), infinite, p_each_infinite, ..self }
+    }
+
+    /// The probability of picking one of the lights at infinity beside the tree.
+    fn p_infinite(&self) -> f32 {
+        self.infinite.len() as f32 * self.p_each_infinite
     }
 
     /// The light tree, when [`LightSet::pick_at`] uses one.
@@ -92,23 +99,20 @@ impl LightSet {
     /// ([`LightSet::pick`]); returns its index, probability and the remapped uniform number. `None` also
     /// where the tree finds that none of its lights can reach `ctx`.
     ///
-    /// With the tree, the lights at infinity keep their probabilities of the power pick and the tree
-    /// shares the rest (pbrt-v4's `BVHLightSampler` gives each light at infinity `1 / (n + 1)` instead;
-    /// the power share keeps a scene's balance between its sky and its emitters as the power pick had it).
+    /// With the tree, each of the `n` lights at infinity has probability `1 / (n + 1)` and the tree the
+    /// rest (pbrt-v4's `BVHLightSampler`): a sky's power over the scene's bounding disk says little of what
+    /// it gives a point (the power share cost `emitter_constant.xml` 1.8x Mitsuba's relative MSE).
     pub fn pick_at(&self, u: f32, ctx: &LightContext) -> Option<(usize, f32, f32)> {
         let Some(tree) = &self.tree else { return self.pick(u) };
-        if u < self.p_infinite {
-            let mut lo = 0.0;
-            for (k, &i) in self.infinite.iter().enumerate() {
-                let hi = lo + self.pmf[i];
-                if u < hi || k + 1 == self.infinite.len() {
-                    return Some((i, self.pmf[i], ((u - lo) / self.pmf[i]).clamp(0.0, ONE_MINUS_EPSILON)));
-                }
-                lo = hi;
-            }
+        let p_infinite = self.p_infinite();
+        if u < p_infinite {
+            let k = ((u / self.p_each_infinite) as usize).min(self.infinite.len() - 1);
+            let lo = k as f32 * self.p_each_infinite;
+            let remapped = ((u - lo) / self.p_each_infinite).clamp(0.0, ONE_MINUS_EPSILON);
+            return Some((self.infinite[k], self.p_each_infinite, remapped));
         }
-        let p_tree = 1.0 - self.p_infinite;
-        let (i, pmf, u) = tree.sample(ctx, ((u - self.p_infinite) / p_tree).clamp(0.0, ONE_MINUS_EPSILON))?;
+        let p_tree = 1.0 - p_infinite;
+        let (i, pmf, u) = tree.sample(ctx, ((u - p_infinite) / p_tree).clamp(0.0, ONE_MINUS_EPSILON))?;
         Some((i, p_tree * pmf, u))
     }
 
@@ -116,9 +120,9 @@ impl LightSet {
     pub fn pmf_at(&self, i: usize, ctx: &LightContext) -> f32 {
         let Some(tree) = &self.tree else { return self.pmf(i) };
         if self.infinite.contains(&i) {
-            return self.pmf[i];
+            return self.p_each_infinite;
         }
-        (1.0 - self.p_infinite) * tree.pmf(ctx, i)
+        (1.0 - self.p_infinite()) * tree.pmf(ctx, i)
     }
 
     /// The same set, always picking by the CDF (`--no-skip light-pick`).

@@ -37,19 +37,21 @@ pub fn record(
     out
 }
 
-/// How `scene` picks the light of a shadow ray, and why: `tree (300 lights with bounds, at least 16)`,
-/// `power (2 lights with bounds, fewer than 16)`, or `power (--no-skip light-tree)`.
+/// How `scene` picks the light of a shadow ray, and why: `tree (5 lights with power, 4 with bounds)`,
+/// `power (one light with power)`, `power (no light with bounds)` or `power (--no-skip light-tree)`.
 pub fn light_pick(scene: &RenderScene, no_skip: SkipSet) -> String {
-    let min = crate::light::TREE_MIN_LIGHTS;
-    if let Some(tree) = scene.lights.tree() {
-        return format!("tree ({} lights with bounds, at least {min})", tree.len());
+    let lights = &scene.lights;
+    let with_power = (0..lights.lights.len()).filter(|&i| lights.pmf(i) > 0.0).count();
+    let noun = |n: usize| if n == 1 { "light" } else { "lights" };
+    if let Some(tree) = lights.tree() {
+        return format!("tree ({with_power} {} with power, {} with bounds)", noun(with_power), tree.len());
     }
     if no_skip.contains(SkipKind::LightTree) {
         return "power (--no-skip light-tree)".into();
     }
-    let bounded = (0..scene.lights.lights.len())
-        .filter(|&i| scene.lights.pmf(i) > 0.0 && scene.lights.get(i).bounds(&scene.geometry).is_some())
-        .count();
-    let noun = if bounded == 1 { "light" } else { "lights" };
-    format!("power ({bounded} {noun} with bounds, fewer than {min})")
+    if with_power < crate::light::TREE_MIN_LIGHTS {
+        let n = if with_power == 0 { "no".to_string() } else { with_power.to_string() };
+        return format!("power ({n} {} with power)", noun(with_power));
+    }
+    "power (no light with bounds)".into()
 }
