@@ -58,6 +58,81 @@ pub fn square_to_triangle(u: Vec2) -> Vec2 {
     }
 }
 
+/// The largest `f32` below 1, where warps of `[0, 1)` stop.
+const ONE_MINUS_EPSILON: f32 = 1.0 - f32::EPSILON / 2.0;
+
+/// Density on `[0, 1]` of the linear function from `a` at 0 to `b` at 1, both non-negative (pbrt-v4's
+/// `LinearPDF`, A.4.2); uniform when both are 0.
+pub fn linear_pdf(x: f32, a: f32, b: f32) -> f32 {
+    if !(0.0..=1.0).contains(&x) {
+        return 0.0;
+    }
+    if a + b <= 0.0 {
+        return 1.0;
+    }
+    2.0 * (a + x * (b - a)) / (a + b)
+}
+
+/// Sample of [`linear_pdf`] by inverting its cdf in the cancellation-free form of pbrt-v4's `SampleLinear`.
+pub fn sample_linear(u: f32, a: f32, b: f32) -> f32 {
+    if a + b <= 0.0 {
+        return u.min(ONE_MINUS_EPSILON);
+    }
+    if u == 0.0 && a == 0.0 {
+        return 0.0;
+    }
+    let x = u * (a + b) / (a + (a * a + u * (b * b - a * a)).max(0.0).sqrt());
+    x.min(ONE_MINUS_EPSILON)
+}
+
+/// The `u` that [`sample_linear`] maps to `x`: the cdf `x (a (2 - x) + b x) / (a + b)`.
+pub fn invert_linear(x: f32, a: f32, b: f32) -> f32 {
+    if a + b <= 0.0 {
+        return x;
+    }
+    x * (a * (2.0 - x) + b * x) / (a + b)
+}
+
+/// Density on the unit square of the bilinear function with corner values `w` at `(0,0)`, `(1,0)`, `(0,1)`,
+/// `(1,1)` (pbrt-v4's `BilinearPDF`, A.4.3); 1 when all weights are 0.
+pub fn bilinear_pdf(p: Vec2, w: [f32; 4]) -> f32 {
+    if !(0.0..=1.0).contains(&p.x) || !(0.0..=1.0).contains(&p.y) {
+        return 0.0;
+    }
+    let sum = w[0] + w[1] + w[2] + w[3];
+    if sum <= 0.0 {
+        return 1.0;
+    }
+    let (x, y) = (p.x, p.y);
+    4.0 * ((1.0 - x) * (1.0 - y) * w[0] + x * (1.0 - y) * w[1] + (1.0 - x) * y * w[2] + x * y * w[3]) / sum
+}
+
+/// Sample of [`bilinear_pdf`]: `y` from the marginal, then `x` from the conditional (pbrt-v4's
+/// `SampleBilinear`).
+pub fn sample_bilinear(u: Vec2, w: [f32; 4]) -> Vec2 {
+    let y = sample_linear(u.y, w[0] + w[1], w[2] + w[3]);
+    let x = sample_linear(u.x, w[0] + y * (w[2] - w[0]), w[1] + y * (w[3] - w[1]));
+    Vec2::new(x, y)
+}
+
+/// The `u` that [`sample_bilinear`] maps to `p` (pbrt-v4's `InvertBilinearSample`).
+pub fn invert_bilinear(p: Vec2, w: [f32; 4]) -> Vec2 {
+    Vec2::new(
+        invert_linear(p.x, w[0] + p.y * (w[2] - w[0]), w[1] + p.y * (w[3] - w[1])),
+        invert_linear(p.y, w[0] + w[1], w[2] + w[3]),
+    )
+}
+
+/// Corner weights of the receiver-cosine warp (pbrt-v4's `Triangle::Sample` and `BilinearPatch::Sample`):
+/// `max(0.01, |n . d|)` for the unit directions `corners` from the receiver towards the four corners of a
+/// spherical sample domain, in [`bilinear_pdf`]'s order; all 1 (no warp) when `n` is zero.
+pub fn cosine_warp_weights(n: Vec3, corners: [Vec3; 4]) -> [f32; 4] {
+    if n == Vec3::ZERO {
+        return [1.0; 4];
+    }
+    corners.map(|d| n.dot(d).abs().max(0.01))
+}
+
 /// The power heuristic with beta 2 (Veach's thesis, equation 9.13).
 pub fn power_heuristic(pdf_a: f32, pdf_b: f32) -> f32 {
     let (a, b) = (pdf_a * pdf_a, pdf_b * pdf_b);

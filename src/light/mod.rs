@@ -17,6 +17,9 @@ mod envmap;
 mod point;
 mod set;
 mod sphere_cone;
+mod spherical;
+mod spherical_rect;
+mod spherical_tri;
 mod spot;
 
 pub use area::{AreaEmitterDesc, AreaLight};
@@ -28,6 +31,12 @@ pub use envmap::{EnvMap, EnvTable};
 pub use point::PointLight;
 pub use set::LightSet;
 pub use sphere_cone::{ConeSample, SphereCone};
+pub use spherical::{in_spherical_range, triangle_solid_angle, MAX_SPHERICAL_SOLID_ANGLE, MIN_SPHERICAL_SOLID_ANGLE};
+pub use spherical_rect::{SphericalRect, RECT_SKEW_TOLERANCE};
+pub use spherical_tri::{
+    invert_spherical_triangle_sample, sample_spherical_triangle, sample_spherical_triangle_unbounded,
+    spherical_triangle_area, spherical_triangle_corners,
+};
 pub use spot::{Spot, SpotLight};
 
 use crate::color::Rgb;
