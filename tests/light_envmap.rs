@@ -94,14 +94,14 @@ fn sampling_matches_the_pdf_which_integrates_to_one() {
     let mut mismatched = 0usize;
     let mut sample = |_: f32, u: Vec2| {
         let s = env.sample_li(&geometry, &LightContext::default(), 0.5, u)?;
-        let again = env.pdf_li(&LightContext::default(), None, s.wi);
+        let again = env.pdf_li(&Geometry::default(), &LightContext::default(), None, s.wi);
         if (again - s.pdf).abs() > 1e-3 * s.pdf {
             mismatched += 1;
         }
         Some(s.wi)
     };
-    let result =
-        run(&cfg, &mut sample, &|d| env.pdf_li(&LightContext::default(), None, d)).expect("chi-square test runs");
+    let result = run(&cfg, &mut sample, &|d| env.pdf_li(&Geometry::default(), &LightContext::default(), None, d))
+        .expect("chi-square test runs");
     println!("{result:?}");
     assert!((result.pdf_integral - 1.0).abs() < 2e-3, "pdf integrates to {}", result.pdf_integral);
     assert!(result.p_value > sidak(0.01, 1), "p = {}", result.p_value);
@@ -111,7 +111,7 @@ fn sampling_matches_the_pdf_which_integrates_to_one() {
     // The test has power: sampling the unrotated map against the rotated pdf is rejected.
     let plain = EnvMap { to_world: Mat3::IDENTITY, ..env.clone() };
     let mut wrong = |_: f32, u: Vec2| plain.sample_li(&geometry, &LightContext::default(), 0.5, u).map(|s| s.wi);
-    let bad = run(&cfg, &mut wrong, &|d| env.pdf_li(&LightContext::default(), None, d));
+    let bad = run(&cfg, &mut wrong, &|d| env.pdf_li(&Geometry::default(), &LightContext::default(), None, d));
     assert!(bad.map_or(true, |r| r.p_value < 1e-6), "a wrong sampler passes");
 }
 
@@ -121,7 +121,7 @@ fn a_black_map_has_no_power_and_no_samples() {
     let env = rotated(Arc::new(EnvTable::new(&black, 1.0)));
     assert_eq!(env.power(), Rgb::ZERO);
     assert!(env.sample_li(&Geometry::default(), &LightContext::default(), 0.5, Vec2::splat(0.3)).is_none());
-    assert_eq!(env.pdf_li(&LightContext::default(), None, Vec3::Y), 0.0);
+    assert_eq!(env.pdf_li(&Geometry::default(), &LightContext::default(), None, Vec3::Y), 0.0);
     // A scene lit only by it renders black, with every integrator.
     let file = scratch().join("black.exr");
     write_exr(&file, 4, 3, |_, _| Rgb::ZERO);

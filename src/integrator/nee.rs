@@ -84,7 +84,7 @@ pub fn found_emission(
             Some((i, env)) => {
                 let le = env.radiance_at_infinity(d);
                 let pdf = match mis_from {
-                    Some(from) if le != Rgb::ZERO => scene.lights.pmf(i) * env.pdf_li(&from, None, d),
+                    Some(from) if le != Rgb::ZERO => scene.lights.pmf(i) * env.pdf_li(&scene.geometry, &from, None, d),
                     _ => 0.0,
                 };
                 (le, pdf)
@@ -99,5 +99,5 @@ pub fn found_emission(
 pub fn light_pdf(scene: &RenderScene, its: &Intersection, from: &LightContext) -> f32 {
     let Some(li) = its.info.light else { return 0.0 };
     let d = (its.sp.p - from.p).normalize_or_zero();
-    scene.lights.pmf(li as usize) * scene.lights.get(li as usize).pdf_li(from, Some(&its.sp), d)
+    scene.lights.pmf(li as usize) * scene.lights.get(li as usize).pdf_li(&scene.geometry, from, Some(&its.sp), d)
 }

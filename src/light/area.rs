@@ -1,6 +1,7 @@
 //! `area`: Mitsuba 3's area light, a one-sided Lambertian emitter of radiance `radiance` covering its
 //! shape, emitting on the side its normal points to (the other side with `flip_normals`).
 
+use super::spherical_piece::SphericalPiece;
 use super::{
     Aim, AreaSampler, EmissionSample, LiSample, Light, LightContext, LightPoint, SceneSphere, ShadowTarget, SphereCone,
 };
@@ -85,21 +86,33 @@ impl Light for AreaLight {
         Arc::new(self.clone())
     }
 
-    /// Outside a sphere, a point of the cap it sees, by the cone it subtends ([`SphereCone`]). Elsewhere a
-    /// point uniform in area: the solid angle of the area element is `dA cos(alpha) / d^2` (the report's
+    /// Outside a sphere, a point of the cap it sees, by the cone it subtends ([`SphereCone`]). A rectangle,
+    /// or the triangle of a mesh picked by area, by the solid angle it subtends where that is in range
+    /// ([`SphericalPiece`]), its density the pick's probability times the piece's. Elsewhere a point
+    /// uniform in area: the solid angle of the area element is `dA cos(alpha) / d^2` (the report's
     /// equation 14), so the density of its direction is `d^2 / (A cos(alpha))` (its equation 15).
     fn sample_li(&self, geometry: &Geometry, ctx: &LightContext, u_pick: f32, u: Vec2) -> Option<LiSample> {
-        let (p, p_err, n, cone_pdf, pdf_area) = match self.cone(ctx) {
+        let shape = geometry.shapes.get(self.shape as usize)?;
+        let (p, p_err, n, pdf) = match self.cone(ctx) {
             Some(cone) => {
                 let s = cone.sample(u);
-                let n = if self.flip { -s.n } else { s.n };
-                (s.p, s.p_err, n, Some(cone.pdf()), 0.0)
+                (s.p, s.p_err, s.n, Some(cone.pdf()))
             }
             None => {
-                let lp = self.sample_point(geometry, u_pick, u);
-                (lp.p, lp.p_err, lp.n, None, lp.pdf_area)
+                let (prim, pick) = self.sampler.pick(u_pick);
+                match SphericalPiece::new(shape, prim, ctx) {
+                    Some(piece) => {
+                        let s = self.sampler.point(shape, prim, piece.sample(u)?)?;
+                        (s.p, s.p_err, s.n, Some(pick * piece.pdf(s.p)))
+                    }
+                    None => {
+                        let s = self.sampler.sample(shape, u_pick, u);
+                        (s.p, s.p_err, s.n, None)
+                    }
+                }
             }
         };
+        let n = if self.flip { -n } else { n };
         let d = p - ctx.p;
         let dist2 = d.length_squared();
         if !(dist2 > 0.0) || !dist2.is_finite() {
@@ -110,15 +123,19 @@ impl Light for AreaLight {
         if !(cos_l > 0.0) {
             return None;
         }
-        let pdf = cone_pdf.unwrap_or(pdf_area * dist2 / cos_l);
+        let pdf = pdf.unwrap_or(1.0 / self.sampler.area() * dist2 / cos_l);
         let target = ShadowTarget::Point { p, p_err, n };
         Some(LiSample { wi, li: self.radiance, pdf, delta: false, target })
     }
 
-    fn pdf_li(&self, ctx: &LightContext, hit: Option<&SurfacePoint>, _: Vec3) -> f32 {
+    fn pdf_li(&self, geometry: &Geometry, ctx: &LightContext, hit: Option<&SurfacePoint>, _: Vec3) -> f32 {
         let Some(sp) = hit else { return 0.0 };
         if let Some(cone) = self.cone(ctx) {
             return cone.pdf();
+        }
+        let piece = geometry.shapes.get(self.shape as usize).and_then(|s| SphericalPiece::new(s, sp.prim, ctx));
+        if let Some(piece) = piece {
+            return self.sampler.pick_pmf(sp.prim) * piece.pdf(sp.p);
         }
         let d = sp.p - ctx.p;
         let cos_l = d.normalize_or_zero().dot(sp.ng).abs();

@@ -1,7 +1,7 @@
 //! Uniform sampling of points on shapes by area.
 
 use crate::geometry::aabb::gamma;
-use crate::geometry::Shape;
+use crate::geometry::{Quad, Shape, TriangleMesh};
 use crate::sampling::{square_to_triangle, square_to_uniform_sphere};
 use glam::{Vec2, Vec3};
 
@@ -63,27 +63,59 @@ impl AreaSampler {
     /// A point uniform in area; `u_pick` chooses the triangle of a mesh.
     pub fn sample(&self, shape: &Shape, u_pick: f32, u: Vec2) -> AreaSample {
         match shape {
-            Shape::Mesh(m) => {
-                let i = self.tri_cdf.partition_point(|&c| c <= u_pick).min(self.tri_cdf.len().saturating_sub(1));
-                let [a, b, c] = m.triangle(i as u32);
-                let bc = square_to_triangle(u);
-                let b0 = 1.0 - bc.x - bc.y;
-                let p = b0 * a + bc.x * b + bc.y * c;
-                let p_err = gamma(7) * ((b0 * a).abs() + (bc.x * b).abs() + (bc.y * c).abs())
-                    + Vec3::splat(self.test_errors.get(i).copied().unwrap_or(0.0));
-                AreaSample { p, p_err, n: (b - a).cross(c - a).normalize_or_zero() }
-            }
+            Shape::Mesh(m) => self.mesh_point(m, self.pick(u_pick).0, square_to_triangle(u)),
             Shape::Sphere(s) => {
                 let n = square_to_uniform_sphere(u);
                 let p = s.center + s.radius * n;
                 AreaSample { p, p_err: gamma(5) * (s.radius * n).abs() + gamma(1) * p.abs(), n }
             }
-            Shape::Quad(q) => {
-                let p = q.origin + u.x * q.edge_u + u.y * q.edge_v;
-                let p_err = gamma(4) * (q.origin.abs() + (u.x * q.edge_u).abs() + (u.y * q.edge_v).abs())
-                    + Vec3::splat(self.test_errors.first().copied().unwrap_or(0.0));
-                AreaSample { p, p_err, n: q.normal().normalize_or_zero() }
-            }
+            Shape::Quad(q) => self.quad_point(q, u),
         }
+    }
+
+    /// The triangle of a mesh that `u_pick` chooses, in proportion to its area, and the probability of that
+    /// choice (`(0, 1)` for shapes of one primitive).
+    pub fn pick(&self, u_pick: f32) -> (u32, f32) {
+        if self.tri_cdf.is_empty() {
+            return (0, 1.0);
+        }
+        let i = self.tri_cdf.partition_point(|&c| c <= u_pick).min(self.tri_cdf.len() - 1);
+        (i as u32, self.pick_pmf(i as u32))
+    }
+
+    /// The probability with which [`AreaSampler::pick`] chooses primitive `prim`.
+    pub fn pick_pmf(&self, prim: u32) -> f32 {
+        let i = prim as usize;
+        if self.tri_cdf.is_empty() {
+            return f32::from(i == 0);
+        }
+        let lo = if i == 0 { 0.0 } else { self.tri_cdf.get(i - 1).copied().unwrap_or(1.0) };
+        self.tri_cdf.get(i).map_or(0.0, |hi| hi - lo)
+    }
+
+    /// The point of primitive `prim` at `coords`: barycentrics `(b1, b2)` of a mesh triangle's second and
+    /// third vertices, or a quad's edge coordinates `(s, t)`; `None` for a sphere.
+    pub fn point(&self, shape: &Shape, prim: u32, coords: Vec2) -> Option<AreaSample> {
+        match shape {
+            Shape::Mesh(m) => Some(self.mesh_point(m, prim, coords)),
+            Shape::Quad(q) => Some(self.quad_point(q, coords)),
+            Shape::Sphere(_) => None,
+        }
+    }
+
+    fn mesh_point(&self, m: &TriangleMesh, prim: u32, bc: Vec2) -> AreaSample {
+        let [a, b, c] = m.triangle(prim);
+        let b0 = 1.0 - bc.x - bc.y;
+        let p = b0 * a + bc.x * b + bc.y * c;
+        let p_err = gamma(7) * ((b0 * a).abs() + (bc.x * b).abs() + (bc.y * c).abs())
+            + Vec3::splat(self.test_errors.get(prim as usize).copied().unwrap_or(0.0));
+        AreaSample { p, p_err, n: (b - a).cross(c - a).normalize_or_zero() }
+    }
+
+    fn quad_point(&self, q: &Quad, u: Vec2) -> AreaSample {
+        let p = q.origin + u.x * q.edge_u + u.y * q.edge_v;
+        let p_err = gamma(4) * (q.origin.abs() + (u.x * q.edge_u).abs() + (u.y * q.edge_v).abs())
+            + Vec3::splat(self.test_errors.first().copied().unwrap_or(0.0));
+        AreaSample { p, p_err, n: q.normal().normalize_or_zero() }
     }
 }

@@ -56,7 +56,7 @@ impl Light for Constant {
         Some(LiSample { wi, li: self.radiance, pdf: 1.0 / (4.0 * PI), delta: false, target: ShadowTarget::Infinity })
     }
 
-    fn pdf_li(&self, _: &LightContext, hit: Option<&SurfacePoint>, _: Vec3) -> f32 {
+    fn pdf_li(&self, _: &Geometry, _: &LightContext, hit: Option<&SurfacePoint>, _: Vec3) -> f32 {
         if hit.is_some() {
             0.0
         } else {

@@ -96,7 +96,7 @@ impl Light for Directional {
         })
     }
 
-    fn pdf_li(&self, _: &LightContext, _: Option<&SurfacePoint>, _: Vec3) -> f32 {
+    fn pdf_li(&self, _: &Geometry, _: &LightContext, _: Option<&SurfacePoint>, _: Vec3) -> f32 {
         0.0
     }
 

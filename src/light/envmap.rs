@@ -191,7 +191,7 @@ impl Light for EnvMap {
         Some(LiSample { wi, li, pdf, delta: false, target: ShadowTarget::Infinity })
     }
 
-    fn pdf_li(&self, _: &LightContext, hit: Option<&SurfacePoint>, wi: Vec3) -> f32 {
+    fn pdf_li(&self, _: &Geometry, _: &LightContext, hit: Option<&SurfacePoint>, wi: Vec3) -> f32 {
         if hit.is_some() {
             0.0
         } else {

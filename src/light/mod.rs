@@ -18,6 +18,7 @@ mod point;
 mod set;
 mod sphere_cone;
 mod spherical;
+mod spherical_piece;
 mod spherical_rect;
 mod spherical_tri;
 mod spot;
@@ -160,7 +161,7 @@ pub trait Light: Send + Sync + Debug {
 
     /// Solid-angle density with which [`Light::sample_li`] at `ctx` chooses the unit direction `wi`, which
     /// meets the light at `hit` (a point on an area light) or at infinity (`None`); 0 for delta lights.
-    fn pdf_li(&self, ctx: &LightContext, hit: Option<&SurfacePoint>, wi: Vec3) -> f32;
+    fn pdf_li(&self, geometry: &Geometry, ctx: &LightContext, hit: Option<&SurfacePoint>, wi: Vec3) -> f32;
 
     /// Radiance leaving a point of an area light with geometric normal `ng` towards the unit direction `w`.
     fn emitted(&self, ng: Vec3, w: Vec3) -> Rgb {

@@ -66,7 +66,7 @@ impl Light for PointLight {
         point_li(self.position, |_| self.intensity, ctx.p)
     }
 
-    fn pdf_li(&self, _: &LightContext, _: Option<&SurfacePoint>, _: Vec3) -> f32 {
+    fn pdf_li(&self, _: &Geometry, _: &LightContext, _: Option<&SurfacePoint>, _: Vec3) -> f32 {
         0.0
     }
 

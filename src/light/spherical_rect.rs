@@ -11,14 +11,17 @@ use std::f64::consts::PI;
 
 /// Largest `|edge_u . edge_v| / |edge_u|^2` accepted as a rectangle: the sampled rectangle, spanned by
 /// `edge_u` and the part of `edge_v` orthogonal to it, then differs from the parallelogram by that fraction
-/// of its area at most (the shear moves the far edge by `edge_v . edge_u / |edge_u|`).
-pub const RECT_SKEW_TOLERANCE: f32 = 1e-4;
+/// of its area at most (the shear moves the far edge by `edge_v . edge_u / |edge_u|`); samples are placed
+/// on the parallelogram at the rectangle's edge coordinates, so they never leave the light.
+pub const RECT_SKEW_TOLERANCE: f32 = 1e-5;
 
 /// The spherical rectangle a rectangle subtends at a point, ready to be sampled uniformly in solid angle.
 #[derive(Clone, Copy, Debug)]
 pub struct SphericalRect {
-    /// The rectangle's corner at `u = (0, 0)`.
+    /// The rectangle's corner at `u = (0, 0)` and its edges.
     origin: Vec3,
+    edge_u: Vec3,
+    edge_v: Vec3,
     /// Unit vectors of the local frame: along `edge_u`, across it in the rectangle's plane, and towards the
     /// receiver's side turned away (the paper's `z`, chosen so that `z0 < 0`).
     x: DVec3,
@@ -79,7 +82,24 @@ impl SphericalRect {
         let (g2, g3) = (angle_between(-n2, n3), angle_between(-n3, n0));
         let k = 2.0 * PI - g2 - g3;
         let omega = rect_solid_angle(x0, x1, y0, y1, z0);
-        let rect = Self { origin, x, y, z, x0, x1, y0, y1, z0, b0: n0.z, b1: n2.z, k, angles: g0 + g1 - k, omega };
+        let rect = Self {
+            origin,
+            edge_u,
+            edge_v,
+            x,
+            y,
+            z,
+            x0,
+            x1,
+            y0,
+            y1,
+            z0,
+            b0: n0.z,
+            b1: n2.z,
+            k,
+            angles: g0 + g1 - k,
+            omega,
+        };
         (rect.angles > 0.0 && omega > 0.0 && omega.is_finite()).then_some(rect)
     }
 
@@ -97,6 +117,12 @@ impl SphericalRect {
 
     /// The point of the rectangle that `u` maps to; the direction to it is uniform in the solid angle.
     pub fn sample(&self, u: Vec2) -> Vec3 {
+        let st = self.sample_st(u);
+        self.origin + st.x * self.edge_u + st.y * self.edge_v
+    }
+
+    /// [`SphericalRect::sample`] as the point's edge coordinates `(s, t)`.
+    pub fn sample_st(&self, u: Vec2) -> Vec2 {
         let (ux, uy) = (f64::from(u.x), f64::from(u.y));
         // Algorithm 1: u.x chooses the sub-rectangle [x0, xu] of solid angle u.x * omega.
         let au = ux * self.angles + self.k;
@@ -110,7 +136,8 @@ impl SphericalRect {
         let hv = h0 + uy * (h1 - h0);
         let yv = if hv * hv < 1.0 { hv * dd / (1.0 - hv * hv).sqrt() } else { self.y1 };
         let yv = yv.clamp(self.y0, self.y1);
-        self.origin + ((xu - self.x0) * self.x + (yv - self.y0) * self.y).as_vec3()
+        let (s, t) = ((xu - self.x0) / (self.x1 - self.x0), (yv - self.y0) / (self.y1 - self.y0));
+        Vec2::new(s.clamp(0.0, 1.0) as f32, t.clamp(0.0, 1.0) as f32)
     }
 
     /// The `u` that [`SphericalRect::sample`] maps to the point `q` of the rectangle: the fraction of the

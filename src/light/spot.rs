@@ -91,7 +91,7 @@ impl Light for SpotLight {
         point_li(self.position, |d| self.intensity * self.spot.falloff(d), ctx.p)
     }
 
-    fn pdf_li(&self, _: &LightContext, _: Option<&SurfacePoint>, _: Vec3) -> f32 {
+    fn pdf_li(&self, _: &Geometry, _: &LightContext, _: Option<&SurfacePoint>, _: Vec3) -> f32 {
         0.0
     }
 

@@ -6,6 +6,7 @@
 //! - [`instancing`]: shape groups placed by random affine maps, and the same shapes flattened into world space;
 //! - [`stress`]: log-uniform numbers and points, random rigid motions and scene scaling;
 //! - [`chi2`]: the chi-square test of a direction sampler against its pdf;
+//! - [`polygon`]: the irradiance from a uniform polygon in closed form (Lambert's formula);
 //! - [`stats`]: renders in independent batches, Student's and Welch's t, and comparisons of two renders;
 //! - [`farm`]: running `caustic` and the farm scripts with deadlines, and a local Ray cluster.
 #![allow(dead_code)]
@@ -18,6 +19,8 @@ pub mod chi2;
 pub mod farm;
 /// Instanced geometry and its flattened twin.
 pub mod instancing;
+/// Lambert's irradiance from a polygon.
+pub mod polygon;
 /// Batched renders and the t-tests that measure their noise.
 pub mod stats;
 /// Log-uniform, rigid-motion and scaling helpers of the stress tests.

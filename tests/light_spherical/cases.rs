@@ -60,8 +60,8 @@ fn rectangle_rejects_what_it_cannot_sample() {
     let (o, eu, ev) = (Vec3::ZERO, Vec3::X, Vec3::Y);
     assert!(SphericalRect::new(Vec3::new(0.5, 0.5, 0.0), o, eu, ev).is_none(), "receiver in the plane");
     assert!(SphericalRect::new(Vec3::new(0.5, 0.5, 1.0), o, eu, Vec3::ZERO).is_none(), "degenerate");
-    assert!(SphericalRect::new(Vec3::Z, o, eu, Vec3::new(0.01, 1.0, 0.0)).is_none(), "a parallelogram");
-    assert!(SphericalRect::new(Vec3::Z, o, eu, Vec3::new(5e-5, 1.0, 0.0)).is_some(), "within the tolerance");
+    assert!(SphericalRect::new(Vec3::Z, o, eu, Vec3::new(2e-5, 1.0, 0.0)).is_none(), "a parallelogram");
+    assert!(SphericalRect::new(Vec3::Z, o, eu, Vec3::new(5e-6, 1.0, 0.0)).is_some(), "within the tolerance");
     assert!(SphericalRect::new(Vec3::new(0.5, 0.5, 1e3), o, eu, ev).is_none(), "too small a solid angle");
     assert!(SphericalRect::unbounded(Vec3::new(0.5, 0.5, 1e3), o, eu, ev).is_some());
     let tri = [Vec3::ZERO, Vec3::X, Vec3::Y];

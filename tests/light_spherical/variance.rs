@@ -4,36 +4,10 @@
 
 use super::*;
 use common::chi2::two_sided_z;
+use common::polygon::irradiance;
 
 /// Samples per estimator and configuration.
 const N: usize = 200_000;
-
-/// Irradiance from a polygon of unit radiance wholly above the receiver's horizon (Lambert 1760:
-/// `E = 1/2 sum_i angle(v_i, v_i+1) n . unit(v_i x v_i+1)`).
-fn lambert(p: DVec3, n: DVec3, corners: &[DVec3]) -> f64 {
-    let mut e = 0.0;
-    for i in 0..corners.len() {
-        let (a, b) = ((corners[i] - p).normalize(), (corners[(i + 1) % corners.len()] - p).normalize());
-        e += a.angle_between(b) * n.dot(a.cross(b).normalize());
-    }
-    0.5 * e.abs()
-}
-
-/// The polygon `corners` clipped to the half-space `n . (x - p) >= 0` (Sutherland and Hodgman 1974).
-fn clip(p: DVec3, n: DVec3, corners: &[DVec3]) -> Vec<DVec3> {
-    let mut out = Vec::new();
-    for i in 0..corners.len() {
-        let (a, b) = (corners[i], corners[(i + 1) % corners.len()]);
-        let (da, db) = (n.dot(a - p), n.dot(b - p));
-        if da >= 0.0 {
-            out.push(a);
-        }
-        if (da >= 0.0) != (db >= 0.0) {
-            out.push(a + (b - a) * (da / (da - db)));
-        }
-    }
-    out
-}
 
 /// Mean and variance of `f` over `N` uniform samples.
 fn moments(seed: u64, f: impl Fn(Vec2) -> f64) -> (f64, f64) {
@@ -80,7 +54,7 @@ fn irradiance_variance_by_strategy() {
             let uw = sample_bilinear(u, w);
             cos_r(rect.sample(uw)) * omega / bilinear_pdf(uw, w) as f64
         });
-        let exact = lambert(d(p), d(n), &clip(d(p), d(n), &corners));
+        let exact = irradiance(d(p), d(n), &corners);
         for (name, (mean, var)) in [("area", area), ("spherical", sph), ("warped", warp)] {
             let sigma = (var / N as f64).sqrt().max(1e-12 * exact);
             assert!((mean - exact).abs() <= z * sigma, "{label} {name}: {mean} against {exact} (sigma {sigma:.2e})");
