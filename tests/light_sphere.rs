@@ -197,7 +197,7 @@ fn the_mis_density_of_a_hit_is_the_density_of_the_sample() {
             continue; // the other sphere is in the way
         }
         let mis = caustic::integrator::light_pdf(&scene, &its, &ctx);
-        let want = scene.lights.pmf(i) * s.pdf;
+        let want = scene.lights.pmf_at(i, &ctx) * s.pdf;
         assert!((mis - want).abs() <= 1e-5 * want, "at {p}: MIS density {mis}, sample density {want}");
         checked += 1;
     }

@@ -19,6 +19,10 @@ mod envmap;
 mod point;
 mod set;
 mod sphere_cone;
+mod spherical;
+mod spherical_piece;
+mod spherical_rect;
+mod spherical_tri;
 mod spot;
 mod tree;
 
@@ -33,6 +37,12 @@ pub use envmap::{EnvMap, EnvTable};
 pub use point::PointLight;
 pub use set::{LightSet, TREE_MIN_LIGHTS};
 pub use sphere_cone::{ConeSample, SphereCone};
+pub use spherical::{in_spherical_range, triangle_solid_angle, MAX_SPHERICAL_SOLID_ANGLE, MIN_SPHERICAL_SOLID_ANGLE};
+pub use spherical_rect::{SphericalRect, RECT_SKEW_TOLERANCE};
+pub use spherical_tri::{
+    invert_spherical_triangle_sample, sample_spherical_triangle, sample_spherical_triangle_unbounded,
+    spherical_triangle_area, spherical_triangle_corners,
+};
 pub use spot::{Spot, SpotLight};
 pub use tree::LightTree;
 
@@ -157,7 +167,7 @@ pub trait Light: Send + Sync + Debug {
 
     /// Solid-angle density with which [`Light::sample_li`] at `ctx` chooses the unit direction `wi`, which
     /// meets the light at `hit` (a point on an area light) or at infinity (`None`); 0 for delta lights.
-    fn pdf_li(&self, ctx: &LightContext, hit: Option<&SurfacePoint>, wi: Vec3) -> f32;
+    fn pdf_li(&self, geometry: &Geometry, ctx: &LightContext, hit: Option<&SurfacePoint>, wi: Vec3) -> f32;
 
     /// Radiance leaving a point of an area light with geometric normal `ng` towards the unit direction `w`.
     fn emitted(&self, ng: Vec3, w: Vec3) -> Rgb {
