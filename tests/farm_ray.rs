@@ -5,76 +5,13 @@
 
 mod common;
 
-use common::cli_backend;
 use common::farm::{
-    caustic, output_within, processes_mentioning, script, shipped_scene, short_dir, wait_within, RayCluster,
+    caustic, farm, fiveterm, ok, output_within, path, processes_mentioning, script, shipped_scene, short_dir, single,
+    wait_within, RayCluster, FARM_DEADLINE, RAY,
 };
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
-use std::sync::Mutex;
 use std::time::{Duration, Instant};
-
-/// One Ray cluster at a time: the machine has two cores.
-static RAY: Mutex<()> = Mutex::new(());
-
-/// How long a render, a farm or a farm task may run: a deadline against a hang, not a measure of speed
-/// (each finishes in well under a minute on an idle machine, a few minutes on a loaded one).
-const FARM_DEADLINE: Duration = Duration::from_secs(900);
-
-/// The options of every render here (the farm's `-- ...`): a small five-term Cornell box whose chunk
-/// boundaries cut photon passes.
-fn fiveterm() -> Vec<String> {
-    ["-D", "res_x=64", "-D", "res_y=48", "--integrator", "fiveterm", "--photons", "20000", "--backend", cli_backend()]
-        .map(String::from)
-        .to_vec()
-}
-
-fn path() -> Vec<String> {
-    ["-D", "res_x=32", "-D", "res_y=24", "--integrator", "path", "--backend", cli_backend()].map(String::from).to_vec()
-}
-
-fn ok(out: &Output, what: &str) {
-    assert!(
-        out.status.success(),
-        "{what} failed ({}):\n{}\n{}",
-        out.status,
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
-
-/// `caustic render` of the whole frame in one process.
-fn single(d: &Path, options: &[String], spp: u32, out: &str) -> Vec<u8> {
-    let file = d.join(out);
-    let o = output_within(
-        caustic()
-            .arg("render")
-            .arg(shipped_scene("cornell.xml"))
-            .args(options)
-            .args(["--spp", &spp.to_string()])
-            .args(["--quiet", "-o"])
-            .arg(&file),
-        FARM_DEADLINE,
-        "caustic render",
-    );
-    ok(&o, "caustic render");
-    std::fs::read(&file).expect("the single render")
-}
-
-/// `scripts/farm` with `flags`, rendering `options` at `spp` into `d/out`.
-fn farm(d: &Path, spp: u32, chunks: u32, out: &str, flags: &[&str], options: &[String]) -> Command {
-    let mut c = script("farm");
-    c.arg(shipped_scene("cornell.xml"))
-        .args(["--spp", &spp.to_string(), "--chunks", &chunks.to_string(), "-o"])
-        .arg(d.join(out))
-        .arg("--caustic")
-        .arg(env!("CARGO_BIN_EXE_caustic"))
-        .args(flags)
-        .arg("--")
-        .args(options)
-        .env("TMPDIR", d);
-    c
-}
 
 /// The PID files of the farm's task runs: (chunk, worker PID, caustic PID).
 fn runs(pids: &Path) -> Vec<(u32, u32, u32)> {
@@ -125,7 +62,8 @@ fn ray_farm_survives_a_killed_worker_bit_identical() {
     let marker = d.join("held");
     let fake = holding_caustic(&d, &held, &marker);
     let flags = ["--address", &cluster.address, "--pid-dir", "pids", "--caustic", &fake];
-    let mut child = farm(&d, spp, chunks, "farm.exr", &flags, &fiveterm())
+    let mut child = cluster
+        .client_env(&mut farm(&d, spp, chunks, "farm.exr", &flags, &fiveterm()))
         .current_dir(&d)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())

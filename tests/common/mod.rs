@@ -7,7 +7,8 @@
 //! - [`stress`]: log-uniform numbers and points, random rigid motions and scene scaling;
 //! - [`chi2`]: the chi-square test of a direction sampler against its pdf;
 //! - [`stats`]: renders in independent batches, Student's and Welch's t, and comparisons of two renders;
-//! - [`farm`]: running `caustic` and the farm scripts with deadlines, and a local Ray cluster.
+//! - [`farm`]: running `caustic` and the farm scripts with deadlines, and a local Ray cluster;
+//! - [`sockets`]: the listening sockets of a process tree, from `/proc`.
 #![allow(dead_code)]
 
 /// Meshes, geometry sets, ray sets and the agreement rule of the accelerator tests.
@@ -18,6 +19,8 @@ pub mod chi2;
 pub mod farm;
 /// Instanced geometry and its flattened twin.
 pub mod instancing;
+/// The listening sockets of processes, for the farm's loopback test.
+pub mod sockets;
 /// Batched renders and the t-tests that measure their noise.
 pub mod stats;
 /// Log-uniform, rigid-motion and scaling helpers of the stress tests.
