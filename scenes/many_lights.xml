@@ -6,6 +6,7 @@ and four colours, with seven boxes among them and a back wall. Written by `scrip
 -->
 <scene version="3.0.0">
     <default name="integrator" value="path"/>
+    <default name="sampler" value="independent"/>
     <default name="spp" value="64"/>
     <default name="res_x" value="128"/>
     <default name="res_y" value="96"/>
@@ -15,7 +16,7 @@ and four colours, with seven boxes among them and a back wall. Written by `scrip
         <transform name="to_world">
             <lookat origin="0, 4, 7.5" target="0, 0.3, -0.5" up="0, 1, 0"/>
         </transform>
-        <sampler type="independent">
+        <sampler type="$sampler">
             <integer name="sample_count" value="$spp"/>
         </sampler>
         <film type="hdrfilm">
