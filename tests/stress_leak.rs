@@ -13,14 +13,16 @@ use glam::Vec3;
 use rand::Rng;
 use std::path::Path;
 
-/// A closed cube with inward normals around the camera, lit from outside by an area light and a point light.
+/// A closed cube with inward normals around the camera, lit from outside by an area light and a point light;
+/// box-filtered, so that a leaked sample lights one pixel (hdrfilm's default Gaussian spreads it over 4x4, which
+/// the bound below, a count of samples, does not allow for).
 fn closed_box(integrator: &str) -> SceneDesc {
     let xml = format!(
         r#"<scene version="3.0.0">
 <integrator type="{integrator}"/>
 <sensor type="perspective"><float name="fov" value="90"/>
   <transform name="to_world"><lookat origin="0.1, 0.2, 0.3" target="0, 0, -1" up="0, 1, 0"/></transform>
-  <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="16"/></film></sensor>
+  <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="16"/><rfilter type="box"/></film></sensor>
 <shape type="cube"><boolean name="flip_normals" value="true"/></shape>
 <shape type="rectangle">
   <transform name="to_world"><scale value="3"/><lookat origin="0, 0, 2" target="0, 0, 0" up="0, 1, 0"/></transform>
