@@ -190,9 +190,7 @@ impl Geometry {
                 let rel = hit_p - s.center;
                 let n = rel.normalize_or_zero();
                 let n = if n == Vec3::ZERO { Vec3::Z } else { n };
-                let p = s.center + s.radius * n;
-                // Re-projection error (pbrt-v4 equation 6.24) plus the rounding of the centre offset.
-                let p_err = gamma(5) * (s.radius * n).abs() + gamma(1) * p.abs();
+                let (p, p_err) = s.point(n);
                 (p, p_err, n, n)
             }
             Shape::Quad(q) => {

@@ -65,6 +65,15 @@ pub struct Sphere {
     pub radius: f32,
 }
 
+impl Sphere {
+    /// The point of the sphere with outward unit normal `n`, and its rounding-error bound: the re-projection
+    /// error (pbrt-v4 equation 6.24) plus the rounding of the centre offset.
+    pub fn point(&self, n: Vec3) -> (Vec3, Vec3) {
+        let p = self.center + self.radius * n;
+        (p, super::aabb::gamma(5) * (self.radius * n).abs() + super::aabb::gamma(1) * p.abs())
+    }
+}
+
 /// A parallelogram `origin + u edge_u + v edge_v`, `u, v` in `[0, 1]`, normal `edge_u x edge_v`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Quad {

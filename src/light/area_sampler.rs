@@ -66,8 +66,8 @@ impl AreaSampler {
             Shape::Mesh(m) => self.mesh_point(m, self.pick(u_pick).0, square_to_triangle(u)),
             Shape::Sphere(s) => {
                 let n = square_to_uniform_sphere(u);
-                let p = s.center + s.radius * n;
-                AreaSample { p, p_err: gamma(5) * (s.radius * n).abs() + gamma(1) * p.abs(), n }
+                let (p, p_err) = s.point(n);
+                AreaSample { p, p_err, n }
             }
             Shape::Quad(q) => self.quad_point(q, u),
         }

@@ -2,7 +2,6 @@
 //! with a context, section 6.2.4; Mitsuba 3's `Sphere::sample_direction`): every sample lands on the cap the
 //! point sees, with the same solid-angle density `1 / (2 pi (1 - cos theta_max))`.
 
-use crate::geometry::aabb::gamma;
 use crate::geometry::{Frame, Sphere};
 use glam::{Vec2, Vec3};
 use std::f32::consts::PI;
@@ -10,8 +9,7 @@ use std::f32::consts::PI;
 /// The cone a sphere subtends at a point outside it.
 #[derive(Clone, Copy, Debug)]
 pub struct SphereCone {
-    centre: Vec3,
-    radius: f32,
+    sphere: Sphere,
     /// Cone axis, from the point to the centre.
     frame: Frame,
     sin2_max: f32,
@@ -54,8 +52,7 @@ impl SphereCone {
             return None;
         }
         Some(Self {
-            centre: sphere.center,
-            radius: sphere.radius,
+            sphere: *sphere,
             frame: Frame::from_normal(axis / dist2.sqrt()),
             sin2_max,
             sin_max: sin2_max.sqrt(),
@@ -81,7 +78,7 @@ impl SphereCone {
         let (sin_phi, cos_phi) = (2.0 * PI * u.y).sin_cos();
         let local = Vec3::new(sin_alpha * cos_phi, sin_alpha * sin_phi, cos_alpha);
         let n = -self.frame.to_world(local).normalize();
-        let p = self.centre + self.radius * n;
-        ConeSample { p, p_err: gamma(5) * (self.radius * n).abs() + gamma(1) * p.abs(), n }
+        let (p, p_err) = self.sphere.point(n);
+        ConeSample { p, p_err, n }
     }
 }

@@ -9,7 +9,6 @@
 
 use crate::bsdf::Lobes;
 use crate::color::Rgb;
-use crate::geometry::aabb::gamma;
 use crate::geometry::{offset_origin, Frame, Geometry, PlacedShape, Ray, Shape, Sphere};
 use crate::light::{Aim, AreaSampler, Directional, EmissionSample, Light, LightPoint};
 use crate::sampler::SampleStream;
@@ -140,12 +139,12 @@ impl Casters {
                     }
                     Aim::FromSphere { sphere, .. } => {
                         let n = square_to_uniform_sphere(rng.next_2d());
-                        let p = sphere.center + sphere.radius * n;
+                        let (p, p_err) = sphere.point(n);
                         let d = q(&mut rng) - p;
                         if n.dot(d) <= 0.0 {
                             continue;
                         }
-                        (offset_origin(p, sphere_point_error(&sphere, n, p), n, d), d)
+                        (offset_origin(p, p_err, n, d), d)
                     }
                     Aim::Parallel { beam, .. } => (beam.upstream(q(&mut rng)), beam.direction),
                 };
@@ -229,26 +228,13 @@ impl Casters {
 }
 
 /// The points of a sphere light from which one caster's bounding sphere `(c, r)` rises above the horizon:
-/// `n . (c - x) > -r` at `x = C + R n` is `n . (c - C) > R - r`, a cap about the caster's direction.
+/// `n . (c - x) > -r` at `x = C + R n` is `n . (c - C) > R - r`, a cone of normals about the caster's
+/// direction, whose normals are drawn as a [`Cone`]'s directions.
 #[derive(Clone, Copy, Debug)]
 struct Cap {
-    axis: Vec3,
-    cos_min: f32,
-    /// `1 - cos_min`: the cap's area over `2 pi R^2`.
-    one_minus_cos: f32,
+    normals: Cone,
     /// Its share of the points: the caster's solid angle seen from the light's centre.
     weight: f32,
-}
-
-impl Cap {
-    fn contains(&self, n: Vec3) -> bool {
-        self.cos_min <= -1.0 || n.dot(self.axis) >= self.cos_min
-    }
-}
-
-/// Rounding-error bound of the point `p = C + R n` of `sphere` (as the area sampler's).
-fn sphere_point_error(sphere: &Sphere, n: Vec3, p: Vec3) -> Vec3 {
-    gamma(5) * (sphere.radius * n).abs() + gamma(1) * p.abs()
 }
 
 impl Casters {
@@ -262,10 +248,10 @@ impl Casters {
             if !(cos_min < 1.0) {
                 continue;
             }
-            let (axis, cos_min) = if cos_min <= -1.0 { (Vec3::Z, -1.0) } else { (v / dist, cos_min) };
+            let (axis, cos_max) = if cos_min <= -1.0 { (Vec3::Z, -1.0) } else { (v / dist, cos_min) };
             let s = (r * r / (dist * dist)).min(1.0);
             let weight = if dist > r { s / (1.0 + (1.0 - s).sqrt()) } else { 2.0 };
-            out.push(Cap { axis, cos_min, one_minus_cos: 1.0 - cos_min, weight });
+            out.push(Cap { normals: Cone { axis, cos_max, one_minus_cos: 1.0 - cos_max }, weight });
         }
     }
 
@@ -293,22 +279,15 @@ impl Casters {
                 target < 0.0
             })
             .unwrap_or(caps.len() - 1);
-        let cap = caps[chosen];
-        let t = u.x * cap.one_minus_cos;
-        let (z, rho, phi) = (1.0 - t, (t * (2.0 - t)).max(0.0).sqrt(), TAU * u.y);
-        let n = Frame::from_normal(cap.axis).to_world(Vec3::new(rho * phi.cos(), rho * phi.sin(), z)).normalize();
+        let n = caps[chosen].normals.sample(u).normalize();
         let area = TAU * sphere.radius * sphere.radius;
-        let pdf_area: f32 =
-            caps.iter().filter(|c| c.contains(n)).map(|c| c.weight / (total * area * c.one_minus_cos)).sum();
-        let p = sphere.center + sphere.radius * n;
-        Some(LightPoint {
-            p,
-            p_err: sphere_point_error(sphere, n, p),
-            n,
-            on_surface: true,
-            emission: radiance,
-            pdf_area,
-        })
+        let pdf_area: f32 = caps
+            .iter()
+            .filter(|c| c.normals.contains(n))
+            .map(|c| c.weight / (total * area * c.normals.one_minus_cos))
+            .sum();
+        let (p, p_err) = sphere.point(n);
+        Some(LightPoint { p, p_err, n, on_surface: true, emission: radiance, pdf_area })
     }
 
     /// An emission from a distant light aimed at the casters: a point of its plane drawn from the mixture of
