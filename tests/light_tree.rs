@@ -366,19 +366,7 @@ fn direct_lighting_by_the_tree_matches_bsdf_sampling_alone() {
 #[test]
 fn the_tree_keeps_the_image_a_function_of_the_seed() {
     let desc = many_lights(path());
-    let one = render_range(&desc, Backend::Octree, 0, 6, 13, 1);
-    let two = render_range(&desc, Backend::Octree, 0, 6, 13, 2);
-    let mut first = render_range(&desc, Backend::Octree, 0, 4, 13, 2);
-    first.merge(&render_range(&desc, Backend::Octree, 4, 2, 13, 1));
-    for y in 0..one.height {
-        for x in 0..one.width {
-            let bits = |f: &caustic::film::Film| {
-                (f.mean(x, y).to_array().map(f32::to_bits), f.variance(x, y).to_array().map(f32::to_bits))
-            };
-            assert_eq!(bits(&one), bits(&two), "1 and 2 threads differ at ({x}, {y})");
-            assert_eq!(bits(&one), bits(&first), "two ranges merged differ at ({x}, {y})");
-        }
-    }
+    let one = common::assert_image_is_a_function_of_the_seed(&desc, Backend::Octree, 6, 4, 13);
     let other = render_range(&desc, Backend::Octree, 0, 6, 14, 2);
     assert!((0..one.height).any(|y| (0..one.width).any(|x| one.mean(x, y) != other.mean(x, y))));
 }

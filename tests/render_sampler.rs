@@ -116,14 +116,5 @@ fn sobol_has_less_error_than_independent_sampling() {
 #[test]
 fn sobol_is_deterministic_across_threads_and_ranges() {
     let desc = direct_light_box(SamplerKind::Sobol);
-    let one = render_range(&desc, Backend::Brute, 0, 8, 5, 1);
-    let two = render_range(&desc, Backend::Brute, 0, 8, 5, 2);
-    let mut split = render_range(&desc, Backend::Brute, 0, 3, 5, 2);
-    split.merge(&render_range(&desc, Backend::Brute, 3, 5, 5, 1));
-    for y in 0..one.height {
-        for x in 0..one.width {
-            assert_eq!(one.mean(x, y), two.mean(x, y));
-            assert_eq!(one.mean(x, y), split.mean(x, y));
-        }
-    }
+    common::assert_image_is_a_function_of_the_seed(&desc, Backend::Brute, 8, 3, 5);
 }

@@ -86,6 +86,30 @@ pub fn render_range(desc: &SceneDesc, backend: Backend, first: u32, spp: u32, se
     render_with(&desc, &settings).film
 }
 
+/// Asserts that the image of `spp` samples of seed `seed` is the same to the bit (every pixel's mean and
+/// variance) on 1 and 2 threads and as the ranges `[0, split)` and `[split, spp)` merged; returns it.
+pub fn assert_image_is_a_function_of_the_seed(
+    desc: &SceneDesc,
+    backend: Backend,
+    spp: u32,
+    split: u32,
+    seed: u64,
+) -> Film {
+    let one = render_range(desc, backend, 0, spp, seed, 1);
+    let two = render_range(desc, backend, 0, spp, seed, 2);
+    let mut merged = render_range(desc, backend, 0, split, seed, 2);
+    merged.merge(&render_range(desc, backend, split, spp - split, seed, 1));
+    for y in 0..one.height {
+        for x in 0..one.width {
+            let bits =
+                |f: &Film| (f.mean(x, y).to_array().map(f32::to_bits), f.variance(x, y).to_array().map(f32::to_bits));
+            assert_eq!(bits(&one), bits(&two), "1 and 2 threads differ at ({x}, {y})");
+            assert_eq!(bits(&one), bits(&merged), "two ranges merged differ at ({x}, {y})");
+        }
+    }
+    one
+}
+
 /// Renders `spp` samples with the default thread count.
 pub fn render_desc(desc: &SceneDesc, backend: Backend, spp: u32, seed: u64) -> Film {
     render_range(desc, backend, 0, spp, seed, rayon::current_num_threads())
